@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.20)
+project(pdem VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(PDEM_NATIVE "Build for this machine's instruction set only (-march=native), for benchmarking" OFF)
+option(PDEM_BUILD_DRIVER "Build the damper driver and the pdem executable" ON)
+option(PDEM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+include(CTest)
+include(GNUInstallDirs)
+
+# Warnings are part of the code's quality bar; they are kept at zero.
+set(PDEM_WARNINGS -Wall -Wextra -Wpedantic)
+
+add_subdirectory(kernel)
+if(PDEM_BUILD_DRIVER)
+  add_subdirectory(driver)
+endif()
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+if(PDEM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# Install and export pdem::kernel for find_package(pdem).
+include(CMakePackageConfigHelpers)
+install(EXPORT pdemTargets NAMESPACE pdem:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pdem)
+configure_package_config_file(cmake/pdemConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/pdemConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pdem)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pdemConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pdemConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/pdemConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pdem)

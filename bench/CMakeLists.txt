@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+
+add_executable(bench_step bench_step.cpp)
+target_link_libraries(bench_step PRIVATE pdem::kernel benchmark::benchmark)
+target_include_directories(bench_step PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_options(bench_step PRIVATE ${PDEM_WARNINGS})

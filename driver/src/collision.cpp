@@ -1,0 +1,142 @@
+#include "collision.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "pdem/error.hpp"
+#include "pdem/hertz.hpp"
+#include "pdem/system.hpp"
+
+namespace pdem::damper {
+namespace {
+
+// Vertex of the parabola through three equally spaced samples: the peak of a
+// smooth maximum, accurate to O(dt^3) instead of the O(dt^2) of the sample.
+double parabolic_peak(double before, double at, double after) {
+  const double curvature = before - 2.0 * at + after;
+  if (!(curvature < 0.0)) return at;
+  const double offset = 0.5 * (before - after) / curvature;
+  return at - 0.25 * (before - after) * offset;
+}
+
+}  // namespace
+
+CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
+  if (!(setup.normal_speed > 0.0 && std::isfinite(setup.normal_speed)))
+    throw pdem::Error(ErrorKind::invalid_argument, "normal impact speed --v0 must be finite and > 0");
+  if (!std::isfinite(setup.tangential_speed) || !std::isfinite(setup.spin_1) || !std::isfinite(setup.spin_2))
+    throw pdem::Error(ErrorKind::invalid_argument, "--vt, --w1 and --w2 must be finite");
+  if (!(setup.steps_per_contact >= 10.0))
+    throw pdem::Error(ErrorKind::invalid_argument, "--steps-per-contact must be >= 10");
+
+  const double radius = 0.5 * scene.grains.diameter;
+  const double mass = scene.grain_mass();
+  SystemConfig config;
+  // A box large enough that only the intended bodies touch.
+  config.box = {40.0 * radius, 40.0 * radius, 40.0 * radius};
+  config.contact.kn = scene.hertz_stiffness();
+  config.contact.gamma_n = scene.contact.gamma_n;
+  config.contact.gamma_t = scene.contact.gamma_t;
+  config.contact.mu = scene.contact.mu;
+  config.contact.clamp = scene.contact.clamp;
+  config.contact.torque_arm = scene.contact.torque_arm;
+  config.gravity = 0.0;
+  // The impact itself must be allowed, whatever its speed.
+  config.max_impact_speed = std::max(config.max_impact_speed, 2.0 * std::hypot(setup.normal_speed, setup.tangential_speed));
+  System system(config);
+
+  const double centre = 20.0 * radius;
+  const double effective_mass = setup.wall ? mass : 0.5 * mass;
+  // Both bodies start exactly touching (zero overlap), so the collision starts at t = 0.
+  ParticleState first;
+  first.radius = radius;
+  first.mass = mass;
+  if (setup.wall) {
+    first.position = {centre, centre, radius};
+    first.velocity = {setup.tangential_speed, 0.0, -setup.normal_speed};
+  } else {
+    first.position = {centre, centre, centre + radius};
+    first.velocity = {0.5 * setup.tangential_speed, 0.0, -0.5 * setup.normal_speed};
+  }
+  first.angular_velocity = {0.0, setup.spin_1, 0.0};
+  system.add_particle(first);
+  if (!setup.wall) {
+    ParticleState second = first;
+    second.position = {centre, centre, centre - radius};
+    second.velocity = {-0.5 * setup.tangential_speed, 0.0, 0.5 * setup.normal_speed};
+    second.angular_velocity = {0.0, setup.spin_2, 0.0};
+    system.add_particle(second);
+  }
+
+  const double contact_time = hertz_contact_time(effective_mass, config.contact.kn, setup.normal_speed);
+  const double dt = scene.run.dt > 0.0 ? scene.run.dt : contact_time / setup.steps_per_contact;
+
+  // Normal overlap and the tangential velocity of the contact point (x), sphere 1 relative to the other body.
+  auto overlap = [&] {
+    const ParticleState a = system.particle(0);
+    if (setup.wall) return radius - a.position.z;
+    const ParticleState b = system.particle(1);
+    const double dx = a.position.x - b.position.x, dy = a.position.y - b.position.y, dz = a.position.z - b.position.z;
+    return 2.0 * radius - std::sqrt(dx * dx + dy * dy + dz * dz);
+  };
+  auto normal_velocity = [&] {  // positive when separating
+    const ParticleState a = system.particle(0);
+    return setup.wall ? a.velocity.z : a.velocity.z - system.particle(1).velocity.z;
+  };
+  auto contact_point_velocity = [&] {
+    const ParticleState a = system.particle(0);
+    if (setup.wall) return a.velocity.x - radius * a.angular_velocity.y;
+    const ParticleState b = system.particle(1);
+    return (a.velocity.x - b.velocity.x) - radius * (a.angular_velocity.y + b.angular_velocity.y);
+  };
+
+  CollisionResult r{};
+  r.dt = dt;
+  r.E_in = system.ledger().stored();
+  r.vt_in = contact_point_velocity();
+
+  // Sample the overlap each step; the collision is over once the overlap is
+  // negative and the bodies separate (no force acts on them any more).
+  double previous = 0.0, before_previous = 0.0, current = 0.0;
+  double largest = 0.0;
+  double t_end = std::numeric_limits<double>::quiet_NaN();
+  const auto max_steps = static_cast<std::int64_t>(200.0 * contact_time / dt) + 100;
+  std::int64_t steps = 0;
+  while (true) {
+    system.step(dt);
+    ++steps;
+    before_previous = previous;
+    previous = current;
+    current = overlap();
+    if (previous > largest && previous >= current && previous >= before_previous)
+      largest = std::max(largest, parabolic_peak(before_previous, previous, current));
+    if (current <= 0.0 && previous > 0.0 && normal_velocity() > 0.0) {
+      // Linear interpolation of the zero crossing within the last step.
+      t_end = system.time() - dt * (-current) / (previous - current);
+      break;
+    }
+    if (steps > max_steps) {
+      std::ostringstream s;
+      s << "the bodies did not separate within " << max_steps << " steps (200 elastic contact times)";
+      throw pdem::Error(ErrorKind::unstable, s.str());
+    }
+  }
+
+  const EnergyLedger ledger = system.ledger();
+  const ParticleState out = system.particle(0);
+  r.e_n = normal_velocity() / setup.normal_speed;
+  r.vt_out = contact_point_velocity();
+  r.e_t = r.vt_in != 0.0 ? -r.vt_out / r.vt_in : std::numeric_limits<double>::quiet_NaN();
+  r.w_out = out.angular_velocity.y;
+  r.w2_out = setup.wall ? std::numeric_limits<double>::quiet_NaN() : system.particle(1).angular_velocity.y;
+  r.t_contact = t_end;
+  r.a_max = largest;
+  r.E_coll = ledger.collision_grain + ledger.collision_wall;
+  r.E_fric = ledger.friction_grain + ledger.friction_wall;
+  r.ledger_residual = ledger.residual();
+  r.steps = steps;
+  return r;
+}
+
+}  // namespace pdem::damper

@@ -1,0 +1,41 @@
+#pragma once
+// One two-body collision (`pdem collide`): two equal spheres in their centre-
+// of-mass frame, or one sphere on the fixed floor, without gravity, run until
+// the bodies separate. The normal is along z, the tangential velocity along x,
+// spins about y.
+
+#include <cstdint>
+
+#include "scene.hpp"
+
+namespace pdem::damper {
+
+struct CollisionSetup {
+  bool wall = false;          // sphere on the fixed floor instead of two spheres
+  double normal_speed = 1.0;  // approach speed along the normal, m/s (> 0)
+  double tangential_speed = 0.0;  // relative tangential velocity of the centres, m/s
+  double spin_1 = 0.0;        // angular velocity of sphere 1 about y, rad/s
+  double spin_2 = 0.0;        // angular velocity of sphere 2 about y, rad/s (sphere-sphere only)
+  // Time step as a fraction of the elastic Hertz contact time (used when the
+  // scene's run.dt is "auto").
+  double steps_per_contact = 10000.0;
+};
+
+struct CollisionResult {
+  double e_n;           // normal restitution: outgoing / incoming normal relative speed
+  double e_t;           // tangential restitution, -(v_t,out / v_t,in) of the contact point (NaN if v_t,in = 0)
+  double vt_in, vt_out; // tangential velocity of the contact point (sphere 1 relative to 2 or to the wall), m/s
+  double w_out;         // spin of sphere 1 about y after the collision, rad/s
+  double w2_out;        // spin of sphere 2 about y after the collision, rad/s (NaN for a wall)
+  double t_contact;     // time with positive overlap, s
+  double a_max;         // largest overlap, m
+  double E_coll, E_fric;  // dissipated, J
+  double E_in;          // kinetic energy before, J
+  double ledger_residual;  // J
+  std::int64_t steps;
+  double dt;
+};
+
+CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup);
+
+}  // namespace pdem::damper

@@ -1,0 +1,247 @@
+#include "scene.hpp"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace pdem::damper {
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+enum class ValueType { real, integer, boolean, choice, real_or_auto };
+
+struct KeyDefinition {
+  std::string name;  // "section.key"
+  ValueType type;
+  double low, high;  // allowed range (real, integer)
+  bool low_open;
+  std::vector<std::string> choices;  // for choice
+  std::function<void(Scene&, double)> set_number;
+  std::function<void(Scene&, const std::string&)> set_text;
+  std::string range() const {
+    std::ostringstream s;
+    switch (type) {
+      case ValueType::boolean: return "true or false";
+      case ValueType::choice: {
+        for (std::size_t i = 0; i < choices.size(); ++i) s << (i ? " or " : "") << '"' << choices[i] << '"';
+        return s.str();
+      }
+      default: break;
+    }
+    if (type == ValueType::real_or_auto) s << "\"auto\" or a number in ";
+    else if (type == ValueType::integer) s << "an integer in ";
+    else s << "a number in ";
+    s << (low_open ? "(" : "[") << low << ", ";
+    if (std::isinf(high)) s << "inf)"; else s << high << "]";
+    return s.str();
+  }
+};
+
+KeyDefinition real(std::string name, double low, double high, bool low_open, std::function<void(Scene&, double)> set) {
+  return {std::move(name), ValueType::real, low, high, low_open, {}, std::move(set), {}};
+}
+KeyDefinition integer(std::string name, double low, double high, std::function<void(Scene&, double)> set) {
+  return {std::move(name), ValueType::integer, low, high, false, {}, std::move(set), {}};
+}
+KeyDefinition boolean(std::string name, std::function<void(Scene&, double)> set) {
+  return {std::move(name), ValueType::boolean, 0, 1, false, {}, std::move(set), {}};
+}
+KeyDefinition choice(std::string name, std::vector<std::string> choices,
+                     std::function<void(Scene&, const std::string&)> set) {
+  return {std::move(name), ValueType::choice, 0, 0, false, std::move(choices), {}, std::move(set)};
+}
+
+const std::vector<KeyDefinition>& definitions() {
+  static const std::vector<KeyDefinition> keys = {
+      integer("grains.count", 0, 10000000, [](Scene& s, double v) { s.grains.count = static_cast<std::int64_t>(v); }),
+      real("grains.diameter", 0, 1, true, [](Scene& s, double v) { s.grains.diameter = v; }),
+      real("grains.mass", 0, infinity, true, [](Scene& s, double v) { s.grains.mass = v; }),
+      real("grains.density", 0, infinity, true, [](Scene& s, double v) { s.grains.density = v; }),
+      integer("grains.seed", 0, 9007199254740991.0, [](Scene& s, double v) { s.grains.seed = static_cast<std::int64_t>(v); }),
+      real("contact.kn", 0, infinity, true, [](Scene& s, double v) { s.contact.kn = v; }),
+      real("contact.young", 0, infinity, true, [](Scene& s, double v) { s.contact.young = v; }),
+      real("contact.poisson", -1, 0.5, true, [](Scene& s, double v) { s.contact.poisson = v; }),
+      real("contact.gamma_n", 0, infinity, false, [](Scene& s, double v) { s.contact.gamma_n = v; }),
+      real("contact.gamma_t", 0, infinity, false, [](Scene& s, double v) { s.contact.gamma_t = v; }),
+      real("contact.mu", 0, infinity, false, [](Scene& s, double v) { s.contact.mu = v; }),
+      boolean("contact.clamp", [](Scene& s, double v) { s.contact.clamp = v != 0; }),
+      choice("contact.torque_arm", {"radius", "contact_point"},
+             [](Scene& s, const std::string& v) {
+               s.contact.torque_arm = v == "radius" ? TorqueArm::radius : TorqueArm::contact_point;
+             }),
+      real("enclosure.mass", 0, infinity, true, [](Scene& s, double v) { s.enclosure.mass = v; }),
+      real("enclosure.side", 0, infinity, true, [](Scene& s, double v) { s.enclosure.side = v; }),
+      real("enclosure.height", 0, infinity, true, [](Scene& s, double v) { s.enclosure.height = v; }),
+      real("enclosure.spring", 0, infinity, true, [](Scene& s, double v) { s.enclosure.spring = v; }),
+      real("enclosure.dashpot", 0, infinity, false, [](Scene& s, double v) { s.enclosure.dashpot = v; }),
+      choice("drive.mode", {"spring", "prescribed"}, [](Scene& s, const std::string& v) { s.drive.mode = v; }),
+      real("drive.amplitude", 0, infinity, false, [](Scene& s, double v) { s.drive.amplitude = v; }),
+      real("drive.frequency", 0, 10000, true, [](Scene& s, double v) { s.drive.frequency = v; }),
+      real("world.gravity", 0, 1000, false, [](Scene& s, double v) { s.world.gravity = v; }),
+      {"run.dt", ValueType::real_or_auto, 0, 1, true, {}, [](Scene& s, double v) { s.run.dt = v; }, {}},
+      real("run.settle_energy", 0, infinity, true, [](Scene& s, double v) { s.run.settle_energy = v; }),
+      real("run.settle_max_time", 0, infinity, true, [](Scene& s, double v) { s.run.settle_max_time = v; }),
+      real("run.tolerance", 0, 1, true, [](Scene& s, double v) { s.run.tolerance = v; }),
+      integer("run.block_cycles", 1, 100000, [](Scene& s, double v) { s.run.block_cycles = static_cast<std::int64_t>(v); }),
+      integer("run.max_cycles", 1, 10000000, [](Scene& s, double v) { s.run.max_cycles = static_cast<std::int64_t>(v); }),
+      boolean("run.ledger", [](Scene& s, double v) { s.run.ledger = v != 0; }),
+      integer("run.threads", 0, 4096, [](Scene& s, double v) { s.run.threads = static_cast<std::int64_t>(v); }),
+  };
+  return keys;
+}
+
+const KeyDefinition& find_key(const std::string& name) {
+  for (const auto& k : definitions())
+    if (k.name == name) return k;
+  std::ostringstream s;
+  s << "unknown scene key '" << name << "'; known keys:";
+  for (const auto& k : definitions()) s << ' ' << k.name;
+  throw SceneError(s.str());
+}
+
+[[noreturn]] void wrong_value(const KeyDefinition& key, const std::string& got) {
+  throw SceneError("scene key " + key.name + " must be " + key.range() + " (got " + got + ")");
+}
+
+void check_number(const KeyDefinition& key, double v, const std::string& text) {
+  const bool ok = std::isfinite(v) && (key.low_open ? v > key.low : v >= key.low) && v <= key.high;
+  if (!ok) wrong_value(key, text);
+}
+
+std::string describe(const toml::node& node) {
+  std::ostringstream s;
+  if (node.is_string()) s << '"' << *node.value<std::string>() << '"';
+  else if (node.is_table()) s << "a table";
+  else if (node.is_array()) s << "an array";
+  else if (node.is_boolean()) s << (*node.value<bool>() ? "true" : "false");
+  else if (node.is_integer()) s << *node.value<std::int64_t>();
+  else if (node.is_floating_point()) s << *node.value<double>();
+  else s << "a date or time";
+  return s.str();
+}
+
+void apply_node(Scene& scene, const KeyDefinition& key, const toml::node& node) {
+  const std::string text = describe(node);
+  switch (key.type) {
+    case ValueType::real:
+    case ValueType::real_or_auto:
+      if (key.type == ValueType::real_or_auto && node.is_string() && *node.value<std::string>() == "auto") {
+        key.set_number(scene, 0.0);
+        return;
+      }
+      if (!node.is_integer() && !node.is_floating_point()) wrong_value(key, text);
+      check_number(key, *node.value<double>(), text);
+      key.set_number(scene, *node.value<double>());
+      return;
+    case ValueType::integer:
+      if (!node.is_integer()) wrong_value(key, text);
+      check_number(key, static_cast<double>(*node.value<std::int64_t>()), text);
+      key.set_number(scene, static_cast<double>(*node.value<std::int64_t>()));
+      return;
+    case ValueType::boolean:
+      if (!node.is_boolean()) wrong_value(key, text);
+      key.set_number(scene, *node.value<bool>() ? 1.0 : 0.0);
+      return;
+    case ValueType::choice: {
+      if (!node.is_string()) wrong_value(key, text);
+      const std::string v = *node.value<std::string>();
+      for (const auto& c : key.choices)
+        if (c == v) {
+          key.set_text(scene, v);
+          return;
+        }
+      wrong_value(key, text);
+    }
+  }
+}
+
+// Mutually exclusive keys and derived constraints, checked once all keys are read.
+void check_consistency(const Scene& s, bool mass_set, bool density_set, bool kn_set, bool young_set) {
+  if (mass_set && density_set) throw SceneError("scene keys grains.mass and grains.density are exclusive: set one");
+  if (kn_set && young_set) throw SceneError("scene keys contact.kn and contact.young are exclusive: set one");
+  if (s.grains.diameter >= s.enclosure.side || s.grains.diameter >= s.enclosure.height)
+    throw SceneError("scene key grains.diameter must be smaller than enclosure.side and enclosure.height");
+}
+
+struct Presence {
+  bool mass = false, density = false, kn = false, young = false;
+  void note(const std::string& name) {
+    if (name == "grains.mass") mass = true;
+    if (name == "grains.density") density = true;
+    if (name == "contact.kn") kn = true;
+    if (name == "contact.young") young = true;
+  }
+};
+
+}  // namespace
+
+double Scene::grain_mass() const {
+  if (grains.density > 0.0) return grains.density * M_PI / 6.0 * std::pow(grains.diameter, 3);
+  return grains.mass;
+}
+
+double Scene::hertz_stiffness() const {
+  if (contact.young > 0.0)
+    return contact.young * std::sqrt(0.5 * grains.diameter) / (3.0 * (1.0 - contact.poisson * contact.poisson));
+  return contact.kn;
+}
+
+Scene load_scene(const std::string& path) {
+  toml::table table;
+  try {
+    table = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << "scene file " << path << ": " << e.description() << " (line " << e.source().begin.line << ")";
+    throw SceneError(s.str());
+  }
+  Scene scene;
+  Presence presence;
+  for (auto&& [section, content] : table) {
+    const std::string section_name(section.str());
+    const toml::table* entries = content.as_table();
+    if (entries == nullptr)
+      throw SceneError("scene file " + path + ": '" + section_name +
+                       "' must be a section ([grains], [contact], [enclosure], [drive], [world], [run])");
+    for (auto&& [key, value] : *entries) {
+      const std::string name = section_name + "." + std::string(key.str());
+      const KeyDefinition& definition = find_key(name);
+      apply_node(scene, definition, value);
+      presence.note(name);
+    }
+  }
+  check_consistency(scene, presence.mass, presence.density, presence.kn, presence.young);
+  return scene;
+}
+
+void apply_override(Scene& scene, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError("--set expects section.key=value (got '" + assignment + "')");
+  const std::string name = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  const KeyDefinition& definition = find_key(name);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("value = " + value);
+  } catch (const toml::parse_error&) {
+    // A bare word is taken as a string, so --set drive.mode=prescribed works unquoted.
+    parsed = toml::table{{"value", value}};
+  }
+  apply_node(scene, definition, *parsed.get("value"));
+  // An override of one of two exclusive keys replaces the other.
+  if (name == "grains.mass") scene.grains.density = 0.0;
+  if (name == "contact.kn") scene.contact.young = 0.0;
+  check_consistency(scene, false, false, false, false);
+}
+
+std::vector<std::string> scene_keys() {
+  std::vector<std::string> out;
+  for (const auto& k : definitions()) out.push_back(k.name + ": " + k.range());
+  return out;
+}
+
+}  // namespace pdem::damper

@@ -1,0 +1,77 @@
+#pragma once
+// Scene files (TOML, DESIGN.md "Scene keys") and their command-line overrides.
+// Defaults are the paper's optimum device (scenes/paper-optimum.toml). Every
+// key is checked for type and range; an error names the key and the range.
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "pdem/contact_law.hpp"
+
+namespace pdem::damper {
+
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Scene {
+  struct Grains {
+    std::int64_t count = 250;
+    double diameter = 0.006;  // m
+    double mass = 9.08e-4;    // kg per grain (or set density)
+    double density = 0.0;     // kg/m^3; 0 means "derived from mass"
+    std::int64_t seed = 1;
+  } grains;
+  struct Contact {
+    double kn = 4.02e9;   // N m^-3/2 (or set young and poisson)
+    double young = 0.0;   // Pa; 0 means "kn given directly"
+    double poisson = 0.28;
+    double gamma_n = 3660.0;
+    double gamma_t = 10980.0;
+    double mu = 0.3;
+    bool clamp = true;
+    TorqueArm torque_arm = TorqueArm::radius;
+  } contact;
+  struct Enclosure {
+    double mass = 2.37;        // kg
+    double side = 0.03675;     // m
+    double height = 0.12255;   // m
+    double spring = 21500.0;   // N/m
+    double dashpot = 7.6;      // N s/m
+  } enclosure;
+  struct Drive {
+    std::string mode = "spring";  // "spring" or "prescribed"
+    double amplitude = 0.0045;    // m
+    double frequency = 15.0;      // Hz
+  } drive;
+  struct World {
+    double gravity = 9.81;  // m/s^2 along -z
+  } world;
+  struct Run {
+    double dt = 0.0;  // s; 0 means "auto"
+    double settle_energy = 1e-7;  // J per grain: settling ends below this kinetic energy
+    double settle_max_time = 2.0;  // s
+    double tolerance = 0.01;       // relative agreement of successive blocks
+    std::int64_t block_cycles = 5;
+    std::int64_t max_cycles = 200;
+    bool ledger = true;
+    std::int64_t threads = 0;  // 0: all cores
+  } run;
+
+  // The grain's mass, from mass or density.
+  double grain_mass() const;
+  // k_n, given or derived from young and poisson as E sqrt(R) / (3 (1 - nu^2)) (PHYSICS.md section 1).
+  double hertz_stiffness() const;
+};
+
+// Reads a scene file over the defaults; throws SceneError.
+Scene load_scene(const std::string& path);
+// Applies one "section.key=value" override; throws SceneError.
+void apply_override(Scene& scene, const std::string& assignment);
+// All keys with their allowed values, for --help and error messages.
+std::vector<std::string> scene_keys();
+
+}  // namespace pdem::damper

@@ -1,0 +1,22 @@
+add_library(pdem_kernel
+  src/system.cpp
+  src/neighbor_list.cpp
+  src/scalar_forces.cpp
+  src/validation.cpp
+  src/particles.cpp
+)
+add_library(pdem::kernel ALIAS pdem_kernel)
+set_target_properties(pdem_kernel PROPERTIES OUTPUT_NAME pdem_kernel EXPORT_NAME kernel)
+target_include_directories(pdem_kernel PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(pdem_kernel PUBLIC cxx_std_20)
+target_compile_options(pdem_kernel PRIVATE ${PDEM_WARNINGS})
+if(PDEM_NATIVE)
+  target_compile_options(pdem_kernel PRIVATE -march=native)
+endif()
+
+install(TARGETS pdem_kernel EXPORT pdemTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/pdem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,91 @@
+#pragma once
+// A contiguous array of doubles (or ints) aligned to 64 bytes and padded to a
+// whole number of SIMD blocks, the storage unit of the structure-of-arrays
+// particle data. Padding entries are value-initialised, so a vector loop that
+// runs over the padded length reads finite numbers.
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdlib>
+#include <cstring>
+#include <new>
+#include <utility>
+
+namespace pdem {
+
+inline constexpr std::size_t simd_alignment_bytes = 64;
+inline constexpr std::size_t simd_block = 8;  // doubles per AVX-512 register
+
+inline constexpr std::size_t padded_length(std::size_t n) {
+  return (n + simd_block - 1) / simd_block * simd_block;
+}
+
+template <class T>
+class AlignedArray {
+ public:
+  AlignedArray() = default;
+  explicit AlignedArray(std::size_t n) { resize(n); }
+  AlignedArray(const AlignedArray& other) { copy_from(other); }
+  AlignedArray& operator=(const AlignedArray& other) {
+    if (this != &other) copy_from(other);
+    return *this;
+  }
+  AlignedArray(AlignedArray&& other) noexcept { swap(other); }
+  AlignedArray& operator=(AlignedArray&& other) noexcept {
+    swap(other);
+    return *this;
+  }
+  ~AlignedArray() { std::free(data_); }
+
+  // Resizes to hold n entries (capacity padded); keeps the first min(n, size)
+  // values, zero-fills the rest including the padding.
+  void resize(std::size_t n) {
+    const std::size_t capacity = padded_length(n);
+    if (capacity != capacity_) {
+      T* fresh = nullptr;
+      if (capacity > 0) {
+        fresh = static_cast<T*>(std::aligned_alloc(simd_alignment_bytes, capacity * sizeof(T)));
+        if (fresh == nullptr) throw std::bad_alloc();
+        std::memset(static_cast<void*>(fresh), 0, capacity * sizeof(T));
+        const std::size_t keep = n < size_ ? n : size_;
+        if (keep > 0) std::memcpy(static_cast<void*>(fresh), data_, keep * sizeof(T));
+      }
+      std::free(data_);
+      data_ = fresh;
+      capacity_ = capacity;
+    } else {
+      std::fill(data_ + std::min(n, size_), data_ + capacity_, T{});
+    }
+    size_ = n;
+  }
+
+  void fill(T value) {
+    for (std::size_t i = 0; i < size_; ++i) data_[i] = value;
+  }
+
+  std::size_t size() const noexcept { return size_; }
+  std::size_t padded_size() const noexcept { return capacity_; }
+  T* data() noexcept { return data_; }
+  const T* data() const noexcept { return data_; }
+  T& operator[](std::size_t i) noexcept { return data_[i]; }
+  const T& operator[](std::size_t i) const noexcept { return data_[i]; }
+
+  void swap(AlignedArray& other) noexcept {
+    std::swap(data_, other.data_);
+    std::swap(size_, other.size_);
+    std::swap(capacity_, other.capacity_);
+  }
+
+ private:
+  void copy_from(const AlignedArray& other) {
+    resize(0);
+    resize(other.size_);
+    if (other.capacity_ > 0) std::memcpy(static_cast<void*>(data_), other.data_, other.capacity_ * sizeof(T));
+  }
+
+  T* data_ = nullptr;
+  std::size_t size_ = 0;
+  std::size_t capacity_ = 0;
+};
+
+}  // namespace pdem

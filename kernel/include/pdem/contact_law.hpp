@@ -1,0 +1,79 @@
+#pragma once
+// The contact law of PHYSICS.md section 2, as stateless functions: every force
+// path (scalar reference, vectorised kernels, grain-grain and grain-wall)
+// evaluates these same expressions. Memoryless: the force depends on the
+// current overlap, normal and contact-point velocity only.
+
+#include <cmath>
+
+#include "pdem/vec3.hpp"
+
+namespace pdem {
+
+// Where the tangential force acts, which sets the torque arm (and, for
+// consistency of the energy balance, the arm in the contact-point velocity).
+enum class TorqueArm {
+  radius,         // PHYSICS.md section 2 literally: arm R_i (the paper's law; the default)
+  contact_point,  // arm R_i - a/2 to the mid-overlap plane (R_i - a to a wall): the arms
+                  // of a pair add up to the centre distance, so angular momentum is
+                  // conserved to round-off
+};
+
+struct ContactParameters {
+  double kn = 4.02e9;        // Hertz stiffness, N m^-3/2
+  double gamma_n = 3660.0;   // normal dissipation, kg m^-1/2 s^-1
+  double gamma_t = 10980.0;  // tangential dissipation, kg m^-1/2 s^-1
+  double mu = 0.3;           // dynamic friction coefficient
+  bool clamp = true;         // F_n = max(F_n, 0): no attraction
+  TorqueArm torque_arm = TorqueArm::radius;
+
+  bool has_tangential_force() const { return gamma_t > 0.0 && mu > 0.0; }
+  // Fraction of the overlap subtracted from a grain's radius to get its torque arm
+  // in a grain-grain contact (a grain-wall contact subtracts twice that).
+  double arm_overlap_fraction() const { return torque_arm == TorqueArm::contact_point ? 0.5 : 0.0; }
+};
+
+template <class Real>
+struct ContactResponse {
+  Real normal_force;             // F_n (after the clamp, if on), along n; positive repels
+  Vec3<Real> tangential_force;   // F_t on grain i
+  Real elastic_force;            // F_el = k_n a^{3/2}; F_n - F_el is the collisional (dissipative) part
+  Real elastic_energy;           // (2/5) k_n a^{5/2}
+};
+
+inline double select(bool condition, double if_true, double if_false) { return condition ? if_true : if_false; }
+using std::fmax;
+using std::fabs;
+using std::fmin;
+using std::sqrt;
+
+// overlap a > 0, unit normal n pointing towards grain i, contact-point velocity
+// v_c of i relative to the other body (PHYSICS.md section 2).
+template <class Real>
+inline ContactResponse<Real> contact_response(const ContactParameters& law, const Real& overlap,
+                                              const Vec3<Real>& n, const Vec3<Real>& contact_velocity) {
+  const Real root_overlap = sqrt(overlap);
+  const Real elastic = Real(law.kn) * overlap * root_overlap;  // F_el = k_n a^{3/2}
+  const Real normal_velocity = dot(contact_velocity, n);      // v_n = -da/dt
+  Real normal = elastic - Real(law.gamma_n) * root_overlap * normal_velocity;
+  if (law.clamp) normal = fmax(normal, Real(0.0));
+
+  // Viscous tangential force, capped by Coulomb: |F_t| = min(gamma_t sqrt(a) |v_t|, mu |F_n|).
+  const Vec3<Real> tangential_velocity = contact_velocity - normal_velocity * n;
+  const Real viscous_coefficient = Real(law.gamma_t) * root_overlap;
+  const Real speed_t = sqrt(dot(tangential_velocity, tangential_velocity));
+  const Real viscous = viscous_coefficient * speed_t;
+  const Real coulomb = Real(law.mu) * fabs(normal);
+  // Where the cap binds, |v_t| > 0 is guaranteed (viscous > coulomb >= 0).
+  const Real coefficient = select(viscous > coulomb, coulomb / speed_t, viscous_coefficient);
+  const Vec3<Real> tangential = -(coefficient * tangential_velocity);
+
+  ContactResponse<Real> response;
+  response.normal_force = normal;
+  response.tangential_force = tangential;
+  response.elastic_force = elastic;
+  response.elastic_energy = Real(0.4) * elastic * overlap;
+  return response;
+}
+
+}  // namespace pdem

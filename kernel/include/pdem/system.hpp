@@ -1,0 +1,142 @@
+#pragma once
+// pdem's kernel: spheres in a box whose floor the caller moves, under the
+// contact law of PHYSICS.md section 2, integrated by velocity Verlet with an
+// energy ledger (section 4). The kernel knows nothing of dampers.
+//
+// Usage: construct from a SystemConfig, add particles, set the floor, then call
+// step() repeatedly. Every refusal and every instability is a pdem::Error.
+
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "pdem/box.hpp"
+#include "pdem/compensated_sum.hpp"
+#include "pdem/contact_law.hpp"
+#include "pdem/force_evaluation.hpp"
+#include "pdem/ledger.hpp"
+#include "pdem/neighbor_list.hpp"
+#include "pdem/particles.hpp"
+#include "pdem/vec3.hpp"
+
+namespace pdem {
+
+struct SystemConfig {
+  BoxGeometry box;
+  ContactParameters contact;
+  double gravity = 9.81;  // m/s^2, acting along -z
+  // Verlet skin as a fraction of the largest grain diameter.
+  double skin_fraction = 0.1;
+  // Guard: an overlap deeper than this fraction of the smaller radius stops the run.
+  double max_overlap_fraction = 0.1;
+  // The time step is refused if it exceeds the elastic contact time of the
+  // lightest pair at this impact speed (m/s).
+  double max_impact_speed = 10.0;
+  // Keep the energy ledger (PHYSICS.md section 4); off, a step does no bookkeeping.
+  bool ledger = true;
+};
+
+struct ParticleState {
+  Vec3<double> position{0.0, 0.0, 0.0};
+  Vec3<double> velocity{0.0, 0.0, 0.0};
+  Vec3<double> angular_velocity{0.0, 0.0, 0.0};
+  double radius = 0.003;
+  double mass = 9.08e-4;
+  double inertia = 0.0;  // moment of inertia; 0 means a solid sphere, (2/5) m R^2
+};
+
+// A contact present at the latest force evaluation.
+struct Contact {
+  std::int32_t particle;  // stable id
+  std::int32_t other;     // stable id of the other grain, or -1 for a wall
+  Wall wall;              // meaningful when other == -1
+  double overlap;
+};
+
+class System {
+ public:
+  explicit System(const SystemConfig& config);
+
+  // Adds a grain; returns its stable id (0, 1, 2, ... in order of addition).
+  std::int32_t add_particle(const ParticleState& state);
+  std::size_t size() const { return particles_.size(); }
+  ParticleState particle(std::int32_t id) const;
+  // Replaces a grain's state. Energy put in or taken out this way is outside the
+  // ledger: call reset_ledger() afterwards when the ledger must close.
+  void set_particle(std::int32_t id, const ParticleState& state);
+
+  // The floor's height and z velocity now (the ceiling is at floor + height).
+  void set_floor(double height, double velocity);
+  double floor_height() const { return floor_z_; }
+  double floor_velocity() const { return floor_vz_; }
+
+  // One velocity-Verlet step of length dt; the floor is at height
+  // floor_height_end with velocity floor_velocity_end at the end of the step.
+  void step(double dt, double floor_height_end, double floor_velocity_end);
+  // One step with the floor continuing at its current velocity.
+  void step(double dt) { step(dt, floor_z_ + dt * floor_vz_, floor_vz_); }
+
+  // The elastic contact time of the lightest pair at the configured maximum
+  // impact speed: the largest time step step() accepts.
+  double max_time_step() const;
+
+  // The ledger now. The baseline is the state at the first step, or at the
+  // last reset_ledger(). With config.ledger off, only the stored energies are
+  // filled in (the transfers stay zero, so the residual means nothing).
+  EnergyLedger ledger();
+  void reset_ledger();
+
+  // What the grains exert on each wall at the latest force evaluation.
+  const WallLoads& wall_loads() { refresh_forces(); return latest_.wall_loads; }
+  // Contacts present at the latest force evaluation, found through the neighbour list.
+  std::vector<Contact> contacts();
+  // Contact force and torque on a grain at the latest force evaluation.
+  Vec3<double> contact_force(std::int32_t id);
+  Vec3<double> contact_torque(std::int32_t id);
+
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  std::size_t neighbor_list_builds() const { return neighbors_.builds(); }
+  const SystemConfig& config() const { return config_; }
+
+ private:
+  std::int32_t slot_of(std::int32_t id) const;
+  void refresh_forces();  // evaluates forces at the current state if anything changed since
+  void evaluate_forces();
+  void rebuild_neighbors();
+  void drift_and_predict(double dt);
+  void correct_velocities(double dt);
+  void book_transfers(double dt, const ForceEvaluation& start, double wall_height_start);
+  void check_inside_box() const;
+  void check_time_step(double dt);
+  [[noreturn]] void fail(const std::string& message);
+
+  SystemConfig config_;
+  ParticleArrays particles_;
+  NeighborList neighbors_;
+  std::vector<std::int32_t> slot_of_id_;
+  double max_radius_ = 0.0;
+  double min_mass_ = 0.0;
+  double skin_ = 0.0;
+
+  double floor_z_ = 0.0;
+  double floor_vz_ = 0.0;
+  double time_ = 0.0;
+  std::int64_t steps_ = 0;
+  double accepted_dt_ = std::numeric_limits<double>::quiet_NaN();  // the last time step check_time_step passed
+  bool forces_current_ = false;
+  bool neighbors_current_ = false;
+  bool failed_ = false;
+  std::string failure_;
+
+  ForceEvaluation latest_;  // results of the latest force evaluation
+
+  // Ledger accumulators (PHYSICS.md section 4), compensated.
+  CompensatedSum collision_grain_, collision_wall_, friction_grain_, friction_wall_, wall_work_;
+  double baseline_stored_ = 0.0;
+  bool baseline_pending_ = true;
+};
+
+}  // namespace pdem

@@ -1,0 +1,114 @@
+#include "pdem/neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pdem {
+namespace {
+
+struct CellGrid {
+  int nx, ny, nz;
+  double inv_x, inv_y, inv_z;  // cells per metre
+
+  CellGrid(const BoxGeometry& box, double min_edge) {
+    nx = std::max(1, static_cast<int>(box.length_x / min_edge));
+    ny = std::max(1, static_cast<int>(box.length_y / min_edge));
+    nz = std::max(1, static_cast<int>(box.height / min_edge));
+    inv_x = nx / box.length_x;
+    inv_y = ny / box.length_y;
+    inv_z = nz / box.height;
+  }
+  int count() const { return nx * ny * nz; }
+  static int clamp_index(double coordinate, double inv, int n) {
+    return std::clamp(static_cast<int>(coordinate * inv), 0, n - 1);
+  }
+  int cx(double x) const { return clamp_index(x, inv_x, nx); }
+  int cy(double y) const { return clamp_index(y, inv_y, ny); }
+  int cz(double z) const { return clamp_index(z, inv_z, nz); }
+  int index(int ix, int iy, int iz) const { return (iz * ny + iy) * nx + ix; }
+};
+
+}  // namespace
+
+void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor_z, double skin) {
+  skin_ = skin;
+  ++builds_;
+  const std::size_t n = p.size();
+  double max_radius = 0.0;
+  for (std::size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, p.radius[i]);
+  const CellGrid grid(box, 2.0 * max_radius + skin);
+
+  // Counting sort by cell; the particle arrays are then reordered so that each
+  // cell's grains are contiguous (memory locality for the force loop).
+  cell_of_.resize(n);
+  cell_start_.assign(grid.count() + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int c = grid.index(grid.cx(p.x[i]), grid.cy(p.y[i]), grid.cz(p.z[i] - floor_z));
+    cell_of_[i] = c;
+    ++cell_start_[c + 1];
+  }
+  for (int c = 0; c < grid.count(); ++c) cell_start_[c + 1] += cell_start_[c];
+  order_.resize(n);
+  {
+    std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::int32_t>(i);
+  }
+  p.permute(order_);
+
+  offsets_.assign(n + 1, 0);
+  neighbors_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double zi = p.z[i] - floor_z;
+    const int ix = grid.cx(p.x[i]), iy = grid.cy(p.y[i]), iz = grid.cz(zi);
+    for (int jz = std::max(0, iz - 1); jz <= std::min(grid.nz - 1, iz + 1); ++jz) {
+      for (int jy = std::max(0, iy - 1); jy <= std::min(grid.ny - 1, iy + 1); ++jy) {
+        for (int jx = std::max(0, ix - 1); jx <= std::min(grid.nx - 1, ix + 1); ++jx) {
+          const int c = grid.index(jx, jy, jz);
+          for (std::int32_t j = cell_start_[c]; j < cell_start_[c + 1]; ++j) {
+            if (static_cast<std::size_t>(j) == i) continue;
+            const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+            const double reach = p.radius[i] + p.radius[j] + skin;
+            if (dx * dx + dy * dy + dz * dz < reach * reach) neighbors_.push_back(j);
+          }
+        }
+      }
+    }
+    offsets_[i + 1] = static_cast<std::int32_t>(neighbors_.size());
+  }
+
+  for (auto& candidates : wall_candidates_) candidates.clear();
+  reference_x_.resize(n), reference_y_.resize(n), reference_z_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double zi = p.z[i] - floor_z;
+    const double reach = p.radius[i] + 0.5 * skin;
+    const double distance[wall_count] = {p.x[i], box.length_x - p.x[i], p.y[i],
+                                         box.length_y - p.y[i], zi, box.height - zi};
+    for (int w = 0; w < wall_count; ++w)
+      if (distance[w] < reach) wall_candidates_[w].push_back(static_cast<std::int32_t>(i));
+    reference_x_[i] = p.x[i], reference_y_[i] = p.y[i], reference_z_[i] = zi;
+  }
+}
+
+bool NeighborList::needs_rebuild(const ParticleArrays& p, double floor_z) const {
+  const std::size_t n = p.size();
+  if (reference_x_.size() != n) return true;
+  const double limit = 0.25 * skin_ * skin_;  // (skin/2)^2
+  double largest = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = p.x[i] - reference_x_[i];
+    const double dy = p.y[i] - reference_y_[i];
+    const double dz = (p.z[i] - floor_z) - reference_z_[i];
+    largest = std::max(largest, dx * dx + dy * dy + dz * dz);
+  }
+  return !(largest <= limit);  // a non-finite displacement also asks for a rebuild
+}
+
+std::size_t NeighborList::memory_bytes() const {
+  std::size_t bytes = offsets_.capacity() * sizeof(std::int32_t) + neighbors_.capacity() * sizeof(std::int32_t);
+  for (const auto& c : wall_candidates_) bytes += c.capacity() * sizeof(std::int32_t);
+  bytes += 3 * reference_x_.padded_size() * sizeof(double);
+  bytes += (cell_of_.capacity() + cell_start_.capacity() + order_.capacity()) * sizeof(std::int32_t);
+  return bytes;
+}
+
+}  // namespace pdem

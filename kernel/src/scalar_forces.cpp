@@ -1,0 +1,127 @@
+#include "scalar_forces.hpp"
+
+#include <cmath>
+
+namespace pdem {
+namespace {
+
+struct WallPlane {
+  Vec3<double> normal;  // inward, towards the grains
+  double offset;        // plane: normal . r = offset
+};
+
+std::array<WallPlane, wall_count> wall_planes(const BoxGeometry& box, double floor_z) {
+  return {{
+      {{1.0, 0.0, 0.0}, 0.0},
+      {{-1.0, 0.0, 0.0}, -box.length_x},
+      {{0.0, 1.0, 0.0}, 0.0},
+      {{0.0, -1.0, 0.0}, -box.length_y},
+      {{0.0, 0.0, 1.0}, floor_z},
+      {{0.0, 0.0, -1.0}, -(floor_z + box.height)},
+  }};
+}
+
+}  // namespace
+
+void evaluate_forces_scalar(const ContactParameters& law, const BoxGeometry& box, double floor_z, double floor_vz,
+                            const NeighborList& neighbors, ParticleArrays& p, ForceEvaluation& result) {
+  result = ForceEvaluation{};
+  const std::size_t n = p.size();
+  const double arm_fraction = law.arm_overlap_fraction();
+  const std::int32_t* offsets = neighbors.offsets();
+  const std::int32_t* list = neighbors.neighbors();
+  const bool ledger = p.has_channels;
+  LedgerChannels& ch = p.channels;
+
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3<double> ri{p.x[i], p.y[i], p.z[i]};
+    const Vec3<double> vi{p.vx[i], p.vy[i], p.vz[i]};
+    const Vec3<double> wi{p.wx[i], p.wy[i], p.wz[i]};
+    const double radius_i = p.radius[i];
+    Vec3<double> force{0.0, 0.0, 0.0};
+    Vec3<double> torque{0.0, 0.0, 0.0};
+    Vec3<double> collision{0.0, 0.0, 0.0};
+    Vec3<double> friction{0.0, 0.0, 0.0};
+    for (std::int32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+      const std::int32_t j = list[k];
+      const Vec3<double> separation = ri - Vec3<double>{p.x[j], p.y[j], p.z[j]};
+      const double contact_distance = radius_i + p.radius[j];
+      const double distance_squared = dot(separation, separation);
+      if (distance_squared >= contact_distance * contact_distance) continue;
+      const double distance = std::sqrt(distance_squared);
+      const Vec3<double> normal = (1.0 / distance) * separation;
+      const double overlap = contact_distance - distance;
+      const double arm_i = radius_i - arm_fraction * overlap;
+      const double arm_j = p.radius[j] - arm_fraction * overlap;
+      const Vec3<double> spin_sum = arm_i * wi + arm_j * Vec3<double>{p.wx[j], p.wy[j], p.wz[j]};
+      const Vec3<double> contact_velocity =
+          (vi - Vec3<double>{p.vx[j], p.vy[j], p.vz[j]}) - cross(spin_sum, normal);
+      const ContactResponse<double> c = contact_response(law, overlap, normal, contact_velocity);
+      force = force + (c.normal_force * normal + c.tangential_force);
+      torque = torque - arm_i * cross(normal, c.tangential_force);
+      collision = collision + (c.normal_force - c.elastic_force) * normal;
+      friction = friction + c.tangential_force;
+      // Each pair is visited from both sides: each visit books half its energy.
+      result.contact_energy += 0.5 * c.elastic_energy;
+      const double fraction = overlap / std::fmin(radius_i, p.radius[j]);
+      if (fraction > result.deepest_overlap_fraction) {
+        result.deepest_overlap_fraction = fraction;
+        result.deepest_slot = static_cast<std::int32_t>(i);
+        result.deepest_other = j;
+      }
+    }
+    p.fx[i] = force.x, p.fy[i] = force.y, p.fz[i] = force.z;
+    p.tx[i] = torque.x, p.ty[i] = torque.y, p.tz[i] = torque.z;
+    if (ledger) {
+      ch.collision_grain_x[i] = collision.x, ch.collision_grain_y[i] = collision.y, ch.collision_grain_z[i] = collision.z;
+      ch.friction_grain_x[i] = friction.x, ch.friction_grain_y[i] = friction.y, ch.friction_grain_z[i] = friction.z;
+      ch.friction_torque_grain_x[i] = torque.x, ch.friction_torque_grain_y[i] = torque.y;
+      ch.friction_torque_grain_z[i] = torque.z;
+      ch.collision_wall_x[i] = ch.collision_wall_y[i] = ch.collision_wall_z[i] = 0.0;
+      ch.friction_wall_x[i] = ch.friction_wall_y[i] = ch.friction_wall_z[i] = 0.0;
+    }
+  }
+
+  // Grain-wall contacts: the wall is rigid and massive, moving at (0, 0, floor_vz).
+  const Vec3<double> wall_velocity{0.0, 0.0, floor_vz};
+  const auto planes = wall_planes(box, floor_z);
+  for (int w = 0; w < wall_count; ++w) {
+    const WallPlane& plane = planes[w];
+    WallLoad& load = result.wall_loads[w];
+    for (const std::int32_t i : neighbors.wall_candidates(static_cast<Wall>(w))) {
+      const Vec3<double> ri{p.x[i], p.y[i], p.z[i]};
+      const double overlap = p.radius[i] - (dot(ri, plane.normal) - plane.offset);
+      if (overlap <= 0.0) continue;
+      const double arm = p.radius[i] - 2.0 * arm_fraction * overlap;
+      const Vec3<double> wi{p.wx[i], p.wy[i], p.wz[i]};
+      const Vec3<double> contact_velocity =
+          (Vec3<double>{p.vx[i], p.vy[i], p.vz[i]} - wall_velocity) - arm * cross(wi, plane.normal);
+      const ContactResponse<double> c = contact_response(law, overlap, plane.normal, contact_velocity);
+      const Vec3<double> force = c.normal_force * plane.normal + c.tangential_force;
+      const Vec3<double> torque = -arm * cross(plane.normal, c.tangential_force);
+      p.fx[i] += force.x, p.fy[i] += force.y, p.fz[i] += force.z;
+      p.tx[i] += torque.x, p.ty[i] += torque.y, p.tz[i] += torque.z;
+      load.force = load.force - force;
+      const Vec3<double> collision = (c.normal_force - c.elastic_force) * plane.normal;
+      result.contact_energy += c.elastic_energy;
+      result.wall_force_z += force.z;
+      result.wall_collision_force_z += collision.z;
+      result.wall_friction_force_z += c.tangential_force.z;
+      if (ledger) {
+        ch.collision_wall_x[i] += collision.x, ch.collision_wall_y[i] += collision.y;
+        ch.collision_wall_z[i] += collision.z;
+        ch.friction_wall_x[i] += c.tangential_force.x, ch.friction_wall_y[i] += c.tangential_force.y;
+        ch.friction_wall_z[i] += c.tangential_force.z;
+      }
+      const double fraction = overlap / p.radius[i];
+      if (fraction > result.deepest_overlap_fraction) {
+        result.deepest_overlap_fraction = fraction;
+        result.deepest_slot = i;
+        result.deepest_other = -1 - w;
+      }
+    }
+    load.power = dot(load.force, wall_velocity);
+  }
+}
+
+}  // namespace pdem

@@ -1,0 +1,361 @@
+#include "pdem/system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "pdem/error.hpp"
+#include "pdem/hertz.hpp"
+#include "scalar_forces.hpp"
+#include "validation.hpp"
+
+namespace pdem {
+
+System::System(const SystemConfig& config) : config_(config) {
+  validate_config(config_);
+  particles_.has_channels = config_.ledger;
+}
+
+std::int32_t System::add_particle(const ParticleState& state) {
+  validate_particle(state, config_, floor_z_);
+  const double smallest_side = std::min({config_.box.length_x, config_.box.length_y, config_.box.height});
+  require_in_range("particle radius (a grain must fit in the box)", state.radius, 0.0, 0.5 * smallest_side, true,
+                   true);
+  if (particles_.size() >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw Error(ErrorKind::invalid_argument, "too many particles: at most 2^31 - 1");
+  const std::size_t slot = particles_.size();
+  particles_.resize(slot + 1);
+  const auto id = static_cast<std::int32_t>(slot);
+  particles_.id[slot] = id;
+  slot_of_id_.push_back(id);
+  set_particle(id, state);
+  return id;
+}
+
+std::int32_t System::slot_of(std::int32_t id) const {
+  if (id < 0 || static_cast<std::size_t>(id) >= slot_of_id_.size()) {
+    std::ostringstream s;
+    s << "particle id must be in [0, " << slot_of_id_.size() << ") (got " << id << ")";
+    throw Error(ErrorKind::invalid_argument, s.str());
+  }
+  return slot_of_id_[id];
+}
+
+ParticleState System::particle(std::int32_t id) const {
+  const std::int32_t s = slot_of(id);
+  const ParticleArrays& p = particles_;
+  ParticleState state;
+  state.position = {p.x[s], p.y[s], p.z[s]};
+  state.velocity = {p.vx[s], p.vy[s], p.vz[s]};
+  state.angular_velocity = {p.wx[s], p.wy[s], p.wz[s]};
+  state.radius = p.radius[s];
+  state.mass = p.mass[s];
+  state.inertia = 1.0 / p.inv_inertia[s];
+  return state;
+}
+
+void System::set_particle(std::int32_t id, const ParticleState& state) {
+  const std::int32_t s = slot_of(id);
+  validate_particle(state, config_, floor_z_);
+  ParticleArrays& p = particles_;
+  p.x[s] = state.position.x, p.y[s] = state.position.y, p.z[s] = state.position.z;
+  p.vx[s] = state.velocity.x, p.vy[s] = state.velocity.y, p.vz[s] = state.velocity.z;
+  p.wx[s] = state.angular_velocity.x, p.wy[s] = state.angular_velocity.y, p.wz[s] = state.angular_velocity.z;
+  p.radius[s] = state.radius;
+  p.mass[s] = state.mass;
+  p.inv_mass[s] = 1.0 / state.mass;
+  const double inertia = state.inertia > 0.0 ? state.inertia : 0.4 * state.mass * state.radius * state.radius;
+  p.inv_inertia[s] = 1.0 / inertia;
+  // The extremes set the cell size, the skin and the time-step limit.
+  max_radius_ = 0.0;
+  min_mass_ = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    max_radius_ = std::max(max_radius_, p.radius[i]);
+    min_mass_ = std::min(min_mass_, p.mass[i]);
+  }
+  skin_ = config_.skin_fraction * 2.0 * max_radius_;
+  accepted_dt_ = std::numeric_limits<double>::quiet_NaN();
+  forces_current_ = false;
+  neighbors_current_ = false;
+}
+
+void System::set_floor(double height, double velocity) {
+  require_in_range("floor height", height, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+  require_in_range("floor velocity", velocity, -std::numeric_limits<double>::max(),
+                   std::numeric_limits<double>::max());
+  floor_z_ = height;
+  floor_vz_ = velocity;
+  forces_current_ = false;
+  neighbors_current_ = false;
+}
+
+double System::max_time_step() const {
+  if (particles_.size() == 0) return std::numeric_limits<double>::infinity();
+  // The lightest pair of grains: effective mass m_min / 2 (a wall contact has m_min).
+  return hertz_contact_time(0.5 * min_mass_, config_.contact.kn, config_.max_impact_speed);
+}
+
+void System::check_time_step(double dt) {
+  if (dt == accepted_dt_) return;
+  const double limit = max_time_step();
+  if (!(std::isfinite(dt) && dt > 0.0 && dt <= limit)) {
+    std::ostringstream s;
+    s.precision(6);
+    s << "time step dt must be finite and in (0, " << limit
+      << "] s, the elastic contact time of the lightest pair at max_impact_speed = " << config_.max_impact_speed
+      << " m/s (got " << dt << ")";
+    throw Error(ErrorKind::invalid_argument, s.str());
+  }
+  accepted_dt_ = dt;
+}
+
+void System::fail(const std::string& message) {
+  std::ostringstream s;
+  s.precision(10);
+  s << "step " << steps_ << " (t = " << time_ << " s): " << message;
+  failed_ = true;
+  failure_ = s.str();
+  throw Error(ErrorKind::unstable, failure_);
+}
+
+void System::rebuild_neighbors() {
+  neighbors_.build(particles_, config_.box, floor_z_, skin_);
+  for (std::size_t s = 0; s < particles_.size(); ++s) slot_of_id_[particles_.id[s]] = static_cast<std::int32_t>(s);
+  neighbors_current_ = true;
+}
+
+void System::evaluate_forces() {
+  evaluate_forces_scalar(config_.contact, config_.box, floor_z_, floor_vz_, neighbors_, particles_, latest_);
+}
+
+void System::refresh_forces() {
+  if (forces_current_) return;
+  if (failed_) throw Error(ErrorKind::unstable, failure_);
+  check_inside_box();
+  if (!neighbors_current_ || neighbors_.needs_rebuild(particles_, floor_z_)) rebuild_neighbors();
+  evaluate_forces();
+  forces_current_ = true;
+  if (baseline_pending_) reset_ledger();
+}
+
+void System::drift_and_predict(double dt) {
+  ParticleArrays& p = particles_;
+  const double g = config_.gravity;
+  const double half_dt = 0.5 * dt;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double ax = p.fx[i] * p.inv_mass[i];
+    const double ay = p.fy[i] * p.inv_mass[i];
+    const double az = p.fz[i] * p.inv_mass[i] - g;
+    p.x[i] += dt * (p.vx[i] + half_dt * ax);
+    p.y[i] += dt * (p.vy[i] + half_dt * ay);
+    p.z[i] += dt * (p.vz[i] + half_dt * az);
+    // Predicted velocity v(t) + dt a(t): the velocity-dependent forces at
+    // t + dt are evaluated with it, which keeps the scheme second order.
+    p.vx[i] += dt * ax, p.vy[i] += dt * ay, p.vz[i] += dt * az;
+    p.wx[i] += dt * p.tx[i] * p.inv_inertia[i];
+    p.wy[i] += dt * p.ty[i] * p.inv_inertia[i];
+    p.wz[i] += dt * p.tz[i] * p.inv_inertia[i];
+  }
+}
+
+void System::correct_velocities(double dt) {
+  // v(t + dt) = v(t) + dt/2 [a(t) + a(t + dt)] = predicted + dt/2 [a(t + dt) - a(t)].
+  ParticleArrays& p = particles_;
+  const double half_dt = 0.5 * dt;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double kick = half_dt * p.inv_mass[i];
+    p.vx[i] += kick * (p.fx[i] - p.fx_prev[i]);
+    p.vy[i] += kick * (p.fy[i] - p.fy_prev[i]);
+    p.vz[i] += kick * (p.fz[i] - p.fz_prev[i]);
+    const double spin_kick = half_dt * p.inv_inertia[i];
+    p.wx[i] += spin_kick * (p.tx[i] - p.tx_prev[i]);
+    p.wy[i] += spin_kick * (p.ty[i] - p.ty_prev[i]);
+    p.wz[i] += spin_kick * (p.tz[i] - p.tz_prev[i]);
+  }
+}
+
+void System::book_transfers(double dt, const ForceEvaluation& start, double wall_height_start) {
+  // Each channel's work over a step is booked as the trapezoid of its force
+  // along the step's actual displacement, W = (F(t) + F(t+dt))/2 . dx (and the
+  // same for torque and the rotation increment). Over a velocity-Verlet step
+  // these works add up to the kinetic-energy change up to a term
+  // m dt^2/8 (a(t+dt)^2 - a(t)^2) that telescopes over the run, so the residual
+  // measures the integrator's error in the elastic energy alone, which is
+  // small, and not the O(dt^2) lag of damping forces behind velocities.
+  // Called after correct_velocities: dx = dt (v(t+dt) - dt/2 a(t+dt)).
+  const ParticleArrays& p = particles_;
+  const LedgerChannels& now = p.channels;
+  const LedgerChannels& before = p.channels_prev;
+  const double half_dt = 0.5 * dt;
+  const double gravity_term = half_dt * config_.gravity;
+  double collision_grain = 0, friction_grain = 0, collision_wall = 0, friction_wall = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double back = half_dt * p.inv_mass[i];
+    const double ux = p.vx[i] - back * p.fx[i];
+    const double uy = p.vy[i] - back * p.fy[i];
+    const double uz = p.vz[i] - back * p.fz[i] + gravity_term;
+    const double back_spin = half_dt * p.inv_inertia[i];
+    const double sx = p.wx[i] - back_spin * p.tx[i];
+    const double sy = p.wy[i] - back_spin * p.ty[i];
+    const double sz = p.wz[i] - back_spin * p.tz[i];
+    collision_grain += (now.collision_grain_x[i] + before.collision_grain_x[i]) * ux +
+                       (now.collision_grain_y[i] + before.collision_grain_y[i]) * uy +
+                       (now.collision_grain_z[i] + before.collision_grain_z[i]) * uz;
+    friction_grain += (now.friction_grain_x[i] + before.friction_grain_x[i]) * ux +
+                      (now.friction_grain_y[i] + before.friction_grain_y[i]) * uy +
+                      (now.friction_grain_z[i] + before.friction_grain_z[i]) * uz +
+                      (now.friction_torque_grain_x[i] + before.friction_torque_grain_x[i]) * sx +
+                      (now.friction_torque_grain_y[i] + before.friction_torque_grain_y[i]) * sy +
+                      (now.friction_torque_grain_z[i] + before.friction_torque_grain_z[i]) * sz;
+    collision_wall += (now.collision_wall_x[i] + before.collision_wall_x[i]) * ux +
+                      (now.collision_wall_y[i] + before.collision_wall_y[i]) * uy +
+                      (now.collision_wall_z[i] + before.collision_wall_z[i]) * uz;
+    // The walls exert every torque that grain contacts do not.
+    friction_wall += (now.friction_wall_x[i] + before.friction_wall_x[i]) * ux +
+                     (now.friction_wall_y[i] + before.friction_wall_y[i]) * uy +
+                     (now.friction_wall_z[i] + before.friction_wall_z[i]) * uz +
+                     (p.tx[i] - now.friction_torque_grain_x[i] + p.tx_prev[i] - before.friction_torque_grain_x[i]) * sx +
+                     (p.ty[i] - now.friction_torque_grain_y[i] + p.ty_prev[i] - before.friction_torque_grain_y[i]) * sy +
+                     (p.tz[i] - now.friction_torque_grain_z[i] + p.tz_prev[i] - before.friction_torque_grain_z[i]) * sz;
+  }
+  // (u, s) above are dx/dt and dtheta/dt. A wall's dissipation is the work of
+  // its force relative to the wall; the part along the wall's own displacement
+  // is work the wall does, booked in wall_work.
+  const double wall_displacement = floor_z_ - wall_height_start;
+  auto along_wall = [&](double force_start, double force_end) {
+    return 0.5 * (force_start + force_end) * wall_displacement;
+  };
+  collision_grain_.add(-half_dt * collision_grain);
+  friction_grain_.add(-half_dt * friction_grain);
+  collision_wall_.add(along_wall(start.wall_collision_force_z, latest_.wall_collision_force_z) -
+                      half_dt * collision_wall);
+  friction_wall_.add(along_wall(start.wall_friction_force_z, latest_.wall_friction_force_z) -
+                     half_dt * friction_wall);
+  wall_work_.add(along_wall(start.wall_force_z, latest_.wall_force_z));
+}
+
+void System::check_inside_box() const {
+  const ParticleArrays& p = particles_;
+  const BoxGeometry& box = config_.box;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double zb = p.z[i] - floor_z_;
+    // Written so that a NaN coordinate also fails.
+    if (!(p.x[i] >= 0.0 && p.x[i] <= box.length_x && p.y[i] >= 0.0 && p.y[i] <= box.length_y && zb >= 0.0 &&
+          zb <= box.height)) {
+      std::ostringstream s;
+      s.precision(10);
+      s << "grain " << p.id[i] << " is outside the box (or not finite) at (" << p.x[i] << ", " << p.y[i] << ", "
+        << p.z[i] << ") m with the floor at " << floor_z_
+        << " m; the time step is too large for the impact speeds or the walls moved too fast";
+      const_cast<System*>(this)->fail(s.str());
+    }
+  }
+}
+
+void System::step(double dt, double floor_height_end, double floor_velocity_end) {
+  if (failed_) throw Error(ErrorKind::unstable, "the system failed earlier and cannot be stepped: " + failure_);
+  check_time_step(dt);
+  require_in_range("floor height at the end of the step", floor_height_end, -std::numeric_limits<double>::max(),
+                   std::numeric_limits<double>::max());
+  require_in_range("floor velocity at the end of the step", floor_velocity_end,
+                   -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+  refresh_forces();
+  const ForceEvaluation start = latest_;
+  const double wall_height_start = floor_z_;
+
+  drift_and_predict(dt);
+  floor_z_ = floor_height_end;
+  floor_vz_ = floor_velocity_end;
+  time_ += dt;
+  ++steps_;
+  check_inside_box();
+  particles_.rotate_forces();
+  if (neighbors_.needs_rebuild(particles_, floor_z_)) rebuild_neighbors();
+  evaluate_forces();
+  correct_velocities(dt);
+
+  if (config_.ledger) book_transfers(dt, start, wall_height_start);
+
+  if (latest_.deepest_overlap_fraction > config_.max_overlap_fraction) {
+    std::ostringstream s;
+    s.precision(6);
+    const std::int32_t grain = particles_.id[latest_.deepest_slot];
+    s << "overlap of grain " << grain << " with ";
+    if (latest_.deepest_other >= 0)
+      s << "grain " << particles_.id[latest_.deepest_other];
+    else
+      s << "the " << wall_name(static_cast<Wall>(-1 - latest_.deepest_other)) << " wall";
+    s << " is " << latest_.deepest_overlap_fraction << " of the radius (limit max_overlap_fraction = "
+      << config_.max_overlap_fraction << "); the time step is too large or the impact too fast";
+    fail(s.str());
+  }
+}
+
+EnergyLedger System::ledger() {
+  refresh_forces();
+  const ParticleArrays& p = particles_;
+  EnergyLedger e;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    e.kinetic_translational += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
+    e.kinetic_rotational += 0.5 * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]) / p.inv_inertia[i];
+    e.gravitational += config_.gravity * p.mass[i] * p.z[i];
+  }
+  e.contact_elastic = latest_.contact_energy;
+  e.collision_grain = collision_grain_.value();
+  e.collision_wall = collision_wall_.value();
+  e.friction_grain = friction_grain_.value();
+  e.friction_wall = friction_wall_.value();
+  e.wall_work = wall_work_.value();
+  e.baseline_stored = baseline_stored_;
+  return e;
+}
+
+void System::reset_ledger() {
+  baseline_pending_ = false;
+  collision_grain_.reset(), collision_wall_.reset(), friction_grain_.reset(), friction_wall_.reset();
+  wall_work_.reset();
+  baseline_stored_ = 0.0;
+  baseline_stored_ = ledger().stored();
+}
+
+std::vector<Contact> System::contacts() {
+  refresh_forces();
+  const ParticleArrays& p = particles_;
+  std::vector<Contact> found;
+  const std::int32_t* offsets = neighbors_.offsets();
+  const std::int32_t* list = neighbors_.neighbors();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::int32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
+      const std::int32_t j = list[k];
+      if (p.id[j] < p.id[i]) continue;  // each pair once
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+      if (overlap > 0.0) found.push_back({p.id[i], p.id[j], Wall::x_low, overlap});
+    }
+  }
+  for (int w = 0; w < wall_count; ++w) {
+    for (const std::int32_t i : neighbors_.wall_candidates(static_cast<Wall>(w))) {
+      const double distance[wall_count] = {p.x[i], config_.box.length_x - p.x[i], p.y[i],
+                                           config_.box.length_y - p.y[i], p.z[i] - floor_z_,
+                                           floor_z_ + config_.box.height - p.z[i]};
+      const double overlap = p.radius[i] - distance[w];
+      if (overlap > 0.0) found.push_back({p.id[i], -1, static_cast<Wall>(w), overlap});
+    }
+  }
+  return found;
+}
+
+Vec3<double> System::contact_force(std::int32_t id) {
+  refresh_forces();
+  const std::int32_t s = slot_of(id);
+  return {particles_.fx[s], particles_.fy[s], particles_.fz[s]};
+}
+
+Vec3<double> System::contact_torque(std::int32_t id) {
+  refresh_forces();
+  const std::int32_t s = slot_of(id);
+  return {particles_.tx[s], particles_.ty[s], particles_.tz[s]};
+}
+
+}  // namespace pdem

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs pdem's build and run dependencies from Debian's packages.
+# Idempotent: packages already present are skipped, and the package index is
+# refreshed only when something has to be installed.
+set -euo pipefail
+
+packages=(
+  cmake g++ make
+  libomp-dev
+  libeigen3-dev
+  libbenchmark-dev
+  libgtest-dev
+  libcli11-dev
+  libtomlplusplus-dev
+  nlohmann-json3-dev
+  python3-matplotlib
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all dependencies present"
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+echo "setup: installing ${missing[*]}"
+"${sudo_cmd[@]}" apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

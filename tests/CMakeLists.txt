@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(pdem_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE pdem::damper GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${PDEM_WARNINGS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+pdem_test(test_hertz_collision)
+pdem_test(test_restitution)
+pdem_test(test_oblique_impact)
+pdem_test(test_conservation)
+pdem_test(test_elastic_gas)
+pdem_test(test_ledger)
+pdem_test(test_neighbor_list)
+pdem_test(test_input_validation)
+
+add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:pdem>)

@@ -1,0 +1,126 @@
+// Bad input is refused with a pdem::Error naming the problem; instabilities
+// are reported with the step; the library never aborts the host.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "pdem/error.hpp"
+#include "pdem/system.hpp"
+
+namespace {
+
+using pdem::ErrorKind;
+using pdem::ParticleState;
+using pdem::System;
+using pdem::SystemConfig;
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// Runs f, expects a pdem::Error of the given kind whose message contains `words`.
+template <class F>
+void expect_refused(F&& f, ErrorKind kind, const std::string& words) {
+  try {
+    f();
+    ADD_FAILURE() << "no error; expected one mentioning '" << words << "'";
+  } catch (const pdem::Error& e) {
+    EXPECT_EQ(e.kind(), kind);
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << "message: " << e.what();
+  }
+}
+
+ParticleState grain_at(double x, double y, double z) {
+  ParticleState p;
+  p.position = {x, y, z};
+  return p;
+}
+
+TEST(InputValidation, RefusesNonPositiveOrNonFiniteMassAndRadius) {
+  System s{SystemConfig{}};
+  for (const double bad : {0.0, -1e-3, nan, std::numeric_limits<double>::infinity()}) {
+    ParticleState p = grain_at(0.01, 0.01, 0.01);
+    p.mass = bad;
+    expect_refused([&] { s.add_particle(p); }, ErrorKind::invalid_argument, "particle mass");
+    p = grain_at(0.01, 0.01, 0.01);
+    p.radius = bad;
+    expect_refused([&] { s.add_particle(p); }, ErrorKind::invalid_argument, "particle radius");
+  }
+  EXPECT_EQ(s.size(), 0u);  // nothing was added
+}
+
+TEST(InputValidation, RefusesNonFiniteStateAndGrainsOutsideTheBox) {
+  System s{SystemConfig{}};
+  ParticleState p = grain_at(nan, 0.01, 0.01);
+  expect_refused([&] { s.add_particle(p); }, ErrorKind::invalid_argument, "particle position.x");
+  p = grain_at(0.01, 0.01, 0.01);
+  p.velocity.z = std::numeric_limits<double>::infinity();
+  expect_refused([&] { s.add_particle(p); }, ErrorKind::invalid_argument, "particle velocity.z");
+  p = grain_at(0.01, 0.01, 0.01);
+  p.angular_velocity.y = nan;
+  expect_refused([&] { s.add_particle(p); }, ErrorKind::invalid_argument, "particle angular_velocity.y");
+  expect_refused([&] { s.add_particle(grain_at(0.05, 0.01, 0.01)); }, ErrorKind::invalid_argument,
+                 "particle position.x");
+  expect_refused([&] { s.add_particle(grain_at(0.01, 0.01, 0.2)); }, ErrorKind::invalid_argument,
+                 "particle position.z");
+  p = grain_at(0.01, 0.01, 0.01);
+  p.radius = 0.02;  // larger than half the box side
+  expect_refused([&] { s.add_particle(p); }, ErrorKind::invalid_argument, "must fit in the box");
+  EXPECT_EQ(s.size(), 0u);
+}
+
+TEST(InputValidation, RefusesOutOfRangeConfiguration) {
+  SystemConfig c;
+  c.contact.kn = 0.0;
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "contact.kn");
+  c = SystemConfig{};
+  c.contact.gamma_n = -1.0;
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "contact.gamma_n");
+  c = SystemConfig{};
+  c.contact.mu = nan;
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "contact.mu");
+  c = SystemConfig{};
+  c.box.height = -0.1;
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "box.height");
+}
+
+TEST(InputValidation, RefusesTimeStepsBeyondTheContactTime) {
+  System s{SystemConfig{}};
+  s.add_particle(grain_at(0.01, 0.01, 0.01));
+  const double limit = s.max_time_step();
+  // The lightest pair (m/2) at 10 m/s: 3.2181 (m/2/k_n)^0.4 10^-0.2 = 13.4 us.
+  EXPECT_NEAR(limit, 13.4e-6, 0.1e-6);
+  expect_refused([&] { s.step(1.01 * limit); }, ErrorKind::invalid_argument, "time step dt");
+  expect_refused([&] { s.step(0.0); }, ErrorKind::invalid_argument, "time step dt");
+  expect_refused([&] { s.step(nan); }, ErrorKind::invalid_argument, "time step dt");
+  EXPECT_EQ(s.steps(), 0);
+  s.step(0.5 * limit);
+  EXPECT_EQ(s.steps(), 1);
+}
+
+TEST(InputValidation, ReportsAGrainLeavingTheBoxWithStepAndId) {
+  SystemConfig c;
+  c.gravity = 0.0;
+  System s(c);
+  s.add_particle(grain_at(0.01, 0.01, 0.01));
+  ParticleState fast = grain_at(0.02, 0.02, 0.05);
+  fast.velocity = {0.0, 0.0, 1e5};  // leaves through the ceiling within a step
+  s.add_particle(fast);
+  expect_refused([&] { for (int k = 0; k < 10; ++k) s.step(1e-6); }, ErrorKind::unstable, "grain 1 is outside the box");
+  // A failed system refuses further steps instead of carrying on.
+  expect_refused([&] { s.step(1e-6); }, ErrorKind::unstable, "failed earlier");
+}
+
+TEST(InputValidation, ReportsADeepOverlap) {
+  SystemConfig c;
+  c.gravity = 0.0;
+  System s(c);
+  ParticleState a = grain_at(0.01, 0.018, 0.03), b = grain_at(0.0162, 0.018, 0.03);
+  a.velocity.x = 150.0;  // far beyond the max_impact_speed the step was sized for
+  b.velocity.x = -150.0;
+  s.add_particle(a);
+  s.add_particle(b);
+  expect_refused([&] { for (int k = 0; k < 200; ++k) s.step(1e-6); }, ErrorKind::unstable, "overlap of grain");
+}
+
+}  // namespace
