@@ -31,6 +31,7 @@ std::set<Key> brute_force_contacts(const pdem::System& s) {
       if (std::sqrt(dot(d, d)) < a.radius + b.radius) keys.insert({i, j, -1});
     }
     const double zb = a.position.z - s.floor_height();
+    // Written out here, independently of the kernel's own helper.
     const double distance[pdem::wall_count] = {a.position.x, box.length_x - a.position.x, a.position.y,
                                                box.length_y - a.position.y, zb, box.height - zb};
     for (int w = 0; w < pdem::wall_count; ++w)

@@ -81,8 +81,7 @@ void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor
   for (std::size_t i = 0; i < n; ++i) {
     const double zi = p.z[i] - floor_z;
     const double reach = p.radius[i] + 0.5 * skin;
-    const double distance[wall_count] = {p.x[i], box.length_x - p.x[i], p.y[i],
-                                         box.length_y - p.y[i], zi, box.height - zi};
+    const auto distance = wall_distances(box, p.x[i], p.y[i], zi);
     for (int w = 0; w < wall_count; ++w)
       if (distance[w] < reach) wall_candidates_[w].push_back(static_cast<std::int32_t>(i));
     reference_x_[i] = p.x[i], reference_y_[i] = p.y[i], reference_z_[i] = zi;

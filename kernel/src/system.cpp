@@ -336,9 +336,7 @@ std::vector<Contact> System::contacts() {
   }
   for (int w = 0; w < wall_count; ++w) {
     for (const std::int32_t i : neighbors_.wall_candidates(static_cast<Wall>(w))) {
-      const double distance[wall_count] = {p.x[i], config_.box.length_x - p.x[i], p.y[i],
-                                           config_.box.length_y - p.y[i], p.z[i] - floor_z_,
-                                           floor_z_ + config_.box.height - p.z[i]};
+      const auto distance = wall_distances(config_.box, p.x[i], p.y[i], p.z[i] - floor_z_);
       const double overlap = p.radius[i] - distance[w];
       if (overlap > 0.0) found.push_back({p.id[i], -1, static_cast<Wall>(w), overlap});
     }

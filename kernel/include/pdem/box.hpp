@@ -24,6 +24,11 @@ inline const char* wall_name(Wall w) {
   return names[static_cast<int>(w)];
 }
 
+// Distance of a point (z measured from the floor) to each wall plane, inward positive.
+inline std::array<double, wall_count> wall_distances(const BoxGeometry& box, double x, double y, double z_above_floor) {
+  return {x, box.length_x - x, y, box.length_y - y, z_above_floor, box.height - z_above_floor};
+}
+
 // What the grains do to one wall, at the latest force evaluation.
 struct WallLoad {
   Vec3<double> force{0.0, 0.0, 0.0};  // total force the grains exert on the wall, N
