@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "pdem/system.hpp"
 #include "random_grains.hpp"
@@ -14,7 +15,7 @@ void shaken_box_step(benchmark::State& state) {
   config.ledger = state.range(0) != 0;
   pdem::System system(config);
   pdem::testing::add_random_grains(system, 250, 0.003, 9.08e-4, 1.05, 0.3, 50.0, 1);
-  const double dt = 1e-6, amplitude = 0.0045, omega = 2 * M_PI * 15.0;
+  const double dt = 1e-6, amplitude = 0.0045, omega = 2 * std::numbers::pi * 15.0;
   long k = 0;
   auto advance = [&] {
     ++k;

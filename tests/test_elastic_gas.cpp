@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 
 #include "collision.hpp"
@@ -53,7 +54,7 @@ TEST(ElasticGas, TotalEnergyDriftBoundedOver1e5Steps) {
   setup.normal_speed = 1.5;
   const auto single = pdem::damper::run_collision(scene, setup);
   const double eps = std::fabs(single.e_n * single.e_n - 1.0);
-  const double eps_mid = std::pow(M_PI / 50.0, 2);
+  const double eps_mid = std::pow(std::numbers::pi / 50.0, 2);
   const double pair_energy = 2.0 * e0 / 300.0;
   const double bound = 10.0 * collisions * eps * pair_energy + most_in_progress * eps_mid * pair_energy;
   std::printf("elastic gas: %d collisions, |dE|max/E0 = %.3g, bound/E0 = %.3g (eps = %.3g)\n", collisions,

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 
 #include "pdem/hertz.hpp"
@@ -23,7 +24,7 @@ LedgerRun shaken_box(double steps_per_contact, double duration = 0.03) {
   pdem::System system(config);
   const double radius = 0.003, mass = 9.08e-4;
   pdem::testing::add_random_grains(system, 40, radius, mass, 1.1, 0.3, 100.0, 3, 0.0);
-  const double amplitude = 0.0045, omega = 2 * M_PI * 15.0;
+  const double amplitude = 0.0045, omega = 2 * std::numbers::pi * 15.0;
   // The floor starts at its lowest point minus nothing: z_f = A (cos(w t) - 1).
   auto floor_height = [&](double t) { return amplitude * (std::cos(omega * t) - 1.0); };
   auto floor_velocity = [&](double t) { return -amplitude * omega * std::sin(omega * t); };

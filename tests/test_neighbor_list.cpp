@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 #include <tuple>
 
@@ -48,7 +49,7 @@ void check_against_brute_force(double skin_fraction, unsigned seed) {
   // Radii spread by 10 %, packed so densely that the largest grains start
   // slightly overlapped, fast and spinning, over a shaken floor.
   pdem::testing::add_random_grains(system, 150, 0.0025, 6e-4, 0.998, 0.5, 50.0, seed, 0.0, 0.1);
-  const double dt = 2e-7, amplitude = 0.002, omega = 2 * M_PI * 40;
+  const double dt = 2e-7, amplitude = 0.002, omega = 2 * std::numbers::pi * 40;
   std::size_t compared = 0, contacts = 0;
   for (int k = 1; k <= 40000; ++k) {
     const double t = k * dt;

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -104,8 +105,8 @@ int main(int argc, char** argv) {
       const Scene scene = scene_with_overrides(collide_scene, collide_sets);
       if (std::isfinite(angle)) {
         const double speed = setup.normal_speed;
-        setup.normal_speed = speed * std::cos(angle * M_PI / 180.0);
-        setup.tangential_speed = speed * std::sin(angle * M_PI / 180.0);
+        setup.normal_speed = speed * std::cos(angle * std::numbers::pi / 180.0);
+        setup.tangential_speed = speed * std::sin(angle * std::numbers::pi / 180.0);
       }
       const auto result = pdem::damper::run_collision(scene, setup);
       if (collide_json)

@@ -1,6 +1,7 @@
 #include "scene.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <functional>
 #include <limits>
 #include <sstream>
@@ -179,7 +180,7 @@ struct Presence {
 }  // namespace
 
 double Scene::grain_mass() const {
-  if (grains.density > 0.0) return grains.density * M_PI / 6.0 * std::pow(grains.diameter, 3);
+  if (grains.density > 0.0) return grains.density * std::numbers::pi / 6.0 * std::pow(grains.diameter, 3);
   return grains.mass;
 }
 

@@ -235,7 +235,7 @@ void System::book_transfers(double dt, const ForceEvaluation& start, double wall
   wall_work_.add(along_wall(start.wall_force_z, latest_.wall_force_z));
 }
 
-void System::check_inside_box() const {
+void System::check_inside_box() {
   const ParticleArrays& p = particles_;
   const BoxGeometry& box = config_.box;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -248,7 +248,7 @@ void System::check_inside_box() const {
       s << "grain " << p.id[i] << " is outside the box (or not finite) at (" << p.x[i] << ", " << p.y[i] << ", "
         << p.z[i] << ") m with the floor at " << floor_z_
         << " m; the time step is too large for the impact speeds or the walls moved too fast";
-      const_cast<System*>(this)->fail(s.str());
+      fail(s.str());
     }
   }
 }

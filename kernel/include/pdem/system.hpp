@@ -109,7 +109,7 @@ class System {
   void drift_and_predict(double dt);
   void correct_velocities(double dt);
   void book_transfers(double dt, const ForceEvaluation& start, double wall_height_start);
-  void check_inside_box() const;
+  void check_inside_box();
   void check_time_step(double dt);
   [[noreturn]] void fail(const std::string& message);
 
