@@ -44,7 +44,10 @@ class AlignedArray {
     if (capacity != capacity_) {
       T* fresh = nullptr;
       if (capacity > 0) {
-        fresh = static_cast<T*>(std::aligned_alloc(simd_alignment_bytes, capacity * sizeof(T)));
+        // aligned_alloc wants a size that is a multiple of the alignment.
+        const std::size_t bytes =
+            (capacity * sizeof(T) + simd_alignment_bytes - 1) / simd_alignment_bytes * simd_alignment_bytes;
+        fresh = static_cast<T*>(std::aligned_alloc(simd_alignment_bytes, bytes));
         if (fresh == nullptr) throw std::bad_alloc();
         std::memset(static_cast<void*>(fresh), 0, capacity * sizeof(T));
         const std::size_t keep = n < size_ ? n : size_;
