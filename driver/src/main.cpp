@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "collision.hpp"
+#include "commands.hpp"
 #include "pdem/error.hpp"
 #include "scene.hpp"
 
@@ -91,7 +92,47 @@ int main(int argc, char** argv) {
   collide->add_option("--set", collide_sets, "override a scene key, section.key=value");
   collide->add_flag("--json", collide_json, "print the result as one JSON document");
 
-  auto* demo = app.add_subcommand("demo", "The README's main job");
+  // pdem run / sweep / trace / model
+  using pdem::damper::CommonOptions;
+  auto add_common = [](CLI::App* command, CommonOptions& o, bool scene_positional) {
+    if (scene_positional) command->add_option("SCENE", o.scene_path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
+    else command->add_option("--scene", o.scene_path, "scene file (TOML); default: the paper's optimum")->check(CLI::ExistingFile);
+    command->add_option("--set", o.overrides, "override a scene key, section.key=value");
+    command->add_option("--out", o.out, "output folder (created); nothing is written on error");
+    command->add_flag("--json", o.json, "print the result as one JSON document on stdout");
+  };
+  CommonOptions run_options, sweep_options, trace_options, model_options;
+  double run_frequency = std::nan(""), trace_frequency = 0.0;
+  std::string sweep_frequencies, model_frequencies, model_name;
+  std::vector<std::string> sweep_grid;
+  int threads = 0, trace_cycles = 3;
+
+  auto* run = app.add_subcommand("run", "One drive frequency, run to its stationary state");
+  add_common(run, run_options, true);
+  run->add_option("--f", run_frequency, "drive frequency, Hz (default: the scene's drive.frequency)");
+
+  auto* sweep = app.add_subcommand("sweep", "A frequency list times a grid of scene keys, points in parallel");
+  add_common(sweep, sweep_options, true);
+  sweep->add_option("--f", sweep_frequencies, "frequencies, a:b:step or v1,v2,... (Hz)")->required();
+  sweep->add_option("--grid", sweep_grid, "a scene key and its values, section.key=v1,v2,...");
+  sweep->add_option("--threads", threads, "threads (0: all cores)")->check(CLI::Range(0, 4096));
+  sweep->add_flag("--plot", sweep_options.plot, "write PNG plots of the FRF and the energy per cycle (with --out)");
+
+  auto* trace = app.add_subcommand("trace", "Time series in the stationary state (paper Fig. 2b-d)");
+  add_common(trace, trace_options, true);
+  trace->add_option("--f", trace_frequency, "drive frequency, Hz")->required();
+  trace->add_option("--cycles", trace_cycles, "cycles to record (1 to 1000)");
+  trace->add_flag("--plot", trace_options.plot, "write a PNG of the trace (with --out)");
+
+  auto* model = app.add_subcommand("model", "Reference models: sdof (the empty enclosure, exact)");
+  add_common(model, model_options, false);
+  model->add_option("MODEL", model_name, "sdof")->required();
+  model->add_option("--f", model_frequencies, "frequencies, a:b:step or v1,v2,... (Hz)")->required();
+
+  auto* demo = app.add_subcommand("demo", "The README's main job: the paper's optimum damper around resonance");
+  std::string demo_out;
+  demo->add_option("--out", demo_out, "output folder (default: pdem-demo-DATE-TIME)");
+  demo->add_option("--threads", threads, "threads (0: all cores)")->check(CLI::Range(0, 4096));
 
   try {
     app.parse(argc, argv);
@@ -113,18 +154,16 @@ int main(int argc, char** argv) {
         std::cout << collision_json(result).dump(2) << "\n";
       else
         print_collision(setup, result);
+    } else if (run->parsed()) {
+      return pdem::damper::run_command(run_options, run_frequency);
+    } else if (sweep->parsed()) {
+      return pdem::damper::sweep_command(sweep_options, sweep_frequencies, sweep_grid, threads);
+    } else if (trace->parsed()) {
+      return pdem::damper::trace_command(trace_options, trace_frequency, trace_cycles);
+    } else if (model->parsed()) {
+      return pdem::damper::model_command(model_options, model_name, model_frequencies);
     } else if (demo->parsed()) {
-      const Scene scene;
-      std::printf("pdem demo: collisions with the paper's contact law (k_n = %g, gamma_n = %g, gamma_t = %g, mu = %g)\n\n",
-                  scene.contact.kn, scene.contact.gamma_n, scene.contact.gamma_t, scene.contact.mu);
-      for (const bool wall : {false, true}) {
-        pdem::damper::CollisionSetup s;
-        s.wall = wall;
-        s.normal_speed = 1.0;
-        s.tangential_speed = 0.5;
-        print_collision(s, pdem::damper::run_collision(scene, s));
-        std::printf("\n");
-      }
+      return pdem::damper::demo_command(demo_out, threads);
     }
   } catch (const pdem::damper::SceneError& e) {
     std::cerr << "pdem: error: " << e.what() << "\n";
@@ -132,6 +171,9 @@ int main(int argc, char** argv) {
   } catch (const pdem::Error& e) {
     std::cerr << "pdem: error: " << e.what() << "\n";
     return e.kind() == pdem::ErrorKind::invalid_argument ? exit_bad_input : exit_run_failed;
+  } catch (const std::exception& e) {  // output folder or file errors
+    std::cerr << "pdem: error: " << e.what() << "\n";
+    return exit_run_failed;
   }
   return 0;
 }

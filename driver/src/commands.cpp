@@ -1,0 +1,243 @@
+#include "commands.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "measurement.hpp"
+#include "output.hpp"
+#include "scene.hpp"
+#include "sdof.hpp"
+#include "sweep.hpp"
+#include "trace.hpp"
+
+#ifndef PDEM_PLOT_SCRIPTS
+#define PDEM_PLOT_SCRIPTS "perf"
+#endif
+
+namespace pdem::damper {
+namespace {
+
+Scene scene_from(const CommonOptions& o) {
+  Scene scene = o.scene_path.empty() ? Scene{} : load_scene(o.scene_path);
+  for (const auto& assignment : o.overrides) apply_override(scene, assignment);
+  return scene;
+}
+
+nlohmann::json meta(const CommonOptions& o, const Scene& s) {
+  return {{"pdem", "0.1.0"},
+          {"scene", o.scene_path.empty() ? "built-in defaults (paper optimum)" : o.scene_path},
+          {"overrides", o.overrides},
+          {"drive_mode", s.drive.mode},
+          {"grains", s.grains.count},
+          {"grain_mass", s.grain_mass()},
+          {"enclosure", {{"mass", s.enclosure.mass}, {"spring", s.enclosure.spring}, {"dashpot", s.enclosure.dashpot},
+                         {"height", s.enclosure.height}, {"side", s.enclosure.side}}},
+          {"amplitude", s.drive.amplitude}};
+}
+
+// Runs a plot script of perf/ with Debian's python3 (matplotlib); a missing
+// interpreter or library is reported, not fatal.
+void plot(const std::string& script, const std::string& input, const std::string& output_prefix) {
+  const std::string path = std::string(PDEM_PLOT_SCRIPTS) + "/" + script;
+  if (!std::filesystem::exists("/usr/bin/python3") || !std::filesystem::exists(path)) {
+    std::cerr << "pdem: no plot: needs /usr/bin/python3 and " << path << "\n";
+    return;
+  }
+  const std::string command = "/usr/bin/python3 '" + path + "' '" + input + "' '" + output_prefix + "'";
+  if (std::system(command.c_str()) != 0) std::cerr << "pdem: the plot script failed: " << command << "\n";
+}
+
+void print_points(const std::vector<SweepPoint>& points) {
+  std::printf("%10s %12s %12s %9s %7s %10s %10s %10s %10s %10s\n", "f (Hz)", "z_amp (m)", "empty (m)", "z/empty",
+              "cycles", "E_coll", "E_fric", "E_dashpot", "W_base", "residual");
+  for (const SweepPoint& p : points) {
+    const PointResult& r = p.result;
+    std::string grid;
+    for (const auto& [k, v] : p.grid) grid += " " + k + "=" + v;
+    std::printf("%10.4g %12.6g %12.6g %9.4f %5lld%s %10.4g %10.4g %10.4g %10.4g %10.3g%s\n", r.f, r.z_amp,
+                r.z_amp_empty, r.z_amp / r.z_amp_empty, static_cast<long long>(r.cycles), r.converged ? "  " : " !",
+                r.E_coll, r.E_fric, r.E_dashpot, r.W_base, r.ledger_residual, grid.c_str());
+  }
+  std::printf("(energies in J per cycle; '!' marks a point that did not converge within run.max_cycles)\n");
+}
+
+std::string format_duration(double seconds) {
+  char b[64];
+  if (seconds < 120) std::snprintf(b, sizeof b, "%.0f s", seconds);
+  else std::snprintf(b, sizeof b, "%.1f min", seconds / 60.0);
+  return b;
+}
+
+std::vector<SweepPoint> sweep_with_progress(const Scene& scene, const std::vector<double>& f,
+                                            const std::vector<GridAxis>& grid, int threads) {
+  const auto started = std::chrono::steady_clock::now();
+  return run_sweep(scene, f, grid, threads, [&](std::size_t done, std::size_t total, const SweepPoint& p) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double left = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
+    std::fprintf(stderr, "pdem: [%zu/%zu] f = %g Hz: z_amp = %.5g m after %lld cycles%s; about %s left\n", done,
+                 total, p.result.f, p.result.z_amp, static_cast<long long>(p.result.cycles),
+                 p.result.converged ? "" : " (not converged)", format_duration(left).c_str());
+  });
+}
+
+void write_points(const std::string& folder, const std::string& name, const nlohmann::json& document,
+                  const std::vector<SweepPoint>& points) {
+  ensure_folder(folder);
+  write_atomically(folder + "/" + name + ".csv", points_csv(points));
+  write_atomically(folder + "/" + name + ".json", document.dump(2) + "\n");
+}
+
+nlohmann::json points_document(const CommonOptions& o, const Scene& s, const std::vector<SweepPoint>& points) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const SweepPoint& p : points) list.push_back(point_json(p));
+  return {{"meta", meta(o, s)}, {"points", list}};
+}
+
+}  // namespace
+
+int run_command(const CommonOptions& o, double frequency) {
+  const Scene scene = scene_from(o);
+  const double f = std::isfinite(frequency) ? frequency : scene.drive.frequency;
+  if (!(f > 0.0)) throw SceneError("--f must be > 0 Hz");
+  const PointResult r = run_point(scene, f, [](std::int64_t cycles, double quantity, double change) {
+    std::fprintf(stderr, "pdem: %lld cycles: block mean %.6g, change from the previous block %.3g\n",
+                 static_cast<long long>(cycles), quantity, change);
+  });
+  const std::vector<SweepPoint> points{{{}, r}};
+  const nlohmann::json document = points_document(o, scene, points);
+  if (!o.out.empty()) write_points(o.out, "run", document, points);
+  if (o.json) std::cout << document.dump(2) << "\n";
+  else print_points(points);
+  return 0;
+}
+
+int sweep_command(const CommonOptions& o, const std::string& frequencies, const std::vector<std::string>& grid_text,
+                  int threads) {
+  const Scene scene = scene_from(o);
+  const std::vector<double> f = parse_list(frequencies, "--f");
+  std::vector<GridAxis> grid;
+  for (const auto& g : grid_text) grid.push_back(parse_grid(g));
+  const std::vector<SweepPoint> points = sweep_with_progress(scene, f, grid, threads);
+  const nlohmann::json document = points_document(o, scene, points);
+  if (!o.out.empty()) {
+    write_points(o.out, "sweep", document, points);
+    if (o.plot) plot("plot_sweep.py", o.out + "/sweep.json", o.out + "/sweep");
+  }
+  if (o.json) std::cout << document.dump(2) << "\n";
+  else print_points(points);
+  return 0;
+}
+
+int trace_command(const CommonOptions& o, double frequency, int cycles) {
+  const Scene scene = scene_from(o);
+  if (!(frequency > 0.0)) throw SceneError("--f must be > 0 Hz");
+  const Trace trace = record_trace(scene, frequency, cycles);
+  if (!o.out.empty()) {
+    ensure_folder(o.out);
+    write_atomically(o.out + "/trace.csv", trace_csv(trace));
+    if (o.plot) plot("plot_trace.py", o.out + "/trace.csv", o.out + "/trace");
+  }
+  if (o.json) {
+    nlohmann::json columns;
+    for (const auto& s : trace.samples) {
+      columns["t"].push_back(s.t), columns["base"].push_back(s.base), columns["floor"].push_back(s.floor);
+      columns["ceiling"].push_back(s.ceiling), columns["grain_top"].push_back(s.grain_top);
+      columns["grain_bottom"].push_back(s.grain_bottom);
+      columns["grain_centre_of_mass"].push_back(s.grain_centre_of_mass);
+    }
+    std::cout << nlohmann::json{{"meta", meta(o, scene)}, {"f", trace.f}, {"converged", trace.converged},
+                                {"transient_cycles", trace.transient_cycles}, {"samples", columns}}
+                     .dump(2)
+              << "\n";
+  } else if (o.out.empty()) {
+    std::cout << trace_csv(trace);
+  } else {
+    std::printf("trace of %zu samples over %d cycles at %g Hz written to %s/trace.csv\n", trace.samples.size(),
+                cycles, frequency, o.out.c_str());
+  }
+  return 0;
+}
+
+int model_command(const CommonOptions& o, const std::string& model, const std::string& frequencies) {
+  if (model != "sdof")
+    throw SceneError("model must be \"sdof\" (the empty-enclosure oscillator; got \"" + model + "\")");
+  const Scene s = scene_from(o);
+  const std::vector<double> f = parse_list(frequencies, "--f");
+  const double grains = static_cast<double>(s.grains.count) * s.grain_mass();
+  nlohmann::json rows = nlohmann::json::array();
+  std::string csv = "f,ratio_empty,z_amp_empty,ratio_mass_corrected,z_amp_mass_corrected\n";
+  for (const double x : f) {
+    const double empty = sdof_amplitude_ratio(s.enclosure.mass, s.enclosure.spring, s.enclosure.dashpot, x);
+    const double corrected = sdof_amplitude_ratio(s.enclosure.mass + grains, s.enclosure.spring, s.enclosure.dashpot, x);
+    rows.push_back({{"f", x}, {"ratio_empty", empty}, {"z_amp_empty", empty * s.drive.amplitude},
+                    {"ratio_mass_corrected", corrected}, {"z_amp_mass_corrected", corrected * s.drive.amplitude}});
+    char line[160];
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g\n", x, empty, empty * s.drive.amplitude,
+                  corrected, corrected * s.drive.amplitude);
+    csv += line;
+  }
+  const nlohmann::json document{{"meta", meta(o, s)},
+                                {"natural_frequency_empty", sdof_natural_frequency(s.enclosure.mass, s.enclosure.spring)},
+                                {"natural_frequency_mass_corrected",
+                                 sdof_natural_frequency(s.enclosure.mass + grains, s.enclosure.spring)},
+                                {"points", rows}};
+  if (!o.out.empty()) {
+    ensure_folder(o.out);
+    write_atomically(o.out + "/model.csv", csv);
+    write_atomically(o.out + "/model.json", document.dump(2) + "\n");
+  }
+  if (o.json) std::cout << document.dump(2) << "\n";
+  else std::cout << csv;
+  return 0;
+}
+
+int demo_command(const std::string& out, int threads) {
+  const auto started = std::chrono::steady_clock::now();
+  std::string folder = out;
+  if (folder.empty()) {
+    char stamp[32];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+    folder = std::string("pdem-demo-") + stamp;
+  }
+  CommonOptions o;
+  o.out = folder;
+  const Scene scene;  // the paper's optimum device
+  std::printf("pdem demo: the paper's optimum particle damper (N = %lld, L_z = %g m, gamma_n = %g, gamma_t = %g)\n",
+              static_cast<long long>(scene.grains.count), scene.enclosure.height, scene.contact.gamma_n,
+              scene.contact.gamma_t);
+  std::printf("a coarse frequency sweep around resonance, each point run to its stationary state; results in %s/\n\n",
+              folder.c_str());
+  std::fflush(stdout);
+  const std::vector<double> f{10, 12, 13, 14, 15, 16, 17, 19};
+  const std::vector<SweepPoint> points = sweep_with_progress(scene, f, {}, threads);
+  write_points(folder, "sweep", points_document(o, scene, points), points);
+  plot("plot_sweep.py", folder + "/sweep.json", folder + "/sweep");
+
+  std::printf("\n%8s %14s %18s %14s\n", "f (Hz)", "z_amp DEM (mm)", "z_amp empty (mm)", "attenuation");
+  double peak_dem = 0, peak_empty = 0;
+  for (const SweepPoint& p : points) {
+    const PointResult& r = p.result;
+    std::printf("%8.4g %14.4f %18.4f %13.2fx%s\n", r.f, 1e3 * r.z_amp, 1e3 * r.z_amp_empty, r.z_amp_empty / r.z_amp,
+                r.converged ? "" : "  (not converged)");
+    peak_dem = std::max(peak_dem, r.z_amp);
+  }
+  // The analytic resonance of the empty enclosure (not on the coarse grid).
+  for (double x = 5; x <= 25; x += 0.001)
+    peak_empty = std::max(peak_empty, scene.drive.amplitude * sdof_amplitude_ratio(scene.enclosure.mass, scene.enclosure.spring,
+                                                                                   scene.enclosure.dashpot, x));
+  std::printf("\nresonant amplitude: DEM %.2f mm on this grid, empty enclosure %.2f mm: the damper cuts it %.1fx\n",
+              1e3 * peak_dem, 1e3 * peak_empty, peak_empty / peak_dem);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::printf("wrote %s/sweep.csv, sweep.json and plots; the demo took %s\n", folder.c_str(),
+              format_duration(took).c_str());
+  return 0;
+}
+
+}  // namespace pdem::damper

@@ -1,0 +1,224 @@
+#include "damper.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <vector>
+
+#include "pdem/hertz.hpp"
+
+namespace pdem::damper {
+namespace {
+
+SystemConfig kernel_config(const Scene& s) {
+  SystemConfig c;
+  c.box = {s.enclosure.side, s.enclosure.side, s.enclosure.height};
+  c.contact.kn = s.hertz_stiffness();
+  c.contact.gamma_n = s.contact.gamma_n;
+  c.contact.gamma_t = s.contact.gamma_t;
+  c.contact.mu = s.contact.mu;
+  c.contact.clamp = s.contact.clamp;
+  c.contact.torque_arm = s.contact.torque_arm;
+  c.gravity = s.world.gravity;
+  c.ledger = s.run.ledger;
+  return c;
+}
+
+// Default time step: 1/25 of the elastic contact time of two grains at 1 m/s
+// (0.85 us for the paper's grains); see the README for what it buys.
+double automatic_time_step(const Scene& s) {
+  if (s.grains.count == 0) return std::numeric_limits<double>::infinity();
+  return hertz_contact_time(0.5 * s.grain_mass(), s.hertz_stiffness(), 1.0) / 25.0;
+}
+
+}  // namespace
+
+Damper::Damper(const Scene& scene)
+    : scene_(scene), system_(kernel_config(scene)), dt_target_(scene.run.dt > 0 ? scene.run.dt : automatic_time_step(scene)) {
+  dt_ = dt_target_;
+  // A jittered lattice, just wider than a grain, filled layer by layer from
+  // the floor; the last layer's sites in random order.
+  const double d = scene_.grains.diameter;
+  const double pitch = 1.002 * d;
+  const auto per_row = static_cast<std::int64_t>(scene_.enclosure.side / pitch);
+  const std::int64_t per_layer = per_row * per_row;
+  const std::int64_t count = scene_.grains.count;
+  if (count > 0) {
+    const std::int64_t layers = per_layer > 0 ? (count + per_layer - 1) / per_layer : 0;
+    if (per_layer == 0 || static_cast<double>(layers) * pitch > scene_.enclosure.height) {
+      std::ostringstream s;
+      s << "scene key grains.count: " << count << " grains of diameter " << d << " m do not fit in the enclosure ("
+        << per_layer << " per layer, " << static_cast<std::int64_t>(scene_.enclosure.height / pitch)
+        << " layers at most)";
+      throw SceneError(s.str());
+    }
+  }
+  system_.set_floor(static_height(), 0.0);
+  std::mt19937_64 rng(static_cast<std::uint64_t>(scene_.grains.seed));
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double margin = 0.5 * (scene_.enclosure.side - static_cast<double>(per_row) * pitch);
+  const double play = 0.45 * (pitch - d);
+  std::vector<std::int64_t> sites;
+  for (std::int64_t k = 0; k < count; ++k) {
+    const std::int64_t layer = k / per_layer;
+    if (k % per_layer == 0) {  // the sites of this layer, shuffled
+      sites.resize(per_layer);
+      for (std::int64_t s = 0; s < per_layer; ++s) sites[s] = s;
+      std::shuffle(sites.begin(), sites.end(), rng);
+    }
+    const std::int64_t site = sites[k % per_layer];
+    ParticleState p;
+    p.radius = 0.5 * d;
+    p.mass = scene_.grain_mass();
+    p.position = {margin + (static_cast<double>(site % per_row) + 0.5) * pitch + play * unit(rng),
+                  margin + (static_cast<double>(site / per_row) + 0.5) * pitch + play * unit(rng),
+                  system_.floor_height() + (static_cast<double>(layer) + 0.5) * pitch + play * unit(rng)};
+    p.velocity = {0.05 * unit(rng), 0.05 * unit(rng), 0.05 * unit(rng)};
+    system_.add_particle(p);
+  }
+  z_ = system_.floor_height();
+}
+
+double Damper::grain_mass_total() const { return static_cast<double>(scene_.grains.count) * scene_.grain_mass(); }
+
+double Damper::static_height() const {
+  if (prescribed()) return scene_.drive.amplitude;
+  // Spring rest at z - z_b = 0; under the weight of enclosure and grains, with the base at its mean position.
+  return -(scene_.enclosure.mass + grain_mass_total()) * scene_.world.gravity / scene_.enclosure.spring;
+}
+
+double Damper::base_height() const { return scene_.drive.amplitude * std::cos(omega_ * time()); }
+
+void Damper::update_wall_force() {
+  double total = 0.0;
+  for (const WallLoad& load : system_.wall_loads()) total += load.force.z;
+  wall_force_on_grains_ = -total;
+}
+
+SettleResult Damper::settle() {
+  SettleResult r{false, 0.0, 0.0, 0.0};
+  const std::int64_t count = scene_.grains.count;
+  if (count > 0) {
+    const double dt = std::min(dt_target_, system_.max_time_step());
+    const auto check_every = static_cast<std::int64_t>(std::ceil(1e-3 / dt));  // every millisecond
+    const auto max_steps = static_cast<std::int64_t>(std::ceil(scene_.run.settle_max_time / dt));
+    for (std::int64_t k = 1; k <= max_steps; ++k) {
+      system_.step(dt, z_, 0.0);
+      if (k % check_every == 0) {
+        const EnergyLedger e = system_.ledger();
+        r.kinetic_per_grain = (e.kinetic_translational + e.kinetic_rotational) / static_cast<double>(count);
+        r.time = static_cast<double>(k) * dt;
+        // Not before 50 ms: the grains start almost at rest and must fall first.
+        if (r.time >= 0.05 && r.kinetic_per_grain < scene_.run.settle_energy) {
+          r.settled = true;
+          break;
+        }
+      }
+    }
+    double top = 0.0;
+    for (std::int32_t id = 0; id < static_cast<std::int32_t>(count); ++id) {
+      const ParticleState p = system_.particle(id);
+      top = std::max(top, p.position.z + p.radius - z_);
+    }
+    r.bed_height = top;
+  } else {
+    r.settled = true;
+  }
+  return r;
+}
+
+void Damper::start_drive(double frequency) {
+  if (!(frequency > 0.0 && std::isfinite(frequency)))
+    throw SceneError("drive frequency must be finite and > 0 Hz");
+  frequency_ = frequency;
+  omega_ = 2.0 * std::numbers::pi * frequency;
+  const double period = 1.0 / frequency;
+  // N = 0: no contact sets the step; 20000 steps per period keep velocity
+  // Verlet's amplitude error near 1e-7.
+  const double target = std::isfinite(dt_target_) ? dt_target_ : period / 20000.0;
+  steps_per_cycle_ = std::max<std::int64_t>(20, static_cast<std::int64_t>(std::ceil(period / target)));
+  dt_ = period / static_cast<double>(steps_per_cycle_);
+  drive_steps_ = 0;
+  const double amplitude = scene_.drive.amplitude;
+  if (prescribed()) {
+    z_ = amplitude, v_ = 0.0, a_ = -amplitude * omega_ * omega_;
+  } else {
+    z_ = static_height(), v_ = 0.0;
+  }
+  system_.set_floor(z_, v_);
+  update_wall_force();
+  if (!prescribed()) {
+    suspension_force_ = scene_.enclosure.spring * (z_ - amplitude);
+    relative_velocity_ = 0.0;
+    a_ = (-suspension_force_ - scene_.enclosure.mass * scene_.world.gravity - wall_force_on_grains_) /
+         scene_.enclosure.mass;
+  }
+  system_.reset_ledger();
+  base_work_.reset();
+  dashpot_.reset();
+  baseline_stored_ = 0.0;
+  baseline_stored_ = ledger().stored();
+}
+
+void Damper::step() {
+  const double t_end = static_cast<double>(drive_steps_ + 1) * dt_;
+  const double amplitude = scene_.drive.amplitude;
+  if (prescribed()) {
+    const double z_end = amplitude * std::cos(omega_ * t_end);
+    const double v_end = -amplitude * omega_ * std::sin(omega_ * t_end);
+    system_.step(dt_, z_end, v_end);
+    z_ = z_end, v_ = v_end, a_ = -omega_ * omega_ * z_end;
+    ++drive_steps_;
+    update_wall_force();
+    return;
+  }
+  // Velocity Verlet for the enclosure, like the grains: the floor moves to
+  // z(t+dt) and the forces there are evaluated with the predicted velocity
+  // v(t) + dt a(t); then v(t+dt) = v(t) + dt/2 (a(t) + a(t+dt)).
+  const double M = scene_.enclosure.mass, K = scene_.enclosure.spring, C = scene_.enclosure.dashpot;
+  const double displacement = dt_ * v_ + 0.5 * dt_ * dt_ * a_;
+  const double z_end = z_ + displacement;
+  const double v_predicted = v_ + dt_ * a_;
+  system_.step(dt_, z_end, v_predicted);
+  ++drive_steps_;
+  update_wall_force();
+  const double base_start = amplitude * std::cos(omega_ * (t_end - dt_));
+  const double base_end = amplitude * std::cos(omega_ * t_end);
+  const double base_velocity_end = -amplitude * omega_ * std::sin(omega_ * t_end);
+  const double relative_velocity = v_predicted - base_velocity_end;
+  const double suspension = K * (z_end - base_end) + C * relative_velocity;
+  // The grains push the enclosure with minus the force the walls exert on them.
+  const double a_end = (-suspension - M * scene_.world.gravity - wall_force_on_grains_) / M;
+  // Ledger: each force's trapezoid along the step's displacement, as in the
+  // kernel (System::book_transfers). The spring energy is a state function.
+  const double base_displacement = base_end - base_start;
+  base_work_.add(-0.5 * (suspension_force_ + suspension) * base_displacement);
+  dashpot_.add(0.5 * C * (relative_velocity_ + relative_velocity) * (displacement - base_displacement));
+  suspension_force_ = suspension;
+  relative_velocity_ = relative_velocity;
+  v_ += 0.5 * dt_ * (a_ + a_end);
+  z_ = z_end;
+  a_ = a_end;
+}
+
+DamperLedger Damper::ledger() {
+  DamperLedger d;
+  d.grains = system_.ledger();
+  if (prescribed()) {
+    d.base_work = d.grains.wall_work;
+  } else {
+    const double M = scene_.enclosure.mass;
+    const double stretch = z_ - base_height();
+    d.enclosure_kinetic = 0.5 * M * v_ * v_;
+    d.enclosure_gravitational = M * scene_.world.gravity * z_;
+    d.spring = 0.5 * scene_.enclosure.spring * stretch * stretch;
+    d.base_work = base_work_.value();
+    d.dashpot = dashpot_.value();
+  }
+  d.baseline_stored = baseline_stored_;
+  return d;
+}
+
+}  // namespace pdem::damper

@@ -1,0 +1,90 @@
+#pragma once
+// The particle damper (PHYSICS.md sections 1 and 3): the kernel's grains in
+// an enclosure of mass M on a spring K and dashpot C whose other end, the
+// base, moves as z_b = A cos(w t); or, in "prescribed" mode, an enclosure that
+// itself follows z = A cos(w t) (a shaker table). The enclosure is integrated
+// with the grains in the same velocity-Verlet step and the same ledger.
+
+#include <cstdint>
+
+#include "pdem/compensated_sum.hpp"
+#include "pdem/system.hpp"
+#include "scene.hpp"
+
+namespace pdem::damper {
+
+// The whole device's energy ledger, J (PHYSICS.md section 4).
+struct DamperLedger {
+  EnergyLedger grains;                 // the kernel's part
+  double enclosure_kinetic = 0.0;      // 1/2 M z'^2
+  double enclosure_gravitational = 0.0;  // M g z
+  double spring = 0.0;                 // 1/2 K (z - z_b)^2
+  double base_work = 0.0;              // W_base; in prescribed mode, the work the enclosure does on the grains
+  double dashpot = 0.0;                // D_dashpot
+  double baseline_stored = 0.0;
+
+  double stored() const { return grains.stored() + enclosure_kinetic + enclosure_gravitational + spring; }
+  double residual() const { return (stored() - baseline_stored) - (base_work - dashpot - grains.dissipated()); }
+};
+
+struct SettleResult {
+  bool settled;            // the kinetic-energy criterion was met within run.settle_max_time
+  double time;             // s of settling
+  double kinetic_per_grain;  // J, at the end
+  double bed_height;       // m above the floor: the highest grain top
+};
+
+class Damper {
+ public:
+  // Builds the system and inserts the grains without overlap on a jittered
+  // lattice from the scene's seed (deterministic). Throws SceneError if they
+  // do not fit.
+  explicit Damper(const Scene& scene);
+
+  // Lets the grains settle under gravity with the enclosure held at its
+  // static equilibrium (spring mode) or at z = A (prescribed mode), until the
+  // kinetic energy per grain is below run.settle_energy.
+  SettleResult settle();
+
+  // Starts the drive at the given frequency: t = 0, base (or enclosure) at
+  // +A, enclosure at rest; the ledger's baseline is taken here. The time step
+  // is set so that a drive period is a whole number of steps.
+  void start_drive(double frequency);
+  void step();
+
+  double time() const { return static_cast<double>(drive_steps_) * dt_; }
+  double dt() const { return dt_; }
+  std::int64_t steps_per_cycle() const { return steps_per_cycle_; }
+  double frequency() const { return frequency_; }
+  double enclosure_height() const { return z_; }
+  double enclosure_velocity() const { return v_; }
+  double base_height() const;
+  // z component of the total force the walls exert on the grains, N.
+  double wall_force_on_grains() const { return wall_force_on_grains_; }
+  DamperLedger ledger();
+  System& grains() { return system_; }
+  const Scene& scene() const { return scene_; }
+  double grain_mass_total() const;
+
+ private:
+  bool prescribed() const { return scene_.drive.mode == "prescribed"; }
+  double static_height() const;
+  void update_wall_force();
+
+  Scene scene_;
+  System system_;
+  double dt_target_;
+  double dt_;
+  double frequency_ = 0.0, omega_ = 0.0;
+  std::int64_t steps_per_cycle_ = 0;
+  std::int64_t drive_steps_ = 0;
+  double z_ = 0.0, v_ = 0.0, a_ = 0.0;  // enclosure floor height, velocity, acceleration
+  double wall_force_on_grains_ = 0.0;
+  // Spring plus dashpot force magnitude f = K (z - z_b) + C (v - v_b) and the
+  // dashpot's relative velocity at the latest evaluation (force on the enclosure is -f).
+  double suspension_force_ = 0.0, relative_velocity_ = 0.0;
+  CompensatedSum base_work_, dashpot_;
+  double baseline_stored_ = 0.0;
+};
+
+}  // namespace pdem::damper

@@ -1,0 +1,138 @@
+#include "measurement.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "sdof.hpp"
+
+namespace pdem::damper {
+namespace {
+
+struct CycleSample {
+  double amplitude;  // (max z - min z) / 2
+  DamperLedger ledger;  // at the end of the cycle
+  double force_cos, force_sin;  // integrals over the cycle of F cos(w t) and F sin(w t), N s
+};
+
+double mean(const std::vector<double>& v, std::size_t from, std::size_t to) {
+  double sum = 0;
+  for (std::size_t k = from; k < to; ++k) sum += v[k];
+  return sum / static_cast<double>(to - from);
+}
+
+}  // namespace
+
+PointResult measure_stationary(Damper& damper, double frequency, const BlockReport& report) {
+  const auto started = std::chrono::steady_clock::now();
+  const Scene& scene = damper.scene();
+  damper.start_drive(frequency);
+  const bool prescribed = scene.drive.mode == "prescribed";
+  const double omega = 2.0 * std::numbers::pi * frequency;
+  const std::int64_t block = scene.run.block_cycles;
+  const std::int64_t max_cycles = std::max(scene.run.max_cycles, 2 * block);
+
+  std::vector<CycleSample> cycles;
+  std::vector<double> amplitudes, block_quantity;  // what blocks are compared on
+  const DamperLedger at_start = damper.ledger();
+  PointResult r;
+  r.f = frequency;
+  while (static_cast<std::int64_t>(cycles.size()) < max_cycles) {
+    double z_min = damper.enclosure_height(), z_max = z_min;
+    double force_cos = 0, force_sin = 0;
+    for (std::int64_t s = 0; s < damper.steps_per_cycle(); ++s) {
+      damper.step();
+      const double z = damper.enclosure_height();
+      z_min = std::min(z_min, z);
+      z_max = std::max(z_max, z);
+      // Rectangle rule over a whole period: spectrally accurate for a periodic integrand.
+      const double phase = omega * damper.time();
+      force_cos += damper.wall_force_on_grains() * std::cos(phase) * damper.dt();
+      force_sin += damper.wall_force_on_grains() * std::sin(phase) * damper.dt();
+    }
+    cycles.push_back({0.5 * (z_max - z_min), damper.ledger(), force_cos, force_sin});
+    amplitudes.push_back(cycles.back().amplitude);
+    const auto n = static_cast<std::int64_t>(cycles.size());
+    if (n % block == 0) {
+      // Spring mode: blocks compare the enclosure's amplitude. Prescribed
+      // mode (the amplitude is imposed): the work done on the grains per cycle.
+      const DamperLedger& end = cycles.back().ledger;
+      const DamperLedger& begin = n == block ? at_start : cycles[n - block - 1].ledger;
+      block_quantity.push_back(prescribed ? (end.base_work - begin.base_work) / static_cast<double>(block)
+                                          : mean(amplitudes, n - block, n));
+      double change = std::numeric_limits<double>::infinity();
+      if (block_quantity.size() >= 2) {
+        const double now = block_quantity.back(), before = block_quantity[block_quantity.size() - 2];
+        change = std::fabs(now - before) / std::max(std::fabs(now), 1e-300);
+      }
+      if (report) report(n, block_quantity.back(), change);
+      if (change <= scene.run.tolerance) {
+        r.converged = true;
+        break;
+      }
+    }
+  }
+
+  // The measurement: the last two blocks.
+  const auto n = static_cast<std::int64_t>(cycles.size());
+  const std::int64_t measured = std::min<std::int64_t>(n, 2 * block);
+  const std::size_t first = static_cast<std::size_t>(n - measured);
+  const DamperLedger& begin = first == 0 ? at_start : cycles[first - 1].ledger;
+  const DamperLedger& end = cycles.back().ledger;
+  const double per_cycle = 1.0 / static_cast<double>(measured);
+  r.z_amp = mean(amplitudes, first, cycles.size());
+  double variance = 0;
+  for (std::size_t k = first; k < cycles.size(); ++k) variance += std::pow(amplitudes[k] - r.z_amp, 2);
+  r.z_amp_std = measured > 1 ? std::sqrt(variance / static_cast<double>(measured - 1)) : 0.0;
+  r.cycles = n;
+  r.measured_cycles = measured;
+  r.E_coll = per_cycle * ((end.grains.collision_grain + end.grains.collision_wall) -
+                          (begin.grains.collision_grain + begin.grains.collision_wall));
+  r.E_fric = per_cycle * ((end.grains.friction_grain + end.grains.friction_wall) -
+                          (begin.grains.friction_grain + begin.grains.friction_wall));
+  r.E_coll_wall = per_cycle * (end.grains.collision_wall - begin.grains.collision_wall);
+  r.E_fric_wall = per_cycle * (end.grains.friction_wall - begin.grains.friction_wall);
+  r.E_dashpot = per_cycle * (end.dashpot - begin.dashpot);
+  r.W_base = per_cycle * (end.base_work - begin.base_work);
+  r.W_grains = per_cycle * (end.grains.wall_work - begin.grains.wall_work);
+  r.stored_change = per_cycle * (end.stored() - begin.stored());
+  // M* = F0 / a0 with F0 = (2/T) int F e^{-i w t} dt and, for the enclosure's
+  // motion, a0 = -A w^2 (prescribed); in spring mode the enclosure's own
+  // amplitude z_amp stands for A (its phase is then not zero: M_eff and
+  // M_loss are reported for prescribed mode only).
+  if (prescribed) {
+    double force_cos = 0, force_sin = 0;
+    for (std::size_t k = first; k < cycles.size(); ++k) force_cos += cycles[k].force_cos, force_sin += cycles[k].force_sin;
+    const double two_over_time = 2.0 * frequency * per_cycle;
+    const double a0 = -scene.drive.amplitude * omega * omega;
+    r.M_eff = two_over_time * force_cos / a0;
+    r.M_loss = two_over_time * force_sin / a0;
+  } else {
+    r.M_eff = r.M_loss = std::nan("");
+  }
+  r.ledger_residual = end.residual();
+  r.steps = n * damper.steps_per_cycle();
+  r.dt = damper.dt();
+  const double grains_mass = damper.grain_mass_total();
+  r.z_amp_empty = scene.drive.amplitude * sdof_amplitude_ratio(scene.enclosure.mass, scene.enclosure.spring,
+                                                                scene.enclosure.dashpot, frequency);
+  r.z_amp_mass_corrected = scene.drive.amplitude * sdof_amplitude_ratio(scene.enclosure.mass + grains_mass,
+                                                                         scene.enclosure.spring,
+                                                                         scene.enclosure.dashpot, frequency);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return r;
+}
+
+PointResult run_point(const Scene& scene, double frequency, const BlockReport& report) {
+  const auto started = std::chrono::steady_clock::now();
+  Damper damper(scene);
+  const SettleResult settled = damper.settle();
+  PointResult r = measure_stationary(damper, frequency, report);
+  r.bed_height = settled.bed_height;
+  r.settled = settled.settled;
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return r;
+}
+
+}  // namespace pdem::damper

@@ -1,0 +1,49 @@
+#pragma once
+// The stationary-state measurement of PHYSICS.md section 5 at one drive
+// frequency: per-cycle amplitude and energies, blocks of cycles compared until
+// two successive blocks agree within run.tolerance (or run.max_cycles is hit).
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "damper.hpp"
+
+namespace pdem::damper {
+
+struct PointResult {
+  double f = 0;           // Hz
+  double z_amp = 0;       // m, mean per-cycle half range of the enclosure over the measured cycles
+  double z_amp_std = 0;   // m, spread (standard deviation) of the per-cycle amplitude
+  std::int64_t cycles = 0;  // cycles run in all (transient and measured)
+  std::int64_t measured_cycles = 0;
+  bool converged = false;
+  // Per cycle over the measured cycles, J. E_coll and E_fric are the totals
+  // (grain-grain plus grain-wall); E_coll_wall and E_fric_wall their wall parts.
+  double E_coll = 0, E_fric = 0, E_coll_wall = 0, E_fric_wall = 0, E_dashpot = 0, W_base = 0;
+  double W_grains = 0;  // work the enclosure's walls do on the grains, per cycle
+  double stored_change = 0;  // change of stored energy per cycle over the measured cycles
+  // The grains' complex effective mass F/a at the drive frequency (F: the
+  // walls' force on the grains, a: the enclosure's acceleration): in-phase
+  // part and loss part (>= 0 when the grains absorb energy), kg.
+  double M_eff = 0, M_loss = 0;
+  double ledger_residual = 0;  // J, the whole driven run
+  std::int64_t steps = 0;      // driven steps
+  double dt = 0;
+  double wall_s = 0;
+  // Beside the DEM: the analytic empty enclosure (mass M) and the same with M + m_p.
+  double z_amp_empty = 0, z_amp_mass_corrected = 0;
+  double bed_height = 0;
+  bool settled = false;
+};
+
+// Called after each block with (cycles so far, block mean, relative change).
+using BlockReport = std::function<void(std::int64_t, double, double)>;
+
+// Runs the drive on an already settled damper until stationary and measures.
+PointResult measure_stationary(Damper& damper, double frequency, const BlockReport& report = {});
+
+// Builds, settles and measures one point of a scene.
+PointResult run_point(const Scene& scene, double frequency, const BlockReport& report = {});
+
+}  // namespace pdem::damper

@@ -1,0 +1,59 @@
+#include "trace.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "damper.hpp"
+#include "measurement.hpp"
+
+namespace pdem::damper {
+
+Trace record_trace(const Scene& scene, double frequency, int cycles, int samples_per_cycle) {
+  if (cycles < 1 || cycles > 1000) throw SceneError("--cycles must be in [1, 1000]");
+  Damper damper(scene);
+  damper.settle();
+  const PointResult stationary = measure_stationary(damper, frequency);
+  Trace trace{frequency, static_cast<double>(stationary.cycles), stationary.converged, {}};
+  const std::int64_t every = std::max<std::int64_t>(1, damper.steps_per_cycle() / samples_per_cycle);
+  const std::int64_t steps = static_cast<std::int64_t>(cycles) * damper.steps_per_cycle();
+  System& grains = damper.grains();
+  const double start = damper.time();
+  for (std::int64_t k = 0; k <= steps; ++k) {
+    if (k > 0) damper.step();
+    if (k % every != 0) continue;
+    TraceSample s{};
+    s.t = damper.time() - start;
+    s.base = damper.base_height();
+    s.floor = damper.enclosure_height();
+    s.ceiling = s.floor + scene.enclosure.height;
+    double top = -std::numeric_limits<double>::infinity(), bottom = -top, moment = 0.0, mass = 0.0;
+    for (std::int32_t id = 0; id < static_cast<std::int32_t>(grains.size()); ++id) {
+      const ParticleState p = grains.particle(id);
+      top = std::max(top, p.position.z);
+      bottom = std::min(bottom, p.position.z);
+      moment += p.mass * p.position.z;
+      mass += p.mass;
+    }
+    s.grain_top = grains.size() ? top : std::nan("");
+    s.grain_bottom = grains.size() ? bottom : std::nan("");
+    s.grain_centre_of_mass = grains.size() ? moment / mass : std::nan("");
+    trace.samples.push_back(s);
+  }
+  return trace;
+}
+
+std::string trace_csv(const Trace& trace) {
+  std::ostringstream s;
+  s << "t,base,floor,ceiling,grain_top,grain_bottom,grain_centre_of_mass\n";
+  char line[256];
+  for (const TraceSample& x : trace.samples) {
+    std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", x.t, x.base, x.floor, x.ceiling,
+                  x.grain_top, x.grain_bottom, x.grain_centre_of_mass);
+    s << line;
+  }
+  return s.str();
+}
+
+}  // namespace pdem::damper

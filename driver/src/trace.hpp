@@ -1,0 +1,30 @@
+#pragma once
+// Time series of the damper in its stationary state (paper Fig. 2b-d): floor
+// and ceiling heights, the uppermost and lowermost grain centres, and the
+// grains' centre of mass.
+
+#include <string>
+#include <vector>
+
+#include "scene.hpp"
+
+namespace pdem::damper {
+
+struct TraceSample {
+  double t, base, floor, ceiling, grain_top, grain_bottom, grain_centre_of_mass;
+};
+
+struct Trace {
+  double f;
+  double transient_cycles;  // cycles run to reach the stationary state before recording
+  bool converged;
+  std::vector<TraceSample> samples;
+};
+
+// Settles, drives until stationary, then records `cycles` cycles at
+// `samples_per_cycle` samples each.
+Trace record_trace(const Scene& scene, double frequency, int cycles, int samples_per_cycle = 200);
+
+std::string trace_csv(const Trace& trace);
+
+}  // namespace pdem::damper
