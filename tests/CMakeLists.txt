@@ -16,5 +16,10 @@ pdem_test(test_elastic_gas)
 pdem_test(test_ledger)
 pdem_test(test_neighbor_list)
 pdem_test(test_input_validation)
+pdem_test(test_damper)
 
 add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:pdem>)
+add_test(NAME cli_scene_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene_errors.sh $<TARGET_FILE:pdem>)
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME sweep_csv_json_agree COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_outputs.py
+  $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes/paper-empty.toml)

@@ -106,7 +106,7 @@ int run_command(const CommonOptions& o, double frequency) {
   const double f = std::isfinite(frequency) ? frequency : scene.drive.frequency;
   if (!(f > 0.0)) throw SceneError("--f must be > 0 Hz");
   const PointResult r = run_point(scene, f, [](std::int64_t cycles, double quantity, double change) {
-    std::fprintf(stderr, "pdem: %lld cycles: block mean %.6g, change from the previous block %.3g\n",
+    std::fprintf(stderr, "pdem: %lld cycles: measured mean %.6g, uncertainty %.3g\n",
                  static_cast<long long>(cycles), quantity, change);
   });
   const std::vector<SweepPoint> points{{{}, r}};

@@ -31,13 +31,24 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
   const bool prescribed = scene.drive.mode == "prescribed";
   const double omega = 2.0 * std::numbers::pi * frequency;
   const std::int64_t block = scene.run.block_cycles;
-  const std::int64_t max_cycles = std::max(scene.run.max_cycles, 2 * block);
+  const std::int64_t max_cycles = std::max(scene.run.max_cycles, 3 * block);
 
   std::vector<CycleSample> cycles;
-  std::vector<double> amplitudes, block_quantity;  // what blocks are compared on
+  // The quantity judged per cycle: the enclosure's amplitude (spring mode) or,
+  // where the amplitude is imposed (prescribed mode), the work done on the grains.
+  std::vector<double> amplitudes, judged;
+  std::vector<double> sum{0.0}, sum_squares{0.0};  // prefix sums of judged
+  std::int64_t window_start = 0;
   const DamperLedger at_start = damper.ledger();
   PointResult r;
   r.f = frequency;
+  struct Statistics { double mean, standard_error; };
+  auto statistics = [&](std::int64_t from, std::int64_t to) {
+    const double count = static_cast<double>(to - from);
+    const double m = (sum[to] - sum[from]) / count;
+    const double squares = std::max(0.0, (sum_squares[to] - sum_squares[from]) - count * m * m);
+    return Statistics{m, count > 1 ? std::sqrt(squares / (count - 1) / count) : 0.0};
+  };
   while (static_cast<std::int64_t>(cycles.size()) < max_cycles) {
     double z_min = damper.enclosure_height(), z_max = z_min;
     double force_cos = 0, force_sin = 0;
@@ -51,32 +62,43 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
       force_cos += damper.wall_force_on_grains() * std::cos(phase) * damper.dt();
       force_sin += damper.wall_force_on_grains() * std::sin(phase) * damper.dt();
     }
+    const DamperLedger previous_end = cycles.empty() ? at_start : cycles.back().ledger;
     cycles.push_back({0.5 * (z_max - z_min), damper.ledger(), force_cos, force_sin});
     amplitudes.push_back(cycles.back().amplitude);
+    const double x = prescribed ? cycles.back().ledger.base_work - previous_end.base_work : cycles.back().amplitude;
+    judged.push_back(x);
+    sum.push_back(sum.back() + x);
+    sum_squares.push_back(sum_squares.back() + x * x);
     const auto n = static_cast<std::int64_t>(cycles.size());
-    if (n % block == 0) {
-      // Spring mode: blocks compare the enclosure's amplitude. Prescribed
-      // mode (the amplitude is imposed): the work done on the grains per cycle.
-      const DamperLedger& end = cycles.back().ledger;
-      const DamperLedger& begin = n == block ? at_start : cycles[n - block - 1].ledger;
-      block_quantity.push_back(prescribed ? (end.base_work - begin.base_work) / static_cast<double>(block)
-                                          : mean(amplitudes, n - block, n));
-      double change = std::numeric_limits<double>::infinity();
-      if (block_quantity.size() >= 2) {
-        const double now = block_quantity.back(), before = block_quantity[block_quantity.size() - 2];
-        change = std::fabs(now - before) / std::max(std::fabs(now), 1e-300);
-      }
-      if (report) report(n, block_quantity.back(), change);
-      if (change <= scene.run.tolerance) {
-        r.converged = true;
-        break;
-      }
+    if (n % block != 0 || n < 3 * block) continue;
+    // The transient is cut where the remaining cycles' mean has the smallest
+    // standard error (the MSER rule, White 1997), at most half of the run;
+    // the rest is measured. Converged when that mean is known to the
+    // tolerance (two standard errors) and the window's two halves agree
+    // within the tolerance or their noise, so that no trend is left.
+    double best = std::numeric_limits<double>::infinity();
+    for (std::int64_t d = 0; d <= n / 2; d += block) {
+      const double count = static_cast<double>(n - d);
+      const double m = (sum[n] - sum[d]) / count;
+      const double score = ((sum_squares[n] - sum_squares[d]) - count * m * m) / (count * count);
+      if (score < best) best = score, window_start = d;
+    }
+    const Statistics window = statistics(window_start, n);
+    const std::int64_t middle = window_start + (n - window_start) / 2;
+    const Statistics first_half = statistics(window_start, middle), second_half = statistics(middle, n);
+    const double drift = std::fabs(second_half.mean - first_half.mean);
+    const double allowed = std::max(scene.run.tolerance * std::fabs(window.mean),
+                                    2.0 * std::hypot(first_half.standard_error, second_half.standard_error));
+    if (report) report(n, window.mean, 2.0 * window.standard_error / std::fabs(window.mean));
+    if (2.0 * window.standard_error <= scene.run.tolerance * std::fabs(window.mean) && drift <= allowed) {
+      r.converged = true;
+      break;
     }
   }
 
-  // The measurement: the last two blocks.
+  // The measurement: the cycles after the cut transient.
   const auto n = static_cast<std::int64_t>(cycles.size());
-  const std::int64_t measured = std::min<std::int64_t>(n, 2 * block);
+  const std::int64_t measured = n - window_start;
   const std::size_t first = static_cast<std::size_t>(n - measured);
   const DamperLedger& begin = first == 0 ? at_start : cycles[first - 1].ledger;
   const DamperLedger& end = cycles.back().ledger;

@@ -1,7 +1,9 @@
 #pragma once
 // The stationary-state measurement of PHYSICS.md section 5 at one drive
-// frequency: per-cycle amplitude and energies, blocks of cycles compared until
-// two successive blocks agree within run.tolerance (or run.max_cycles is hit).
+// frequency: per-cycle amplitude and energies. Every run.block_cycles cycles
+// the transient is cut (MSER rule) and the run stops once the mean amplitude
+// of the remaining cycles is known to run.tolerance (two standard errors) with
+// no trend left, or at run.max_cycles.
 
 #include <cstdint>
 #include <functional>
@@ -37,7 +39,8 @@ struct PointResult {
   bool settled = false;
 };
 
-// Called after each block with (cycles so far, block mean, relative change).
+// Called after each block with (cycles so far, mean of the measured cycles,
+// its relative uncertainty: two standard errors over the mean).
 using BlockReport = std::function<void(std::int64_t, double, double)>;
 
 // Runs the drive on an already settled damper until stationary and measures.

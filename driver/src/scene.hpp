@@ -54,7 +54,7 @@ struct Scene {
     double dt = 0.0;  // s; 0 means "auto"
     double settle_energy = 1e-7;  // J per grain: settling ends below this kinetic energy
     double settle_max_time = 2.0;  // s
-    double tolerance = 0.01;       // relative agreement of successive blocks
+    double tolerance = 0.02;       // relative uncertainty of the measured amplitude
     std::int64_t block_cycles = 5;
     std::int64_t max_cycles = 200;
     bool ledger = true;

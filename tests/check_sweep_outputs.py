@@ -1,0 +1,31 @@
+"""A sweep's CSV and JSON agree: same points, same fields, same numbers to
+round-off of the CSV's 17 significant digits. Usage: check_sweep_outputs.py PDEM"""
+import csv
+import json
+import math
+import subprocess
+import sys
+import tempfile
+
+pdem = sys.argv[1]
+with tempfile.TemporaryDirectory() as out:
+    subprocess.run([pdem, "sweep", sys.argv[2], "--f", "8,15", "--grid", "enclosure.dashpot=5,10",
+                    "--set", "run.tolerance=1e-3", "--out", out], check=True, capture_output=True)
+    with open(f"{out}/sweep.json") as handle:
+        points = json.load(handle)["points"]
+    with open(f"{out}/sweep.csv") as handle:
+        rows = list(csv.DictReader(handle))
+checked = 0
+assert len(rows) == len(points) == 4, (len(rows), len(points))
+for row, point in zip(rows, points):
+    assert set(row) == set(point), set(row) ^ set(point)
+    for key, text in row.items():
+        value = point[key]
+        if isinstance(value, bool):
+            assert text == ("true" if value else "false"), (key, text, value)
+        elif value is None:
+            assert text == "nan", (key, text)
+        else:
+            assert math.isclose(float(text), float(value), rel_tol=1e-15, abs_tol=0.0), (key, text, value)
+        checked += 1
+print(f"{checked} passed, 0 failed")
