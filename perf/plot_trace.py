@@ -25,7 +25,7 @@ def main(path, prefix):
     ax.plot(t, [r["base"] for r in rows], "-", color="tab:gray", lw=0.8, label="base")
     ax.set_xlabel("time t (s)")
     ax.set_ylabel("height z (m)")
-    ax.legend(fontsize=8, loc="upper right")
+    ax.legend(fontsize=8, loc="center right")
     fig.tight_layout()
     fig.savefig(prefix + ".png", dpi=120)
 
