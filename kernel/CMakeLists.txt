@@ -4,6 +4,7 @@ add_library(pdem_kernel
   src/scalar_forces.cpp
   src/validation.cpp
   src/particles.cpp
+  src/integrator.cpp
 )
 add_library(pdem::kernel ALIAS pdem_kernel)
 set_target_properties(pdem_kernel PROPERTIES OUTPUT_NAME pdem_kernel EXPORT_NAME kernel)
@@ -11,7 +12,8 @@ target_include_directories(pdem_kernel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(pdem_kernel PUBLIC cxx_std_20)
-target_compile_options(pdem_kernel PRIVATE ${PDEM_WARNINGS})
+# OpenMP SIMD directives only (no runtime): the particle loops vectorise.
+target_compile_options(pdem_kernel PRIVATE ${PDEM_WARNINGS} -fopenmp-simd)
 if(PDEM_NATIVE)
   target_compile_options(pdem_kernel PRIVATE -march=native)
 endif()

@@ -21,16 +21,14 @@ std::array<WallPlane, wall_count> wall_planes(const BoxGeometry& box, double flo
   }};
 }
 
-}  // namespace
-
-void evaluate_forces_scalar(const ContactParameters& law, const BoxGeometry& box, double floor_z, double floor_vz,
-                            const NeighborList& neighbors, ParticleArrays& p, ForceEvaluation& result) {
+template <bool NormalDamping, bool Tangential, bool Ledger>
+void evaluate_forces(const ContactParameters& law, const BoxGeometry& box, double floor_z, double floor_vz,
+                     const NeighborList& neighbors, ParticleArrays& p, ForceEvaluation& result) {
   result = ForceEvaluation{};
   const std::size_t n = p.size();
   const double arm_fraction = law.arm_overlap_fraction();
   const std::int32_t* offsets = neighbors.offsets();
   const std::int32_t* list = neighbors.neighbors();
-  const bool ledger = p.has_channels;
   LedgerChannels& ch = p.channels;
 
   for (std::size_t i = 0; i < n; ++i) {
@@ -56,11 +54,14 @@ void evaluate_forces_scalar(const ContactParameters& law, const BoxGeometry& box
       const Vec3<double> spin_sum = arm_i * wi + arm_j * Vec3<double>{p.wx[j], p.wy[j], p.wz[j]};
       const Vec3<double> contact_velocity =
           (vi - Vec3<double>{p.vx[j], p.vy[j], p.vz[j]}) - cross(spin_sum, normal);
-      const ContactResponse<double> c = contact_response(law, overlap, normal, contact_velocity);
-      force = force + (c.normal_force * normal + c.tangential_force);
-      torque = torque - arm_i * cross(normal, c.tangential_force);
-      collision = collision + (c.normal_force - c.elastic_force) * normal;
-      friction = friction + c.tangential_force;
+      const auto c = contact_response<double, NormalDamping, Tangential>(law, overlap, normal, contact_velocity);
+      force = force + c.normal_force * normal;
+      if constexpr (Tangential) {
+        force = force + c.tangential_force;
+        torque = torque - arm_i * cross(normal, c.tangential_force);
+        friction = friction + c.tangential_force;
+      }
+      if constexpr (NormalDamping) collision = collision + (c.normal_force - c.elastic_force) * normal;
       // Each pair is visited from both sides: each visit books half its energy.
       result.contact_energy += 0.5 * c.elastic_energy;
       const double fraction = overlap / std::fmin(radius_i, p.radius[j]);
@@ -72,7 +73,7 @@ void evaluate_forces_scalar(const ContactParameters& law, const BoxGeometry& box
     }
     p.fx[i] = force.x, p.fy[i] = force.y, p.fz[i] = force.z;
     p.tx[i] = torque.x, p.ty[i] = torque.y, p.tz[i] = torque.z;
-    if (ledger) {
+    if constexpr (Ledger) {
       ch.collision_grain_x[i] = collision.x, ch.collision_grain_y[i] = collision.y, ch.collision_grain_z[i] = collision.z;
       ch.friction_grain_x[i] = friction.x, ch.friction_grain_y[i] = friction.y, ch.friction_grain_z[i] = friction.z;
       ch.friction_torque_grain_x[i] = torque.x, ch.friction_torque_grain_y[i] = torque.y;
@@ -96,18 +97,20 @@ void evaluate_forces_scalar(const ContactParameters& law, const BoxGeometry& box
       const Vec3<double> wi{p.wx[i], p.wy[i], p.wz[i]};
       const Vec3<double> contact_velocity =
           (Vec3<double>{p.vx[i], p.vy[i], p.vz[i]} - wall_velocity) - arm * cross(wi, plane.normal);
-      const ContactResponse<double> c = contact_response(law, overlap, plane.normal, contact_velocity);
+      const auto c = contact_response<double, NormalDamping, Tangential>(law, overlap, plane.normal, contact_velocity);
       const Vec3<double> force = c.normal_force * plane.normal + c.tangential_force;
-      const Vec3<double> torque = -arm * cross(plane.normal, c.tangential_force);
       p.fx[i] += force.x, p.fy[i] += force.y, p.fz[i] += force.z;
-      p.tx[i] += torque.x, p.ty[i] += torque.y, p.tz[i] += torque.z;
+      if constexpr (Tangential) {
+        const Vec3<double> torque = -arm * cross(plane.normal, c.tangential_force);
+        p.tx[i] += torque.x, p.ty[i] += torque.y, p.tz[i] += torque.z;
+      }
       load.force = load.force - force;
       const Vec3<double> collision = (c.normal_force - c.elastic_force) * plane.normal;
       result.contact_energy += c.elastic_energy;
       result.wall_force_z += force.z;
       result.wall_collision_force_z += collision.z;
       result.wall_friction_force_z += c.tangential_force.z;
-      if (ledger) {
+      if constexpr (Ledger) {
         ch.collision_wall_x[i] += collision.x, ch.collision_wall_y[i] += collision.y;
         ch.collision_wall_z[i] += collision.z;
         ch.friction_wall_x[i] += c.tangential_force.x, ch.friction_wall_y[i] += c.tangential_force.y;
@@ -122,6 +125,19 @@ void evaluate_forces_scalar(const ContactParameters& law, const BoxGeometry& box
     }
     load.power = dot(load.force, wall_velocity);
   }
+}
+
+
+}  // namespace
+
+ForceKernel select_force_kernel(const ContactParameters& law, bool ledger, bool specialize) {
+  const bool damping = !specialize || law.gamma_n > 0.0;
+  const bool tangential = !specialize || law.has_tangential_force();
+  // The general kernel (all features, the reference) is the <true, true, ledger> instance.
+  if (damping && tangential) return ledger ? evaluate_forces<true, true, true> : evaluate_forces<true, true, false>;
+  if (damping) return ledger ? evaluate_forces<true, false, true> : evaluate_forces<true, false, false>;
+  if (tangential) return ledger ? evaluate_forces<false, true, true> : evaluate_forces<false, true, false>;
+  return ledger ? evaluate_forces<false, false, true> : evaluate_forces<false, false, false>;
 }
 
 }  // namespace pdem

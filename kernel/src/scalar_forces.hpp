@@ -1,6 +1,8 @@
 #pragma once
-// The scalar reference force loop: every contact force, torque and ledger rate,
-// written for clarity. Fast paths are tested against it.
+// The scalar force loop over the full neighbour list and the walls: contact
+// forces, torques and the ledger's channel forces, as one template over the
+// features a scene may not need. The instance with every feature on is the
+// general (reference) kernel; the specialised ones are tested against it.
 
 #include "pdem/box.hpp"
 #include "pdem/contact_law.hpp"
@@ -10,10 +12,14 @@
 
 namespace pdem {
 
-// Overwrites particles.f* and particles.t* with the contact forces and torques
-// at the current positions and velocities; the box floor is at floor_z moving
-// at floor_vz.
-void evaluate_forces_scalar(const ContactParameters& law, const BoxGeometry& box, double floor_z, double floor_vz,
-                            const NeighborList& neighbors, ParticleArrays& particles, ForceEvaluation& result);
+// Overwrites particles.f* (and, with a tangential force, particles.t*) with
+// the contact forces and torques at the current positions and velocities; the
+// box floor is at floor_z moving at floor_vz.
+using ForceKernel = void (*)(const ContactParameters& law, const BoxGeometry& box, double floor_z, double floor_vz,
+                             const NeighborList& neighbors, ParticleArrays& particles, ForceEvaluation& result);
+
+// The general kernel (specialize = false) or the instance for this law: no
+// damping term when gamma_n = 0, no tangential force when gamma_t or mu is 0.
+ForceKernel select_force_kernel(const ContactParameters& law, bool ledger, bool specialize);
 
 }  // namespace pdem

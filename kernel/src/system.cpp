@@ -7,6 +7,7 @@
 
 #include "pdem/error.hpp"
 #include "pdem/hertz.hpp"
+#include "integrator.hpp"
 #include "scalar_forces.hpp"
 #include "validation.hpp"
 
@@ -15,6 +16,8 @@ namespace pdem {
 System::System(const SystemConfig& config) : config_(config) {
   validate_config(config_);
   particles_.has_channels = config_.ledger;
+  force_kernel_ = select_force_kernel(config_.contact, config_.ledger, config_.specialize);
+  rotation_ = !config_.specialize || config_.contact.has_tangential_force();
 }
 
 std::int32_t System::add_particle(const ParticleState& state) {
@@ -126,7 +129,7 @@ void System::rebuild_neighbors() {
 }
 
 void System::evaluate_forces() {
-  evaluate_forces_scalar(config_.contact, config_.box, floor_z_, floor_vz_, neighbors_, particles_, latest_);
+  force_kernel_(config_.contact, config_.box, floor_z_, floor_vz_, neighbors_, particles_, latest_);
 }
 
 void System::refresh_forces() {
@@ -139,102 +142,6 @@ void System::refresh_forces() {
   if (baseline_pending_) reset_ledger();
 }
 
-void System::drift_and_predict(double dt) {
-  ParticleArrays& p = particles_;
-  const double g = config_.gravity;
-  const double half_dt = 0.5 * dt;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double ax = p.fx[i] * p.inv_mass[i];
-    const double ay = p.fy[i] * p.inv_mass[i];
-    const double az = p.fz[i] * p.inv_mass[i] - g;
-    p.x[i] += dt * (p.vx[i] + half_dt * ax);
-    p.y[i] += dt * (p.vy[i] + half_dt * ay);
-    p.z[i] += dt * (p.vz[i] + half_dt * az);
-    // Predicted velocity v(t) + dt a(t): the velocity-dependent forces at
-    // t + dt are evaluated with it, which keeps the scheme second order.
-    p.vx[i] += dt * ax, p.vy[i] += dt * ay, p.vz[i] += dt * az;
-    p.wx[i] += dt * p.tx[i] * p.inv_inertia[i];
-    p.wy[i] += dt * p.ty[i] * p.inv_inertia[i];
-    p.wz[i] += dt * p.tz[i] * p.inv_inertia[i];
-  }
-}
-
-void System::correct_velocities(double dt) {
-  // v(t + dt) = v(t) + dt/2 [a(t) + a(t + dt)] = predicted + dt/2 [a(t + dt) - a(t)].
-  ParticleArrays& p = particles_;
-  const double half_dt = 0.5 * dt;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double kick = half_dt * p.inv_mass[i];
-    p.vx[i] += kick * (p.fx[i] - p.fx_prev[i]);
-    p.vy[i] += kick * (p.fy[i] - p.fy_prev[i]);
-    p.vz[i] += kick * (p.fz[i] - p.fz_prev[i]);
-    const double spin_kick = half_dt * p.inv_inertia[i];
-    p.wx[i] += spin_kick * (p.tx[i] - p.tx_prev[i]);
-    p.wy[i] += spin_kick * (p.ty[i] - p.ty_prev[i]);
-    p.wz[i] += spin_kick * (p.tz[i] - p.tz_prev[i]);
-  }
-}
-
-void System::book_transfers(double dt, const ForceEvaluation& start, double wall_height_start) {
-  // Each channel's work over a step is booked as the trapezoid of its force
-  // along the step's actual displacement, W = (F(t) + F(t+dt))/2 . dx (and the
-  // same for torque and the rotation increment). Over a velocity-Verlet step
-  // these works add up to the kinetic-energy change up to a term
-  // m dt^2/8 (a(t+dt)^2 - a(t)^2) that telescopes over the run, so the residual
-  // measures the integrator's error in the elastic energy alone, which is
-  // small, and not the O(dt^2) lag of damping forces behind velocities.
-  // Called after correct_velocities: dx = dt (v(t+dt) - dt/2 a(t+dt)).
-  const ParticleArrays& p = particles_;
-  const LedgerChannels& now = p.channels;
-  const LedgerChannels& before = p.channels_prev;
-  const double half_dt = 0.5 * dt;
-  const double gravity_term = half_dt * config_.gravity;
-  double collision_grain = 0, friction_grain = 0, collision_wall = 0, friction_wall = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double back = half_dt * p.inv_mass[i];
-    const double ux = p.vx[i] - back * p.fx[i];
-    const double uy = p.vy[i] - back * p.fy[i];
-    const double uz = p.vz[i] - back * p.fz[i] + gravity_term;
-    const double back_spin = half_dt * p.inv_inertia[i];
-    const double sx = p.wx[i] - back_spin * p.tx[i];
-    const double sy = p.wy[i] - back_spin * p.ty[i];
-    const double sz = p.wz[i] - back_spin * p.tz[i];
-    collision_grain += (now.collision_grain_x[i] + before.collision_grain_x[i]) * ux +
-                       (now.collision_grain_y[i] + before.collision_grain_y[i]) * uy +
-                       (now.collision_grain_z[i] + before.collision_grain_z[i]) * uz;
-    friction_grain += (now.friction_grain_x[i] + before.friction_grain_x[i]) * ux +
-                      (now.friction_grain_y[i] + before.friction_grain_y[i]) * uy +
-                      (now.friction_grain_z[i] + before.friction_grain_z[i]) * uz +
-                      (now.friction_torque_grain_x[i] + before.friction_torque_grain_x[i]) * sx +
-                      (now.friction_torque_grain_y[i] + before.friction_torque_grain_y[i]) * sy +
-                      (now.friction_torque_grain_z[i] + before.friction_torque_grain_z[i]) * sz;
-    collision_wall += (now.collision_wall_x[i] + before.collision_wall_x[i]) * ux +
-                      (now.collision_wall_y[i] + before.collision_wall_y[i]) * uy +
-                      (now.collision_wall_z[i] + before.collision_wall_z[i]) * uz;
-    // The walls exert every torque that grain contacts do not.
-    friction_wall += (now.friction_wall_x[i] + before.friction_wall_x[i]) * ux +
-                     (now.friction_wall_y[i] + before.friction_wall_y[i]) * uy +
-                     (now.friction_wall_z[i] + before.friction_wall_z[i]) * uz +
-                     (p.tx[i] - now.friction_torque_grain_x[i] + p.tx_prev[i] - before.friction_torque_grain_x[i]) * sx +
-                     (p.ty[i] - now.friction_torque_grain_y[i] + p.ty_prev[i] - before.friction_torque_grain_y[i]) * sy +
-                     (p.tz[i] - now.friction_torque_grain_z[i] + p.tz_prev[i] - before.friction_torque_grain_z[i]) * sz;
-  }
-  // (u, s) above are dx/dt and dtheta/dt. A wall's dissipation is the work of
-  // its force relative to the wall; the part along the wall's own displacement
-  // is work the wall does, booked in wall_work.
-  const double wall_displacement = floor_z_ - wall_height_start;
-  auto along_wall = [&](double force_start, double force_end) {
-    return 0.5 * (force_start + force_end) * wall_displacement;
-  };
-  collision_grain_.add(-half_dt * collision_grain);
-  friction_grain_.add(-half_dt * friction_grain);
-  collision_wall_.add(along_wall(start.wall_collision_force_z, latest_.wall_collision_force_z) -
-                      half_dt * collision_wall);
-  friction_wall_.add(along_wall(start.wall_friction_force_z, latest_.wall_friction_force_z) -
-                     half_dt * friction_wall);
-  wall_work_.add(along_wall(start.wall_force_z, latest_.wall_force_z));
-}
-
 void System::check_inside_box() {
   const ParticleArrays& p = particles_;
   const BoxGeometry& box = config_.box;
@@ -242,15 +149,35 @@ void System::check_inside_box() {
     const double zb = p.z[i] - floor_z_;
     // Written so that a NaN coordinate also fails.
     if (!(p.x[i] >= 0.0 && p.x[i] <= box.length_x && p.y[i] >= 0.0 && p.y[i] <= box.length_y && zb >= 0.0 &&
-          zb <= box.height)) {
-      std::ostringstream s;
-      s.precision(10);
-      s << "grain " << p.id[i] << " is outside the box (or not finite) at (" << p.x[i] << ", " << p.y[i] << ", "
-        << p.z[i] << ") m with the floor at " << floor_z_
-        << " m; the time step is too large for the impact speeds or the walls moved too fast";
-      fail(s.str());
-    }
+          zb <= box.height))
+      report_outside(static_cast<std::int64_t>(i));
   }
+}
+
+void System::report_outside(std::int64_t slot) {
+  const ParticleArrays& p = particles_;
+  std::ostringstream s;
+  s.precision(10);
+  s << "grain " << p.id[slot] << " is outside the box (or not finite) at (" << p.x[slot] << ", " << p.y[slot] << ", "
+    << p.z[slot] << ") m with the floor at " << floor_z_
+    << " m; the time step is too large for the impact speeds or the walls moved too fast";
+  fail(s.str());
+}
+
+void System::book_transfers(const ChannelWork& work, const ForceEvaluation& start, double wall_height_start) {
+  // The grains' channel works come from the kick (see integrator.hpp). A
+  // wall's dissipation is the work of its force relative to the wall; the
+  // part along the wall's own displacement is work the wall does, booked in
+  // wall_work.
+  const double wall_displacement = floor_z_ - wall_height_start;
+  auto along_wall = [&](double force_start, double force_end) {
+    return 0.5 * (force_start + force_end) * wall_displacement;
+  };
+  collision_grain_.add(-work.collision_grain);
+  friction_grain_.add(-work.friction_grain);
+  collision_wall_.add(along_wall(start.wall_collision_force_z, latest_.wall_collision_force_z) - work.collision_wall);
+  friction_wall_.add(along_wall(start.wall_friction_force_z, latest_.wall_friction_force_z) - work.friction_wall);
+  wall_work_.add(along_wall(start.wall_force_z, latest_.wall_force_z));
 }
 
 void System::step(double dt, double floor_height_end, double floor_velocity_end) {
@@ -264,18 +191,25 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   const ForceEvaluation start = latest_;
   const double wall_height_start = floor_z_;
 
-  drift_and_predict(dt);
+  const DriftReport moved = rotation_ ? drift<true>(particles_, dt, config_.gravity, config_.box, floor_height_end, neighbors_)
+                                     : drift<false>(particles_, dt, config_.gravity, config_.box, floor_height_end, neighbors_);
   floor_z_ = floor_height_end;
   floor_vz_ = floor_velocity_end;
   time_ += dt;
   ++steps_;
-  check_inside_box();
+  if (moved.first_outside >= 0) report_outside(moved.first_outside);
   particles_.rotate_forces();
-  if (neighbors_.needs_rebuild(particles_, floor_z_)) rebuild_neighbors();
+  // Rebuild once some grain has moved more than half the skin (a NaN
+  // displacement is caught above as a grain outside the box).
+  if (moved.largest_displacement_squared > 0.25 * skin_ * skin_) rebuild_neighbors();
   evaluate_forces();
-  correct_velocities(dt);
-
-  if (config_.ledger) book_transfers(dt, start, wall_height_start);
+  ChannelWork work;
+  if (config_.ledger) {
+    work = rotation_ ? kick<true, true>(particles_, dt, config_.gravity) : kick<false, true>(particles_, dt, config_.gravity);
+  } else {
+    work = rotation_ ? kick<true, false>(particles_, dt, config_.gravity) : kick<false, false>(particles_, dt, config_.gravity);
+  }
+  if (config_.ledger) book_transfers(work, start, wall_height_start);
 
   if (latest_.deepest_overlap_fraction > config_.max_overlap_fraction) {
     std::ostringstream s;

@@ -48,31 +48,39 @@ using std::fmin;
 using std::sqrt;
 
 // overlap a > 0, unit normal n pointing towards grain i, contact-point velocity
-// v_c of i relative to the other body (PHYSICS.md section 2).
-template <class Real>
+// v_c of i relative to the other body (PHYSICS.md section 2). The flags let a
+// specialised kernel drop what a scene does not need (gamma_n = 0: no damping
+// term; gamma_t = 0 or mu = 0: no tangential force); with both true the law's
+// own parameters decide, which is what the reference kernel uses.
+template <class Real, bool NormalDamping = true, bool Tangential = true>
 inline ContactResponse<Real> contact_response(const ContactParameters& law, const Real& overlap,
                                               const Vec3<Real>& n, const Vec3<Real>& contact_velocity) {
   const Real root_overlap = sqrt(overlap);
   const Real elastic = Real(law.kn) * overlap * root_overlap;  // F_el = k_n a^{3/2}
   const Real normal_velocity = dot(contact_velocity, n);      // v_n = -da/dt
-  Real normal = elastic - Real(law.gamma_n) * root_overlap * normal_velocity;
-  if (law.clamp) normal = fmax(normal, Real(0.0));
-
-  // Viscous tangential force, capped by Coulomb: |F_t| = min(gamma_t sqrt(a) |v_t|, mu |F_n|).
-  const Vec3<Real> tangential_velocity = contact_velocity - normal_velocity * n;
-  const Real viscous_coefficient = Real(law.gamma_t) * root_overlap;
-  const Real speed_t = sqrt(dot(tangential_velocity, tangential_velocity));
-  const Real viscous = viscous_coefficient * speed_t;
-  const Real coulomb = Real(law.mu) * fabs(normal);
-  // Where the cap binds, |v_t| > 0 is guaranteed (viscous > coulomb >= 0).
-  const Real coefficient = select(viscous > coulomb, coulomb / speed_t, viscous_coefficient);
-  const Vec3<Real> tangential = -(coefficient * tangential_velocity);
+  Real normal = elastic;
+  if constexpr (NormalDamping) {
+    normal = elastic - Real(law.gamma_n) * root_overlap * normal_velocity;
+    if (law.clamp) normal = fmax(normal, Real(0.0));
+  }
 
   ContactResponse<Real> response;
   response.normal_force = normal;
-  response.tangential_force = tangential;
   response.elastic_force = elastic;
   response.elastic_energy = Real(0.4) * elastic * overlap;
+  if constexpr (Tangential) {
+    // Viscous tangential force, capped by Coulomb: |F_t| = min(gamma_t sqrt(a) |v_t|, mu |F_n|).
+    const Vec3<Real> tangential_velocity = contact_velocity - normal_velocity * n;
+    const Real viscous_coefficient = Real(law.gamma_t) * root_overlap;
+    const Real speed_t = sqrt(dot(tangential_velocity, tangential_velocity));
+    const Real viscous = viscous_coefficient * speed_t;
+    const Real coulomb = Real(law.mu) * fabs(normal);
+    // Where the cap binds, |v_t| > 0 is guaranteed (viscous > coulomb >= 0).
+    const Real coefficient = select(viscous > coulomb, coulomb / speed_t, viscous_coefficient);
+    response.tangential_force = -(coefficient * tangential_velocity);
+  } else {
+    response.tangential_force = {Real(0.0), Real(0.0), Real(0.0)};
+  }
   return response;
 }
 

@@ -33,6 +33,10 @@ class NeighborList {
   const std::int32_t* neighbors() const { return neighbors_.data(); }
   const std::vector<std::int32_t>& wall_candidates(Wall w) const { return wall_candidates_[static_cast<int>(w)]; }
   double skin() const { return skin_; }
+  // Box-frame positions at the last build, by slot.
+  const double* reference_x() const { return reference_x_.data(); }
+  const double* reference_y() const { return reference_y_.data(); }
+  const double* reference_z() const { return reference_z_.data(); }
   std::size_t builds() const { return builds_; }
   std::size_t memory_bytes() const;
 

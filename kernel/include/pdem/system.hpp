@@ -23,6 +23,10 @@
 
 namespace pdem {
 
+struct ChannelWork;
+using ForceKernel = void (*)(const ContactParameters&, const BoxGeometry&, double, double, const NeighborList&,
+                             ParticleArrays&, ForceEvaluation&);
+
 struct SystemConfig {
   BoxGeometry box;
   ContactParameters contact;
@@ -36,6 +40,10 @@ struct SystemConfig {
   double max_impact_speed = 10.0;
   // Keep the energy ledger (PHYSICS.md section 4); off, a step does no bookkeeping.
   bool ledger = true;
+  // Use the force kernel specialised to the contact law (no damping term when
+  // gamma_n = 0, no tangential force or rotation when gamma_t or mu is 0);
+  // false: the general kernel, which computes every term (the reference).
+  bool specialize = true;
 };
 
 struct ParticleState {
@@ -106,14 +114,15 @@ class System {
   void refresh_forces();  // evaluates forces at the current state if anything changed since
   void evaluate_forces();
   void rebuild_neighbors();
-  void drift_and_predict(double dt);
-  void correct_velocities(double dt);
-  void book_transfers(double dt, const ForceEvaluation& start, double wall_height_start);
+  void book_transfers(const ChannelWork& work, const ForceEvaluation& start, double wall_height_start);
   void check_inside_box();
+  [[noreturn]] void report_outside(std::int64_t slot);
   void check_time_step(double dt);
   [[noreturn]] void fail(const std::string& message);
 
   SystemConfig config_;
+  ForceKernel force_kernel_;
+  bool rotation_;  // integrate spins (there is a tangential force)
   ParticleArrays particles_;
   NeighborList neighbors_;
   std::vector<std::int32_t> slot_of_id_;
