@@ -13,6 +13,7 @@ namespace {
 void shaken_box_step(benchmark::State& state) {
   pdem::SystemConfig config;  // the paper's box and contact law
   config.ledger = state.range(0) != 0;
+  config.instruction_set = static_cast<pdem::InstructionSet>(state.range(1));
   pdem::System system(config);
   pdem::testing::add_random_grains(system, 250, 0.003, 9.08e-4, 1.05, 0.3, 50.0, 1);
   const double dt = 1e-6, amplitude = 0.0045, omega = 2 * std::numbers::pi * 15.0;
@@ -28,7 +29,7 @@ void shaken_box_step(benchmark::State& state) {
   state.counters["time_per_particle_step"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * 250.0, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(shaken_box_step)->ArgName("ledger")->Arg(1)->Arg(0);
+BENCHMARK(shaken_box_step)->ArgNames({"ledger", "isa"})->ArgsProduct({{1, 0}, {1, 2, 3}});
 
 }  // namespace
 

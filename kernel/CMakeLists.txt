@@ -5,6 +5,9 @@ add_library(pdem_kernel
   src/validation.cpp
   src/particles.cpp
   src/integrator.cpp
+  src/dispatch.cpp
+  src/simd_forces_avx2.cpp
+  src/simd_forces_avx512.cpp
 )
 add_library(pdem::kernel ALIAS pdem_kernel)
 set_target_properties(pdem_kernel PROPERTIES OUTPUT_NAME pdem_kernel EXPORT_NAME kernel)
@@ -14,6 +17,10 @@ target_include_directories(pdem_kernel PUBLIC
 target_compile_features(pdem_kernel PUBLIC cxx_std_20)
 # OpenMP SIMD directives only (no runtime): the particle loops vectorise.
 target_compile_options(pdem_kernel PRIVATE ${PDEM_WARNINGS} -fopenmp-simd)
+# One translation unit per instruction set; dispatch.cpp picks at run time.
+# GCC 12 warns falsely (maybe-uninitialized) inside its own AVX-512 intrinsic headers.
+set_source_files_properties(src/simd_forces_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-Wno-maybe-uninitialized")
+set_source_files_properties(src/simd_forces_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mfma;-Wno-maybe-uninitialized")
 if(PDEM_NATIVE)
   target_compile_options(pdem_kernel PRIVATE -march=native)
 endif()

@@ -13,6 +13,7 @@
 #include "collision.hpp"
 #include "commands.hpp"
 #include "pdem/error.hpp"
+#include "pdem/instruction_set.hpp"
 #include "scene.hpp"
 
 namespace {
@@ -67,7 +68,9 @@ void print_collision(const pdem::damper::CollisionSetup& s, const pdem::damper::
 
 int main(int argc, char** argv) {
   CLI::App app{"pdem: discrete element simulation of particle dampers"};
-  app.set_version_flag("--version", std::string("pdem 0.1.0 (scalar reference kernel)"));
+  app.set_version_flag("--version", std::string("pdem 0.1.0; force kernel: ") +
+                                        pdem::instruction_set_name(pdem::detect_instruction_set()) +
+                                        " (the widest of scalar, avx2, avx512 this processor supports)");
   app.require_subcommand(1);
 
   // pdem collide

@@ -75,6 +75,9 @@ void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor
     }
     offsets_[i + 1] = static_cast<std::int32_t>(neighbors_.size());
   }
+  // Padding, so that a vector kernel may load a full register of indices
+  // from any offset: valid slots (0), masked off by the kernel.
+  neighbors_.insert(neighbors_.end(), simd_block, 0);
 
   for (auto& candidates : wall_candidates_) candidates.clear();
   reference_x_.resize(n), reference_y_.resize(n), reference_z_.resize(n);

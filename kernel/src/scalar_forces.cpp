@@ -2,24 +2,10 @@
 
 #include <cmath>
 
+#include "wall_contacts.hpp"
+
 namespace pdem {
 namespace {
-
-struct WallPlane {
-  Vec3<double> normal;  // inward, towards the grains
-  double offset;        // plane: normal . r = offset
-};
-
-std::array<WallPlane, wall_count> wall_planes(const BoxGeometry& box, double floor_z) {
-  return {{
-      {{1.0, 0.0, 0.0}, 0.0},
-      {{-1.0, 0.0, 0.0}, -box.length_x},
-      {{0.0, 1.0, 0.0}, 0.0},
-      {{0.0, -1.0, 0.0}, -box.length_y},
-      {{0.0, 0.0, 1.0}, floor_z},
-      {{0.0, 0.0, -1.0}, -(floor_z + box.height)},
-  }};
-}
 
 template <bool NormalDamping, bool Tangential, bool Ledger>
 void evaluate_forces(const ContactParameters& law, const BoxGeometry& box, double floor_z, double floor_vz,
@@ -83,61 +69,18 @@ void evaluate_forces(const ContactParameters& law, const BoxGeometry& box, doubl
     }
   }
 
-  // Grain-wall contacts: the wall is rigid and massive, moving at (0, 0, floor_vz).
-  const Vec3<double> wall_velocity{0.0, 0.0, floor_vz};
-  const auto planes = wall_planes(box, floor_z);
-  for (int w = 0; w < wall_count; ++w) {
-    const WallPlane& plane = planes[w];
-    WallLoad& load = result.wall_loads[w];
-    for (const std::int32_t i : neighbors.wall_candidates(static_cast<Wall>(w))) {
-      const Vec3<double> ri{p.x[i], p.y[i], p.z[i]};
-      const double overlap = p.radius[i] - (dot(ri, plane.normal) - plane.offset);
-      if (overlap <= 0.0) continue;
-      const double arm = p.radius[i] - 2.0 * arm_fraction * overlap;
-      const Vec3<double> wi{p.wx[i], p.wy[i], p.wz[i]};
-      const Vec3<double> contact_velocity =
-          (Vec3<double>{p.vx[i], p.vy[i], p.vz[i]} - wall_velocity) - arm * cross(wi, plane.normal);
-      const auto c = contact_response<double, NormalDamping, Tangential>(law, overlap, plane.normal, contact_velocity);
-      const Vec3<double> force = c.normal_force * plane.normal + c.tangential_force;
-      p.fx[i] += force.x, p.fy[i] += force.y, p.fz[i] += force.z;
-      if constexpr (Tangential) {
-        const Vec3<double> torque = -arm * cross(plane.normal, c.tangential_force);
-        p.tx[i] += torque.x, p.ty[i] += torque.y, p.tz[i] += torque.z;
-      }
-      load.force = load.force - force;
-      const Vec3<double> collision = (c.normal_force - c.elastic_force) * plane.normal;
-      result.contact_energy += c.elastic_energy;
-      result.wall_force_z += force.z;
-      result.wall_collision_force_z += collision.z;
-      result.wall_friction_force_z += c.tangential_force.z;
-      if constexpr (Ledger) {
-        ch.collision_wall_x[i] += collision.x, ch.collision_wall_y[i] += collision.y;
-        ch.collision_wall_z[i] += collision.z;
-        ch.friction_wall_x[i] += c.tangential_force.x, ch.friction_wall_y[i] += c.tangential_force.y;
-        ch.friction_wall_z[i] += c.tangential_force.z;
-      }
-      const double fraction = overlap / p.radius[i];
-      if (fraction > result.deepest_overlap_fraction) {
-        result.deepest_overlap_fraction = fraction;
-        result.deepest_slot = i;
-        result.deepest_other = -1 - w;
-      }
-    }
-    load.power = dot(load.force, wall_velocity);
-  }
+  add_wall_contacts<NormalDamping, Tangential, Ledger>(law, box, floor_z, floor_vz, neighbors, p, result);
 }
-
 
 }  // namespace
 
-ForceKernel select_force_kernel(const ContactParameters& law, bool ledger, bool specialize) {
-  const bool damping = !specialize || law.gamma_n > 0.0;
-  const bool tangential = !specialize || law.has_tangential_force();
-  // The general kernel (all features, the reference) is the <true, true, ledger> instance.
-  if (damping && tangential) return ledger ? evaluate_forces<true, true, true> : evaluate_forces<true, true, false>;
-  if (damping) return ledger ? evaluate_forces<true, false, true> : evaluate_forces<true, false, false>;
-  if (tangential) return ledger ? evaluate_forces<false, true, true> : evaluate_forces<false, true, false>;
-  return ledger ? evaluate_forces<false, false, true> : evaluate_forces<false, false, false>;
+ForceKernel select_scalar_kernel(bool damping, bool tangential, bool ledger) {
+  const ForceKernel table[2][2][2] = {
+      {{evaluate_forces<false, false, false>, evaluate_forces<false, false, true>},
+       {evaluate_forces<false, true, false>, evaluate_forces<false, true, true>}},
+      {{evaluate_forces<true, false, false>, evaluate_forces<true, false, true>},
+       {evaluate_forces<true, true, false>, evaluate_forces<true, true, true>}}};
+  return table[damping][tangential][ledger];
 }
 
 }  // namespace pdem

@@ -7,6 +7,7 @@
 #include "pdem/box.hpp"
 #include "pdem/contact_law.hpp"
 #include "pdem/force_evaluation.hpp"
+#include "pdem/instruction_set.hpp"
 #include "pdem/neighbor_list.hpp"
 #include "pdem/particles.hpp"
 
@@ -18,8 +19,14 @@ namespace pdem {
 using ForceKernel = void (*)(const ContactParameters& law, const BoxGeometry& box, double floor_z, double floor_vz,
                              const NeighborList& neighbors, ParticleArrays& particles, ForceEvaluation& result);
 
-// The general kernel (specialize = false) or the instance for this law: no
-// damping term when gamma_n = 0, no tangential force when gamma_t or mu is 0.
-ForceKernel select_force_kernel(const ContactParameters& law, bool ledger, bool specialize);
+// The scalar instance for the features in use; with all of them, the general
+// (reference) kernel.
+ForceKernel select_scalar_kernel(bool damping, bool tangential, bool ledger);
+
+// The kernel for an instruction set (automatic: the widest available; throws
+// pdem::Error if the processor lacks it) and for this law: with specialize,
+// no damping term when gamma_n = 0 and no tangential force when gamma_t or mu
+// is 0; without, the general instance that computes every term.
+ForceKernel select_force_kernel(const ContactParameters& law, bool ledger, bool specialize, InstructionSet set);
 
 }  // namespace pdem

@@ -16,7 +16,9 @@ namespace pdem {
 System::System(const SystemConfig& config) : config_(config) {
   validate_config(config_);
   particles_.has_channels = config_.ledger;
-  force_kernel_ = select_force_kernel(config_.contact, config_.ledger, config_.specialize);
+  instruction_set_ = config_.instruction_set == InstructionSet::automatic ? detect_instruction_set()
+                                                                          : config_.instruction_set;
+  force_kernel_ = select_force_kernel(config_.contact, config_.ledger, config_.specialize, instruction_set_);
   rotation_ = !config_.specialize || config_.contact.has_tangential_force();
 }
 

@@ -28,7 +28,7 @@ class NeighborList {
   // True when some grain has moved more than skin/2 since the last build.
   bool needs_rebuild(const ParticleArrays& particles, double floor_z) const;
 
-  std::size_t pair_count() const { return neighbors_.size(); }  // stored entries (twice the pairs)
+  std::size_t pair_count() const { return offsets_.empty() ? 0 : offsets_.back(); }  // entries (twice the pairs)
   const std::int32_t* offsets() const { return offsets_.data(); }
   const std::int32_t* neighbors() const { return neighbors_.data(); }
   const std::vector<std::int32_t>& wall_candidates(Wall w) const { return wall_candidates_[static_cast<int>(w)]; }

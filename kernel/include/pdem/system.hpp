@@ -16,6 +16,7 @@
 #include "pdem/compensated_sum.hpp"
 #include "pdem/contact_law.hpp"
 #include "pdem/force_evaluation.hpp"
+#include "pdem/instruction_set.hpp"
 #include "pdem/ledger.hpp"
 #include "pdem/neighbor_list.hpp"
 #include "pdem/particles.hpp"
@@ -44,6 +45,9 @@ struct SystemConfig {
   // gamma_n = 0, no tangential force or rotation when gamma_t or mu is 0);
   // false: the general kernel, which computes every term (the reference).
   bool specialize = true;
+  // The force kernel's vector instructions; automatic picks the widest the
+  // processor has (cpuid). The scalar kernel is the reference.
+  InstructionSet instruction_set = InstructionSet::automatic;
 };
 
 struct ParticleState {
@@ -108,6 +112,8 @@ class System {
   std::int64_t steps() const { return steps_; }
   std::size_t neighbor_list_builds() const { return neighbors_.builds(); }
   const SystemConfig& config() const { return config_; }
+  // The instruction set the force kernel runs with (never automatic).
+  InstructionSet instruction_set() const { return instruction_set_; }
 
  private:
   std::int32_t slot_of(std::int32_t id) const;
@@ -121,6 +127,7 @@ class System {
   [[noreturn]] void fail(const std::string& message);
 
   SystemConfig config_;
+  InstructionSet instruction_set_;
   ForceKernel force_kernel_;
   bool rotation_;  // integrate spins (there is a tangential force)
   ParticleArrays particles_;

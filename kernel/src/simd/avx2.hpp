@@ -1,0 +1,57 @@
+#pragma once
+// Four doubles in an AVX2 register, with the operations the contact law
+// (contact_law.hpp) and the vector force loop (simd_forces.hpp) use. Include
+// only in translation units compiled for AVX2 (-mavx2).
+
+#include <immintrin.h>
+
+#include <cstdint>
+
+namespace pdem::simd_avx2 {
+
+struct Mask {
+  __m256d bits;  // all ones or all zeros per lane
+  friend Mask operator&(Mask a, Mask b) { return {_mm256_and_pd(a.bits, b.bits)}; }
+};
+
+struct Real {
+  static constexpr int width = 4;
+  __m256d v;
+  Real() = default;
+  Real(__m256d x) : v(x) {}
+  explicit Real(double x) : v(_mm256_set1_pd(x)) {}
+  static Real gather(const double* base, const std::int32_t* index) {
+    // The masked form with a defined source (the plain one trips GCC 12's
+    // maybe-uninitialized warning).
+    const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+    return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, _mm_loadu_si128(reinterpret_cast<const __m128i*>(index)),
+                                    all, 8);
+  }
+  static Mask first(int lanes) {
+    return {_mm256_cmp_pd(_mm256_set_pd(3.0, 2.0, 1.0, 0.0), _mm256_set1_pd(lanes), _CMP_LT_OQ)};
+  }
+};
+
+inline Real operator+(Real a, Real b) { return _mm256_add_pd(a.v, b.v); }
+inline Real operator-(Real a, Real b) { return _mm256_sub_pd(a.v, b.v); }
+inline Real operator*(Real a, Real b) { return _mm256_mul_pd(a.v, b.v); }
+inline Real operator/(Real a, Real b) { return _mm256_div_pd(a.v, b.v); }
+inline Real operator-(Real a) { return _mm256_sub_pd(_mm256_setzero_pd(), a.v); }
+inline Mask operator>(Real a, Real b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)}; }
+inline Mask operator<(Real a, Real b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
+inline Real sqrt(Real a) { return _mm256_sqrt_pd(a.v); }
+inline Real fmax(Real a, Real b) { return _mm256_max_pd(a.v, b.v); }
+inline Real fmin(Real a, Real b) { return _mm256_min_pd(a.v, b.v); }
+inline Real fabs(Real a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v); }
+inline Real select(Mask m, Real if_true, Real if_false) { return _mm256_blendv_pd(if_false.v, if_true.v, m.bits); }
+inline bool none(Mask m) { return _mm256_movemask_pd(m.bits) == 0; }
+inline double sum(Real a) {
+  const __m128d pair = _mm_add_pd(_mm256_castpd256_pd128(a.v), _mm256_extractf128_pd(a.v, 1));
+  return _mm_cvtsd_f64(_mm_add_sd(pair, _mm_unpackhi_pd(pair, pair)));
+}
+inline double largest(Real a) {
+  const __m128d pair = _mm_max_pd(_mm256_castpd256_pd128(a.v), _mm256_extractf128_pd(a.v, 1));
+  return _mm_cvtsd_f64(_mm_max_sd(pair, _mm_unpackhi_pd(pair, pair)));
+}
+
+}  // namespace pdem::simd_avx2

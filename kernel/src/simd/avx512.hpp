@@ -1,0 +1,48 @@
+#pragma once
+// Eight doubles in an AVX-512 register, with the operations the contact law
+// (contact_law.hpp) and the vector force loop (simd_forces.hpp) use. Include
+// only in translation units compiled for AVX-512 (-mavx512f).
+
+#include <immintrin.h>
+
+#include <cstdint>
+
+namespace pdem::simd_avx512 {
+
+struct Mask {
+  __mmask8 bits;
+  friend Mask operator&(Mask a, Mask b) { return {static_cast<__mmask8>(a.bits & b.bits)}; }
+};
+
+struct Real {
+  static constexpr int width = 8;
+  __m512d v;
+  Real() = default;
+  Real(__m512d x) : v(x) {}
+  explicit Real(double x) : v(_mm512_set1_pd(x)) {}
+  static Real gather(const double* base, const std::int32_t* index) {
+    // The masked form with a defined source (the plain one trips GCC 12's
+    // maybe-uninitialized warning).
+    return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xff,
+                                    _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)), base, 8);
+  }
+  static Mask first(int lanes) { return {static_cast<__mmask8>((1u << lanes) - 1u)}; }
+};
+
+inline Real operator+(Real a, Real b) { return _mm512_add_pd(a.v, b.v); }
+inline Real operator-(Real a, Real b) { return _mm512_sub_pd(a.v, b.v); }
+inline Real operator*(Real a, Real b) { return _mm512_mul_pd(a.v, b.v); }
+inline Real operator/(Real a, Real b) { return _mm512_div_pd(a.v, b.v); }
+inline Real operator-(Real a) { return _mm512_sub_pd(_mm512_setzero_pd(), a.v); }
+inline Mask operator>(Real a, Real b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ)}; }
+inline Mask operator<(Real a, Real b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
+inline Real sqrt(Real a) { return _mm512_sqrt_pd(a.v); }
+inline Real fmax(Real a, Real b) { return _mm512_max_pd(a.v, b.v); }
+inline Real fmin(Real a, Real b) { return _mm512_min_pd(a.v, b.v); }
+inline Real fabs(Real a) { return _mm512_abs_pd(a.v); }
+inline Real select(Mask m, Real if_true, Real if_false) { return _mm512_mask_blend_pd(m.bits, if_false.v, if_true.v); }
+inline bool none(Mask m) { return m.bits == 0; }
+inline double sum(Real a) { return _mm512_reduce_add_pd(a.v); }
+inline double largest(Real a) { return _mm512_reduce_max_pd(a.v); }
+
+}  // namespace pdem::simd_avx512

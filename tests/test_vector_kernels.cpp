@@ -1,0 +1,101 @@
+// The vector force kernels (AVX2, AVX-512) against the scalar kernel: forces,
+// torques, every ledger channel and the contact energy, on random dense,
+// spinning configurations against moving walls, for every feature instance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "pdem/instruction_set.hpp"
+#include "random_grains.hpp"
+
+namespace {
+
+using pdem::InstructionSet;
+
+struct Snapshot {
+  std::vector<pdem::Vec3<double>> force, torque;
+  pdem::EnergyLedger ledger;
+  std::vector<pdem::ParticleState> grains;
+};
+
+// 150 grains packed so densely that the largest overlap slightly, shaken for
+// 2000 steps; the forces at the end and the ledger over the run.
+Snapshot run(InstructionSet set, const pdem::ContactParameters& law, bool ledger = true) {
+  pdem::SystemConfig config;
+  config.box = {0.03, 0.03, 0.04};
+  config.contact = law;
+  config.instruction_set = set;
+  config.ledger = ledger;
+  pdem::System system(config);
+  pdem::testing::add_random_grains(system, 150, 0.0025, 6e-4, 0.998, 0.5, 80.0, 17, 0.0, 0.1);
+  const double dt = 2e-7, amplitude = 0.002, omega = 2 * std::numbers::pi * 40;
+  for (int k = 1; k <= 2000; ++k)
+    system.step(dt, amplitude * (std::cos(omega * k * dt) - 1.0), -amplitude * omega * std::sin(omega * k * dt));
+  Snapshot s;
+  s.ledger = system.ledger();
+  for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) {
+    s.force.push_back(system.contact_force(id));
+    s.torque.push_back(system.contact_torque(id));
+    s.grains.push_back(system.particle(id));
+  }
+  return s;
+}
+
+double norm(const pdem::Vec3<double>& v) { return std::sqrt(dot(v, v)); }
+
+void expect_agree(const Snapshot& scalar, const Snapshot& vector, const char* what) {
+  // The vector kernels sum a grain's contacts in another order and fuse
+  // multiply-adds: round-off differences (1e-16 relative per operation),
+  // amplified by the chaotic dynamics over 2000 steps of dense contacts to
+  // about 1e-9 of the typical force; the ledger channels to 1e-9 of the throughput.
+  double force_scale = 0, torque_scale = 0;
+  for (std::size_t i = 0; i < scalar.force.size(); ++i)
+    force_scale = std::max(force_scale, norm(scalar.force[i])), torque_scale = std::max(torque_scale, norm(scalar.torque[i]));
+  ASSERT_GT(force_scale, 0.0);
+  for (std::size_t i = 0; i < scalar.force.size(); ++i) {
+    EXPECT_LT(norm(scalar.force[i] - vector.force[i]), 1e-7 * force_scale) << what << " grain " << i;
+    EXPECT_LT(norm(scalar.torque[i] - vector.torque[i]), 1e-7 * torque_scale + 1e-300) << what << " grain " << i;
+    EXPECT_LT(norm(scalar.grains[i].position - vector.grains[i].position), 1e-12) << what << " grain " << i;
+  }
+  const double scale = 1e-9 * scalar.ledger.throughput() + 1e-300;
+  EXPECT_NEAR(scalar.ledger.collision_grain, vector.ledger.collision_grain, scale) << what;
+  EXPECT_NEAR(scalar.ledger.collision_wall, vector.ledger.collision_wall, scale) << what;
+  EXPECT_NEAR(scalar.ledger.friction_grain, vector.ledger.friction_grain, scale) << what;
+  EXPECT_NEAR(scalar.ledger.friction_wall, vector.ledger.friction_wall, scale) << what;
+  EXPECT_NEAR(scalar.ledger.wall_work, vector.ledger.wall_work, scale) << what;
+  EXPECT_NEAR(scalar.ledger.contact_elastic, vector.ledger.contact_elastic, 1e-9 * scalar.ledger.stored() + 1e-300) << what;
+}
+
+void check_all_instances(InstructionSet set) {
+  if (!pdem::instruction_set_supported(set)) GTEST_SKIP() << pdem::instruction_set_name(set) << " not available here";
+  pdem::ContactParameters paper;
+  pdem::ContactParameters no_friction = paper;
+  no_friction.gamma_t = 0.0;
+  pdem::ContactParameters elastic_normal = paper;
+  elastic_normal.gamma_n = 0.0;
+  pdem::ContactParameters elastic = no_friction;
+  elastic.gamma_n = 0.0;
+  pdem::ContactParameters contact_point_arm = paper;
+  contact_point_arm.torque_arm = pdem::TorqueArm::contact_point;
+  contact_point_arm.clamp = false;
+  for (const auto& [law, name] : {std::pair{paper, "paper law"}, std::pair{no_friction, "gamma_t = 0"},
+                                  std::pair{elastic_normal, "gamma_n = 0"}, std::pair{elastic, "elastic"},
+                                  std::pair{contact_point_arm, "contact-point arm, no clamp"}}) {
+    expect_agree(run(InstructionSet::scalar, law), run(set, law), name);
+  }
+  const Snapshot without = run(set, paper, false), scalar = run(InstructionSet::scalar, paper, false);
+  for (std::size_t i = 0; i < scalar.force.size(); ++i)
+    EXPECT_LT(norm(scalar.grains[i].position - without.grains[i].position), 1e-12) << "ledger off, grain " << i;
+}
+
+TEST(VectorKernels, Avx512AgreesWithScalarKernel) { check_all_instances(InstructionSet::avx512); }
+TEST(VectorKernels, Avx2AgreesWithScalarKernel) { check_all_instances(InstructionSet::avx2); }
+
+TEST(VectorKernels, AutomaticPicksTheWidestSupportedSet) {
+  const pdem::System system{pdem::SystemConfig{}};
+  EXPECT_EQ(system.instruction_set(), pdem::detect_instruction_set());
+  EXPECT_NE(system.instruction_set(), InstructionSet::automatic);
+}
+
+}  // namespace
