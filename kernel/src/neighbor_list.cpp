@@ -49,10 +49,8 @@ void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor
   }
   for (int c = 0; c < grid.count(); ++c) cell_start_[c + 1] += cell_start_[c];
   order_.resize(n);
-  {
-    std::vector<std::int32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::int32_t>(i);
-  }
+  cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order_[cell_fill_[cell_of_[i]]++] = static_cast<std::int32_t>(i);
   p.permute(order_);
 
   offsets_.assign(n + 1, 0);

@@ -34,7 +34,10 @@ std::int32_t System::add_particle(const ParticleState& state) {
   const auto id = static_cast<std::int32_t>(slot);
   particles_.id[slot] = id;
   slot_of_id_.push_back(id);
-  set_particle(id, state);
+  write_particle(slot, state);
+  max_radius_ = std::max(max_radius_, state.radius);
+  min_mass_ = slot == 0 ? state.mass : std::min(min_mass_, state.mass);
+  update_limits();
   return id;
 }
 
@@ -63,6 +66,26 @@ ParticleState System::particle(std::int32_t id) const {
 void System::set_particle(std::int32_t id, const ParticleState& state) {
   const std::int32_t s = slot_of(id);
   validate_particle(state, config_, floor_z_);
+  write_particle(static_cast<std::size_t>(s), state);
+  // The extremes set the cell size, the skin and the time-step limit.
+  const ParticleArrays& p = particles_;
+  max_radius_ = 0.0;
+  min_mass_ = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    max_radius_ = std::max(max_radius_, p.radius[i]);
+    min_mass_ = std::min(min_mass_, p.mass[i]);
+  }
+  update_limits();
+}
+
+void System::update_limits() {
+  skin_ = config_.skin_fraction * 2.0 * max_radius_;
+  accepted_dt_ = std::numeric_limits<double>::quiet_NaN();
+  forces_current_ = false;
+  neighbors_current_ = false;
+}
+
+void System::write_particle(std::size_t s, const ParticleState& state) {
   ParticleArrays& p = particles_;
   p.x[s] = state.position.x, p.y[s] = state.position.y, p.z[s] = state.position.z;
   p.vx[s] = state.velocity.x, p.vy[s] = state.velocity.y, p.vz[s] = state.velocity.z;
@@ -72,17 +95,6 @@ void System::set_particle(std::int32_t id, const ParticleState& state) {
   p.inv_mass[s] = 1.0 / state.mass;
   const double inertia = state.inertia > 0.0 ? state.inertia : 0.4 * state.mass * state.radius * state.radius;
   p.inv_inertia[s] = 1.0 / inertia;
-  // The extremes set the cell size, the skin and the time-step limit.
-  max_radius_ = 0.0;
-  min_mass_ = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    max_radius_ = std::max(max_radius_, p.radius[i]);
-    min_mass_ = std::min(min_mass_, p.mass[i]);
-  }
-  skin_ = config_.skin_fraction * 2.0 * max_radius_;
-  accepted_dt_ = std::numeric_limits<double>::quiet_NaN();
-  forces_current_ = false;
-  neighbors_current_ = false;
 }
 
 void System::set_floor(double height, double velocity) {

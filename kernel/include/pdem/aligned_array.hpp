@@ -37,10 +37,11 @@ class AlignedArray {
   }
   ~AlignedArray() { std::free(data_); }
 
-  // Resizes to hold n entries (capacity padded); keeps the first min(n, size)
+  // Resizes to hold n entries (capacity padded, grown geometrically so that
+  // adding grains one by one stays linear); keeps the first min(n, size)
   // values, zero-fills the rest including the padding.
   void resize(std::size_t n) {
-    const std::size_t capacity = padded_length(n);
+    const std::size_t capacity = n == 0 ? 0 : std::max(padded_length(n), n > capacity_ ? 2 * capacity_ : capacity_);
     if (capacity != capacity_) {
       T* fresh = nullptr;
       if (capacity > 0) {

@@ -46,7 +46,7 @@ class NeighborList {
   std::array<std::vector<std::int32_t>, wall_count> wall_candidates_;
   AlignedArray<double> reference_x_, reference_y_, reference_z_;  // box-frame positions at the build
   // Binning scratch, kept to avoid allocation at each build.
-  std::vector<std::int32_t> cell_of_, cell_start_, order_;
+  std::vector<std::int32_t> cell_of_, cell_start_, cell_fill_, order_;
   double skin_ = 0.0;
   std::size_t builds_ = 0;
 };

@@ -77,6 +77,10 @@ struct ParticleArrays {
 
   // Reorders every array so that new slot s holds what old slot order[s] held.
   void permute(const std::vector<std::int32_t>& order);
+
+ private:
+  AlignedArray<double> scratch_;
+  AlignedArray<std::int32_t> id_scratch_;
 };
 
 }  // namespace pdem

@@ -117,6 +117,8 @@ class System {
 
  private:
   std::int32_t slot_of(std::int32_t id) const;
+  void write_particle(std::size_t slot, const ParticleState& state);
+  void update_limits();  // after a grain changed: skin, time-step check, lists and forces
   void refresh_forces();  // evaluates forces at the current state if anything changed since
   void evaluate_forces();
   void rebuild_neighbors();
