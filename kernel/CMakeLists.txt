@@ -15,8 +15,9 @@ target_include_directories(pdem_kernel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(pdem_kernel PUBLIC cxx_std_20)
-# OpenMP SIMD directives only (no runtime): the particle loops vectorise.
-target_compile_options(pdem_kernel PRIVATE ${PDEM_WARNINGS} -fopenmp-simd)
+find_package(OpenMP REQUIRED)
+target_link_libraries(pdem_kernel PUBLIC OpenMP::OpenMP_CXX)
+target_compile_options(pdem_kernel PRIVATE ${PDEM_WARNINGS})
 # One translation unit per instruction set; dispatch.cpp picks at run time.
 # GCC 12 warns falsely (maybe-uninitialized) inside its own AVX-512 intrinsic headers.
 set_source_files_properties(src/simd_forces_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-Wno-maybe-uninitialized")

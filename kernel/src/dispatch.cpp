@@ -20,7 +20,7 @@ namespace {
 // few grains touch them) and the ledger's wall channels.
 template <InstructionSet Set, bool NormalDamping, bool Tangential, bool Ledger>
 void evaluate_forces_vector(const ContactParameters& law, const BoxGeometry& box, double floor_z, double floor_vz,
-                            const NeighborList& neighbors, ParticleArrays& p, ForceEvaluation& result) {
+                            const NeighborList& neighbors, ParticleArrays& p, ForceEvaluation& result, int threads) {
   static const GrainKernel grains = Set == InstructionSet::avx512
                                         ? select_avx512_grain_kernel(NormalDamping, Tangential, Ledger)
                                         : select_avx2_grain_kernel(NormalDamping, Tangential, Ledger);
@@ -31,7 +31,7 @@ void evaluate_forces_vector(const ContactParameters& law, const BoxGeometry& box
                            p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data(),
                            ch.collision_grain_x.data(), ch.collision_grain_y.data(), ch.collision_grain_z.data(),
                            ch.friction_grain_x.data(), ch.friction_grain_y.data(), ch.friction_grain_z.data(),
-                           law.arm_overlap_fraction()};
+                           law.arm_overlap_fraction(), threads};
   result = ForceEvaluation{};
   const GrainTotals totals = grains(law, arrays);
   result.contact_energy = totals.contact_energy;

@@ -1,7 +1,8 @@
 #pragma once
 // The particle loops of a velocity-Verlet step, each one fused pass over the
 // structure-of-arrays data (written so that the compiler vectorises them),
-// specialised on rotation (none without tangential forces) and the ledger.
+// specialised on rotation (none without tangential forces) and the ledger,
+// threaded over grains for large systems (threading.hpp).
 
 #include <cstdint>
 
@@ -21,7 +22,7 @@ struct DriftReport {
 // whether all are inside the box with its floor at floor_z_end.
 template <bool Rotation>
 DriftReport drift(ParticleArrays& p, double dt, double gravity, const BoxGeometry& box, double floor_z_end,
-                  const NeighborList& neighbors);
+                  const NeighborList& neighbors, int threads);
 
 // Per-step works of the ledger channels on the grains, J (PHYSICS.md section 4).
 struct ChannelWork {
@@ -31,6 +32,6 @@ struct ChannelWork {
 // v(t + dt) = predicted + dt/2 (a(t + dt) - a(t)), the same for spin; with
 // the ledger, returns each channel's work over the step (see System::step).
 template <bool Rotation, bool Ledger>
-ChannelWork kick(ParticleArrays& p, double dt, double gravity);
+ChannelWork kick(ParticleArrays& p, double dt, double gravity, int threads);
 
 }  // namespace pdem

@@ -9,7 +9,7 @@ namespace {
 
 template <bool NormalDamping, bool Tangential, bool Ledger>
 void evaluate_forces(const ContactParameters& law, const BoxGeometry& box, double floor_z, double floor_vz,
-                     const NeighborList& neighbors, ParticleArrays& p, ForceEvaluation& result) {
+                     const NeighborList& neighbors, ParticleArrays& p, ForceEvaluation& result, int /*threads: serial*/) {
   result = ForceEvaluation{};
   const std::size_t n = p.size();
   const double arm_fraction = law.arm_overlap_fraction();

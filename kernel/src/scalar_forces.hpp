@@ -17,7 +17,8 @@ namespace pdem {
 // the contact forces and torques at the current positions and velocities; the
 // box floor is at floor_z moving at floor_vz.
 using ForceKernel = void (*)(const ContactParameters& law, const BoxGeometry& box, double floor_z, double floor_vz,
-                             const NeighborList& neighbors, ParticleArrays& particles, ForceEvaluation& result);
+                             const NeighborList& neighbors, ParticleArrays& particles, ForceEvaluation& result,
+                             int threads);
 
 // The scalar instance for the features in use; with all of them, the general
 // (reference) kernel.

@@ -14,6 +14,7 @@
 #include <cstdint>
 
 #include "pdem/contact_law.hpp"
+#include "threading.hpp"
 
 namespace pdem {
 
@@ -26,7 +27,9 @@ struct GrainArrays {
   // Ledger channels (grain-grain parts); unused without the ledger.
   double *collision_x, *collision_y, *collision_z, *friction_x, *friction_y, *friction_z;
   double arm_fraction;
+  int threads;  // OpenMP threads over grains (1: none)
 };
+
 
 struct GrainTotals {
   double contact_energy;
@@ -42,65 +45,90 @@ GrainTotals grain_forces_simd(const ContactParameters& law, const GrainArrays& a
   constexpr int width = Real::width;
   const Real arm_fraction(a.arm_fraction);
   const Real zero(0.0), one(1.0);
+  // The grains [first, last): each writes only its own force and torque.
+  auto grain_range = [&](std::int64_t first, std::int64_t last) {
+    GrainTotals totals{0.0, 0.0, -1};
+    for (std::int64_t i = first; i < last; ++i) {
+      const V ri{Real(a.x[i]), Real(a.y[i]), Real(a.z[i])};
+      const Real radius_i(a.radius[i]);
+      V force{zero, zero, zero}, torque{zero, zero, zero}, collision{zero, zero, zero}, friction{zero, zero, zero};
+      Real energy = zero, fraction = zero;
+      const std::int32_t end = a.offsets[i + 1];
+      for (std::int32_t k = a.offsets[i]; k < end; k += width) {
+        const std::int32_t* j = a.neighbors + k;
+        const V rj{Real::gather(a.x, j), Real::gather(a.y, j), Real::gather(a.z, j)};
+        const Real radius_j = Real::gather(a.radius, j);
+        const V separation = ri - rj;
+        const Real distance_squared = dot(separation, separation);
+        const Real contact_distance = radius_i + radius_j;
+        const int lanes = end - k < width ? end - k : width;
+        const auto touching = Real::first(lanes) & (distance_squared < contact_distance * contact_distance);
+        if (none(touching)) continue;
+        // Lanes without contact get a harmless unit distance and zero overlap.
+        const Real distance = sqrt(select(touching, distance_squared, one));
+        const V normal = (one / distance) * separation;
+        const Real overlap = select(touching, contact_distance - distance, zero);
+        V contact_velocity{zero, zero, zero};
+        if constexpr (NormalDamping || Tangential) {
+          const V vi{Real(a.vx[i]), Real(a.vy[i]), Real(a.vz[i])};
+          contact_velocity = vi - V{Real::gather(a.vx, j), Real::gather(a.vy, j), Real::gather(a.vz, j)};
+        }
+        Real arm_i = radius_i;
+        if constexpr (Tangential) {
+          // The spin term is normal to n: it matters only to the tangential force.
+          arm_i = radius_i - arm_fraction * overlap;
+          const Real arm_j = radius_j - arm_fraction * overlap;
+          const V wi{Real(a.wx[i]), Real(a.wy[i]), Real(a.wz[i])};
+          const V wj{Real::gather(a.wx, j), Real::gather(a.wy, j), Real::gather(a.wz, j)};
+          contact_velocity = contact_velocity - cross(arm_i * wi + arm_j * wj, normal);
+        }
+        const auto c = contact_response<Real, NormalDamping, Tangential>(law, overlap, normal, contact_velocity);
+        const Real normal_force = select(touching, c.normal_force, zero);
+        force = force + normal_force * normal;
+        if constexpr (Tangential) {
+          const V tangential{select(touching, c.tangential_force.x, zero), select(touching, c.tangential_force.y, zero),
+                             select(touching, c.tangential_force.z, zero)};
+          force = force + tangential;
+          torque = torque - arm_i * cross(normal, tangential);
+          friction = friction + tangential;
+        }
+        if constexpr (NormalDamping)
+          collision = collision + (normal_force - select(touching, c.elastic_force, zero)) * normal;
+        energy = energy + select(touching, c.elastic_energy, zero);
+        fraction = fmax(fraction, overlap / fmin(radius_i, radius_j));
+      }
+      a.fx[i] = sum(force.x), a.fy[i] = sum(force.y), a.fz[i] = sum(force.z);
+      if constexpr (Tangential) a.tx[i] = sum(torque.x), a.ty[i] = sum(torque.y), a.tz[i] = sum(torque.z);
+      if constexpr (Ledger) {
+        a.collision_x[i] = sum(collision.x), a.collision_y[i] = sum(collision.y), a.collision_z[i] = sum(collision.z);
+        a.friction_x[i] = sum(friction.x), a.friction_y[i] = sum(friction.y), a.friction_z[i] = sum(friction.z);
+      }
+      // Each pair is visited from both sides: each visit books half its energy.
+      totals.contact_energy += 0.5 * sum(energy);
+      const double deepest_i = largest(fraction);
+      if (deepest_i > totals.deepest_overlap_fraction)
+        totals.deepest_overlap_fraction = deepest_i, totals.deepest_slot = i;
+    }
+    return totals;
+  };
+  // Threads take fixed, contiguous ranges of grains and keep their own
+  // totals, added in thread order: results depend on the thread count only.
+  GrainTotals partial[max_threads];
+  int team = 1;
+  const bool threaded = use_threads(a.threads, a.count);
+#pragma omp parallel num_threads(a.threads < max_threads ? a.threads : max_threads) if (threaded)
+  {
+#pragma omp single
+    team = omp_get_num_threads();
+    const int thread = omp_get_thread_num();
+    partial[thread] = grain_range(a.count * thread / team, a.count * (thread + 1) / team);
+  }
   GrainTotals totals{0.0, 0.0, -1};
-  for (std::int64_t i = 0; i < a.count; ++i) {
-    const V ri{Real(a.x[i]), Real(a.y[i]), Real(a.z[i])};
-    const Real radius_i(a.radius[i]);
-    V force{zero, zero, zero}, torque{zero, zero, zero}, collision{zero, zero, zero}, friction{zero, zero, zero};
-    Real energy = zero, fraction = zero;
-    const std::int32_t end = a.offsets[i + 1];
-    for (std::int32_t k = a.offsets[i]; k < end; k += width) {
-      const std::int32_t* j = a.neighbors + k;
-      const V rj{Real::gather(a.x, j), Real::gather(a.y, j), Real::gather(a.z, j)};
-      const Real radius_j = Real::gather(a.radius, j);
-      const V separation = ri - rj;
-      const Real distance_squared = dot(separation, separation);
-      const Real contact_distance = radius_i + radius_j;
-      const int lanes = end - k < width ? end - k : width;
-      const auto touching = Real::first(lanes) & (distance_squared < contact_distance * contact_distance);
-      if (none(touching)) continue;
-      // Lanes without contact get a harmless unit distance and zero overlap.
-      const Real distance = sqrt(select(touching, distance_squared, one));
-      const V normal = (one / distance) * separation;
-      const Real overlap = select(touching, contact_distance - distance, zero);
-      V contact_velocity{zero, zero, zero};
-      if constexpr (NormalDamping || Tangential) {
-        const V vi{Real(a.vx[i]), Real(a.vy[i]), Real(a.vz[i])};
-        contact_velocity = vi - V{Real::gather(a.vx, j), Real::gather(a.vy, j), Real::gather(a.vz, j)};
-      }
-      Real arm_i = radius_i;
-      if constexpr (Tangential) {
-        // The spin term is normal to n: it matters only to the tangential force.
-        arm_i = radius_i - arm_fraction * overlap;
-        const Real arm_j = radius_j - arm_fraction * overlap;
-        const V wi{Real(a.wx[i]), Real(a.wy[i]), Real(a.wz[i])};
-        const V wj{Real::gather(a.wx, j), Real::gather(a.wy, j), Real::gather(a.wz, j)};
-        contact_velocity = contact_velocity - cross(arm_i * wi + arm_j * wj, normal);
-      }
-      const auto c = contact_response<Real, NormalDamping, Tangential>(law, overlap, normal, contact_velocity);
-      const Real normal_force = select(touching, c.normal_force, zero);
-      force = force + normal_force * normal;
-      if constexpr (Tangential) {
-        const V tangential{select(touching, c.tangential_force.x, zero), select(touching, c.tangential_force.y, zero),
-                           select(touching, c.tangential_force.z, zero)};
-        force = force + tangential;
-        torque = torque - arm_i * cross(normal, tangential);
-        friction = friction + tangential;
-      }
-      if constexpr (NormalDamping) collision = collision + (normal_force - select(touching, c.elastic_force, zero)) * normal;
-      energy = energy + select(touching, c.elastic_energy, zero);
-      fraction = fmax(fraction, overlap / fmin(radius_i, radius_j));
-    }
-    a.fx[i] = sum(force.x), a.fy[i] = sum(force.y), a.fz[i] = sum(force.z);
-    if constexpr (Tangential) a.tx[i] = sum(torque.x), a.ty[i] = sum(torque.y), a.tz[i] = sum(torque.z);
-    if constexpr (Ledger) {
-      a.collision_x[i] = sum(collision.x), a.collision_y[i] = sum(collision.y), a.collision_z[i] = sum(collision.z);
-      a.friction_x[i] = sum(friction.x), a.friction_y[i] = sum(friction.y), a.friction_z[i] = sum(friction.z);
-    }
-    // Each pair is visited from both sides: each visit books half its energy.
-    totals.contact_energy += 0.5 * sum(energy);
-    const double deepest_i = largest(fraction);
-    if (deepest_i > totals.deepest_overlap_fraction) totals.deepest_overlap_fraction = deepest_i, totals.deepest_slot = i;
+  for (int t = 0; t < team; ++t) {
+    totals.contact_energy += partial[t].contact_energy;
+    if (partial[t].deepest_overlap_fraction > totals.deepest_overlap_fraction)
+      totals.deepest_overlap_fraction = partial[t].deepest_overlap_fraction,
+      totals.deepest_slot = partial[t].deepest_slot;
   }
   return totals;
 }

@@ -143,7 +143,7 @@ void System::rebuild_neighbors() {
 }
 
 void System::evaluate_forces() {
-  force_kernel_(config_.contact, config_.box, floor_z_, floor_vz_, neighbors_, particles_, latest_);
+  force_kernel_(config_.contact, config_.box, floor_z_, floor_vz_, neighbors_, particles_, latest_, config_.threads);
 }
 
 void System::refresh_forces() {
@@ -205,8 +205,10 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   const ForceEvaluation start = latest_;
   const double wall_height_start = floor_z_;
 
-  const DriftReport moved = rotation_ ? drift<true>(particles_, dt, config_.gravity, config_.box, floor_height_end, neighbors_)
-                                     : drift<false>(particles_, dt, config_.gravity, config_.box, floor_height_end, neighbors_);
+  const int threads = config_.threads;
+  const DriftReport moved =
+      rotation_ ? drift<true>(particles_, dt, config_.gravity, config_.box, floor_height_end, neighbors_, threads)
+                : drift<false>(particles_, dt, config_.gravity, config_.box, floor_height_end, neighbors_, threads);
   floor_z_ = floor_height_end;
   floor_vz_ = floor_velocity_end;
   time_ += dt;
@@ -219,9 +221,11 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   evaluate_forces();
   ChannelWork work;
   if (config_.ledger) {
-    work = rotation_ ? kick<true, true>(particles_, dt, config_.gravity) : kick<false, true>(particles_, dt, config_.gravity);
+    work = rotation_ ? kick<true, true>(particles_, dt, config_.gravity, threads)
+                     : kick<false, true>(particles_, dt, config_.gravity, threads);
   } else {
-    work = rotation_ ? kick<true, false>(particles_, dt, config_.gravity) : kick<false, false>(particles_, dt, config_.gravity);
+    work = rotation_ ? kick<true, false>(particles_, dt, config_.gravity, threads)
+                     : kick<false, false>(particles_, dt, config_.gravity, threads);
   }
   if (config_.ledger) book_transfers(work, start, wall_height_start);
 

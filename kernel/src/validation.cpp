@@ -53,6 +53,7 @@ void validate_config(const SystemConfig& c) {
   require_in_range("skin_fraction", c.skin_fraction, 0.0, 1.0, true);
   require_in_range("max_overlap_fraction", c.max_overlap_fraction, 0.0, 1.0, true);
   require_in_range("max_impact_speed", c.max_impact_speed, 0.0, infinity, true);
+  require_in_range("threads", c.threads, 1, 256);
 }
 
 void validate_particle(const ParticleState& p, const SystemConfig& c, double floor_z) {

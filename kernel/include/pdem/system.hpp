@@ -26,7 +26,7 @@ namespace pdem {
 
 struct ChannelWork;
 using ForceKernel = void (*)(const ContactParameters&, const BoxGeometry&, double, double, const NeighborList&,
-                             ParticleArrays&, ForceEvaluation&);
+                             ParticleArrays&, ForceEvaluation&, int);
 
 struct SystemConfig {
   BoxGeometry box;
@@ -48,6 +48,10 @@ struct SystemConfig {
   // The force kernel's vector instructions; automatic picks the widest the
   // processor has (cpuid). The scalar kernel is the reference.
   InstructionSet instruction_set = InstructionSet::automatic;
+  // OpenMP threads over grains for large systems (used from 4096 grains on,
+  // by the vector kernels and the integration; the scalar kernel is serial).
+  // Results depend on the thread count, never on scheduling.
+  int threads = 1;
 };
 
 struct ParticleState {

@@ -1,0 +1,51 @@
+// OpenMP over grains: two threads give the trajectory of one, bit for bit
+// (each grain's force is computed by one thread, from the same data), and the
+// ledger's sums differ only by the order of additions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "random_grains.hpp"
+
+namespace {
+
+struct Result {
+  std::vector<pdem::ParticleState> grains;
+  pdem::EnergyLedger ledger;
+};
+
+Result shaken_bed(int threads) {
+  pdem::SystemConfig config;
+  config.box = {0.08, 0.08, 0.12};
+  config.threads = threads;
+  pdem::System system(config);
+  pdem::testing::add_random_grains(system, 5000, 0.0025, 6e-4, 1.0, 0.3, 30.0, 4, 0.0, 0.1);
+  const double dt = 2e-7, amplitude = 0.001, omega = 2 * std::numbers::pi * 50;
+  for (int k = 1; k <= 300; ++k)
+    system.step(dt, amplitude * (std::cos(omega * k * dt) - 1.0), -amplitude * omega * std::sin(omega * k * dt));
+  Result r{{}, system.ledger()};
+  for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) r.grains.push_back(system.particle(id));
+  return r;
+}
+
+TEST(Threads, TwoThreadsReproduceOneThreadExactly) {
+  const Result one = shaken_bed(1), two = shaken_bed(2), again = shaken_bed(2);
+  ASSERT_EQ(one.grains.size(), 5000u);
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < one.grains.size(); ++i) {
+    const auto& a = one.grains[i];
+    const auto& b = two.grains[i];
+    differing += a.position.x != b.position.x || a.position.y != b.position.y || a.position.z != b.position.z ||
+                 a.velocity.x != b.velocity.x || a.angular_velocity.y != b.angular_velocity.y;
+  }
+  EXPECT_EQ(differing, 0u);
+  EXPECT_GT(one.ledger.collision_grain, 0.0);
+  EXPECT_NEAR(one.ledger.collision_grain, two.ledger.collision_grain, 1e-12 * one.ledger.collision_grain);
+  EXPECT_NEAR(one.ledger.friction_grain, two.ledger.friction_grain, 1e-12 * one.ledger.friction_grain);
+  // The same thread count gives the same numbers, run after run.
+  EXPECT_EQ(two.ledger.collision_grain, again.ledger.collision_grain);
+  EXPECT_EQ(two.ledger.residual(), again.ledger.residual());
+}
+
+}  // namespace
