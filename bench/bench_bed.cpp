@@ -1,54 +1,101 @@
 // A dense bed: N grains on a simple cubic lattice compressed so that each
 // touches its six lattice neighbours (overlap 0.1 % of the diameter), with
 // small random displacements and velocities; no gravity, walls around. One
-// time step; N as the benchmark argument. This measures the contact kernel
-// at about six contacts per grain, like a settled bed (5.4).
+// time step with the paper's contact law and the ledger, N from 1e3 to 1e6;
+// for each kernel, and for 1 and 2 threads. About six contacts per grain,
+// like a settled bed (5.4). Also the neighbour-list build alone.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <random>
+#include <string>
 
+#include "pdem/instruction_set.hpp"
+#include "pdem/neighbor_list.hpp"
 #include "pdem/system.hpp"
 
 namespace {
 
-pdem::System dense_bed(std::int64_t count, pdem::InstructionSet set, bool ledger) {
-  const double d = 0.006, pitch = 0.999 * d;
-  const auto side = static_cast<std::int64_t>(std::ceil(std::cbrt(static_cast<double>(count))));
-  pdem::SystemConfig config;
-  config.box = {side * pitch + 0.001 * d, side * pitch + 0.001 * d, side * pitch + 0.001 * d};
-  config.gravity = 0.0;
-  config.instruction_set = set;
-  config.ledger = ledger;
-  pdem::System system(config);
-  std::mt19937_64 rng(1);
+constexpr double diameter = 0.006, pitch = 0.999 * diameter;
+
+std::int64_t lattice_side(std::int64_t count) {
+  return static_cast<std::int64_t>(std::ceil(std::cbrt(static_cast<double>(count))));
+}
+
+pdem::Vec3<double> lattice_site(std::int64_t k, std::int64_t side, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> jitter(-1e-6, 1e-6);
-  for (std::int64_t k = 0; k < count; ++k) {
-    pdem::ParticleState p;
-    p.radius = 0.5 * d;
-    p.position = {(static_cast<double>(k % side) + 0.5) * pitch + jitter(rng),
-                  (static_cast<double>((k / side) % side) + 0.5) * pitch + jitter(rng),
-                  (static_cast<double>(k / (side * side)) + 0.5) * pitch + jitter(rng)};
-    p.velocity = {1e-3 * jitter(rng) * 1e6, 1e-3 * jitter(rng) * 1e6, 1e-3 * jitter(rng) * 1e6};
-    system.add_particle(p);
-  }
-  return system;
+  return {(static_cast<double>(k % side) + 0.5) * pitch + jitter(rng),
+          (static_cast<double>((k / side) % side) + 0.5) * pitch + jitter(rng),
+          (static_cast<double>(k / (side * side)) + 0.5) * pitch + jitter(rng)};
+}
+
+pdem::BoxGeometry lattice_box(std::int64_t side) {
+  const double length = static_cast<double>(side) * pitch + 0.001 * diameter;
+  return {length, length, length};
 }
 
 void bed_step(benchmark::State& state) {
   const std::int64_t count = state.range(0);
-  pdem::System bed = dense_bed(count, static_cast<pdem::InstructionSet>(state.range(1)), true);
+  if (!pdem::instruction_set_supported(static_cast<pdem::InstructionSet>(state.range(1)))) {
+    state.SkipWithError("instruction set not supported by this processor");
+    return;
+  }
+  pdem::SystemConfig config;
+  const std::int64_t side = lattice_side(count);
+  config.box = lattice_box(side);
+  config.gravity = 0.0;
+  config.instruction_set = static_cast<pdem::InstructionSet>(state.range(1));
+  config.threads = static_cast<int>(state.range(2));
+  pdem::System bed(config);
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> speed(-1e-3, 1e-3);
+  for (std::int64_t k = 0; k < count; ++k) {
+    pdem::ParticleState p;
+    p.radius = 0.5 * diameter;
+    p.position = lattice_site(k, side, rng);
+    p.velocity = {speed(rng), speed(rng), speed(rng)};
+    bed.add_particle(p);
+  }
   const double dt = 5e-7;
   for (int warm = 0; warm < 20; ++warm) bed.step(dt);
   for (auto _ : state) bed.step(dt);
-  const double contacts = static_cast<double>(bed.contacts().size());
-  state.counters["contacts_per_grain"] = 2.0 * contacts / static_cast<double>(count);
+  const auto n = static_cast<double>(count);
+  state.counters["contacts_per_grain"] = 2.0 * static_cast<double>(bed.contacts().size()) / n;
+  state.counters["bytes_per_grain"] = static_cast<double>(bed.memory_bytes()) / n;
   state.counters["time_per_particle_step"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["contacts_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * static_cast<double>(bed.contacts().size()), benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(pdem::instruction_set_name(bed.instruction_set())));
+}
+// Instruction sets: 1 scalar, 2 avx2, 3 avx512 (an unsupported one is skipped).
+BENCHMARK(bed_step)
+    ->ArgNames({"N", "isa", "threads"})
+    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2, 3}, {1}})
+    ->ArgsProduct({{100000}, {1, 3}, {2}})
+    ->Unit(benchmark::kMillisecond);
+
+void neighbor_list_build(benchmark::State& state) {
+  const std::int64_t count = state.range(0);
+  const std::int64_t side = lattice_side(count);
+  const pdem::BoxGeometry box = lattice_box(side);
+  pdem::ParticleArrays particles;
+  particles.resize(static_cast<std::size_t>(count));
+  std::mt19937_64 rng(2);
+  for (std::int64_t k = 0; k < count; ++k) {
+    const pdem::Vec3<double> r = lattice_site(k, side, rng);
+    particles.x[k] = r.x, particles.y[k] = r.y, particles.z[k] = r.z;
+    particles.radius[k] = 0.5 * diameter;
+    particles.id[k] = static_cast<std::int32_t>(k);
+  }
+  pdem::NeighborList list;
+  for (auto _ : state) list.build(particles, box, 0.0, 0.1 * diameter);
+  state.counters["time_per_grain"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * static_cast<double>(count),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["isa"] = static_cast<double>(bed.instruction_set());
+  state.counters["entries_per_grain"] = static_cast<double>(list.pair_count()) / static_cast<double>(count);
 }
-BENCHMARK(bed_step)->ArgNames({"N", "isa"})->ArgsProduct({{1000, 10000, 100000}, {1, 2, 3}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(neighbor_list_build)->ArgName("N")->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

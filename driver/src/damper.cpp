@@ -23,6 +23,11 @@ SystemConfig kernel_config(const Scene& s) {
   c.contact.torque_arm = s.contact.torque_arm;
   c.gravity = s.world.gravity;
   c.ledger = s.run.ledger;
+  const std::string& set = s.run.instruction_set;
+  c.instruction_set = set == "scalar" ? InstructionSet::scalar
+                      : set == "avx2" ? InstructionSet::avx2
+                      : set == "avx512" ? InstructionSet::avx512
+                                        : InstructionSet::automatic;
   return c;
 }
 

@@ -90,6 +90,8 @@ const std::vector<KeyDefinition>& definitions() {
       integer("run.max_cycles", 1, 10000000, [](Scene& s, double v) { s.run.max_cycles = static_cast<std::int64_t>(v); }),
       boolean("run.ledger", [](Scene& s, double v) { s.run.ledger = v != 0; }),
       integer("run.threads", 0, 4096, [](Scene& s, double v) { s.run.threads = static_cast<std::int64_t>(v); }),
+      choice("run.instruction_set", {"automatic", "scalar", "avx2", "avx512"},
+             [](Scene& s, const std::string& v) { s.run.instruction_set = v; }),
   };
   return keys;
 }

@@ -58,7 +58,8 @@ struct Scene {
     std::int64_t block_cycles = 5;
     std::int64_t max_cycles = 200;
     bool ledger = true;
-    std::int64_t threads = 0;  // 0: all cores
+    std::int64_t threads = 0;  // sweep points in parallel; 0: all cores
+    std::string instruction_set = "automatic";  // force kernel: automatic, scalar, avx2, avx512
   } run;
 
   // The grain's mass, from mass or density.

@@ -296,6 +296,10 @@ std::vector<Contact> System::contacts() {
   return found;
 }
 
+std::size_t System::memory_bytes() const {
+  return particles_.memory_bytes() + neighbors_.memory_bytes() + slot_of_id_.capacity() * sizeof(std::int32_t);
+}
+
 Vec3<double> System::contact_force(std::int32_t id) {
   refresh_forces();
   const std::int32_t s = slot_of(id);

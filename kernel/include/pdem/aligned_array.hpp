@@ -57,8 +57,9 @@ class AlignedArray {
       std::free(data_);
       data_ = fresh;
       capacity_ = capacity;
-    } else {
-      std::fill(data_ + std::min(n, size_), data_ + capacity_, T{});
+    } else if (n < size_) {
+      // Entries past the size are kept zero, so growing needs no fill.
+      std::fill(data_ + n, data_ + size_, T{});
     }
     size_ = n;
   }

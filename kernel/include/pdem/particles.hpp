@@ -50,6 +50,12 @@ struct ParticleArrays {
   bool has_channels = false;
 
   std::size_t size() const { return x.size(); }
+  // Heap memory, bytes: every array has the same padded length (they are
+  // resized together); 25 state arrays, 30 ledger channels, one scratch.
+  std::size_t memory_bytes() const {
+    const std::size_t real_arrays = 25 + (has_channels ? 30 : 0) + 1;
+    return real_arrays * x.padded_size() * sizeof(double) + 2 * id.padded_size() * sizeof(std::int32_t);
+  }
 
   template <class Visitor>
   void for_each_real_array(Visitor&& visit) {

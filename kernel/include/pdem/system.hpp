@@ -115,6 +115,9 @@ class System {
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   std::size_t neighbor_list_builds() const { return neighbors_.builds(); }
+  std::size_t neighbor_list_entries() const { return neighbors_.pair_count(); }
+  // Heap memory of the particle arrays and the neighbour list, bytes.
+  std::size_t memory_bytes() const;
   const SystemConfig& config() const { return config_; }
   // The instruction set the force kernel runs with (never automatic).
   InstructionSet instruction_set() const { return instruction_set_; }

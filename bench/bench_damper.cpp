@@ -1,0 +1,42 @@
+// One time step of the paper's damper (N = 250, L_z = 0.12255 m, driven at
+// 15 Hz): spring mode (the paper's device, near its stationary state) and
+// prescribed mode (the box shaken at 4.5 mm: gas-like), each with all
+// features and the ledger, with gamma_t = 0, and with the ledger off; for
+// the scalar kernel and the widest vector kernel.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "damper.hpp"
+#include "pdem/instruction_set.hpp"
+
+namespace {
+
+enum Variant { all_features = 0, no_tangential = 1, no_ledger = 2 };
+
+void damper_step(benchmark::State& state) {
+  pdem::damper::Scene scene;
+  scene.drive.mode = state.range(0) == 0 ? "spring" : "prescribed";
+  if (state.range(1) == no_tangential) scene.contact.gamma_t = 0.0;
+  if (state.range(1) == no_ledger) scene.run.ledger = false;
+  scene.run.instruction_set = state.range(2) == 0 ? "scalar" : "automatic";
+  pdem::damper::Damper damper(scene);
+  damper.settle();
+  damper.start_drive(15.0);
+  // Three drive cycles first: past the start-up transient of the bed.
+  for (std::int64_t k = 0; k < 3 * damper.steps_per_cycle(); ++k) damper.step();
+  for (auto _ : state) damper.step();
+  const double grains = static_cast<double>(scene.grains.count);
+  state.counters["time_per_particle_step"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * grains, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["contacts"] = static_cast<double>(damper.grains().contacts().size());
+  state.SetLabel(std::string(pdem::instruction_set_name(damper.grains().instruction_set())));
+}
+BENCHMARK(damper_step)
+    ->ArgNames({"prescribed", "variant", "vector"})
+    ->ArgsProduct({{0, 1}, {all_features, no_tangential, no_ledger}, {0, 1}})
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
