@@ -30,6 +30,9 @@ void damper_step(benchmark::State& state) {
   state.counters["time_per_particle_step"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * grains, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["contacts"] = static_cast<double>(damper.grains().contacts().size());
+  state.counters["list_entries_per_grain"] =
+      static_cast<double>(damper.grains().neighbor_list_entries()) / static_cast<double>(scene.grains.count);
+  state.counters["list_builds"] = static_cast<double>(damper.grains().neighbor_list_builds());
   state.SetLabel(std::string(pdem::instruction_set_name(damper.grains().instruction_set())));
 }
 BENCHMARK(damper_step)

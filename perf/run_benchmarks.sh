@@ -12,11 +12,13 @@ build=${PDEM_BUILD_DIR:-$root/build}
 stamp=$(date -u +%Y%m%dT%H%M%SZ)
 out="$root/perf/results"
 mkdir -p "$out"
-machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(free -g | awk '/Mem:/{print $2}') GiB; $("$build/driver/pdem" --version)"
+# Google Benchmark separates context entries with commas: none inside the values.
+machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1) with $(nproc) cores and $(free -g | awk '/Mem:/{print $2}') GiB"
+kernel="$("$build/driver/pdem" --version | tr -d ',;')"
 echo "machine: $machine"
 for suite in bench_damper bench_bed; do
   "$build/bench/$suite" --benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true \
-    --benchmark_context=machine="$machine" --benchmark_context=command="perf/run_benchmarks.sh $repetitions" \
+    --benchmark_context="machine=$machine,kernel=$kernel,command=perf/run_benchmarks.sh $repetitions" \
     --benchmark_out="$out/$suite-$stamp.json.tmp" --benchmark_out_format=json
   mv "$out/$suite-$stamp.json.tmp" "$out/$suite-$stamp.json"
 done

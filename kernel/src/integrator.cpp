@@ -117,8 +117,24 @@ DriftReport drift(ParticleArrays& p, double dt, double gravity, const BoxGeometr
   return report;
 }
 
-template <bool Rotation, bool Ledger>
-ChannelWork kick(ParticleArrays& p, double dt, double gravity, int threads) {
+namespace {
+
+// Sums over grains of each ledger channel's force (and torque) dotted with
+// three vectors of the grain: dx/dt = v(t+dt) - dt/2 a(t+dt) of the step just
+// made (back), and v and a at the new time (for the next step).
+struct ChannelSums {
+  ChannelWork back, velocity, acceleration;
+};
+
+ChannelWork add(const ChannelWork& a, const ChannelWork& b) {
+  return {a.collision_grain + b.collision_grain, a.friction_grain + b.friction_grain,
+          a.collision_wall + b.collision_wall, a.friction_wall + b.friction_wall};
+}
+
+// With Kick, v(t+dt) = predicted + dt/2 (a(t+dt) - a(t)) and the same for spin
+// first; with Ledger, the channel sums at the (new) state.
+template <bool Rotation, bool Ledger, bool Kick>
+ChannelSums advance(ParticleArrays& p, double dt, double gravity, int threads) {
   const auto n = static_cast<std::int64_t>(p.size());
   double* __restrict vx = p.vx.data();
   double* __restrict vy = p.vy.data();
@@ -131,34 +147,35 @@ ChannelWork kick(ParticleArrays& p, double dt, double gravity, int threads) {
   const double* __restrict gz = p.fz_prev.data();
   const double* __restrict inv_mass = p.inv_mass.data();
   const double half_dt = 0.5 * dt;
+  // Raw pointers, so that the compiler knows the stores to v do not move them.
+  const Channels c(p.channels);
   auto range = [&](std::int64_t first, std::int64_t last) {
-    double collision_grain = 0, friction_grain = 0, collision_wall = 0, friction_wall = 0;
-    // The ledger books each channel's force as the trapezoid along the step's
-    // displacement, dx = dt (v(t+dt) - dt/2 a(t+dt)): over a velocity-Verlet step
-    // the channels then add up to the kinetic-energy change up to a term
-    // m dt^2/8 (a(t+dt)^2 - a(t)^2) that telescopes over the run, so the residual
-    // is the integrator's error in the elastic energy alone.
-    // Raw pointers, so that the compiler knows the stores to v do not move them.
-    const Channels now(p.channels), before(p.channels_prev);
-#pragma omp simd reduction(+ : collision_grain, friction_grain, collision_wall, friction_wall)
+    double back_cg = 0, back_fg = 0, back_cw = 0, back_fw = 0;
+    double vel_cg = 0, vel_fg = 0, vel_cw = 0, vel_fw = 0;
+    double acc_cg = 0, acc_fg = 0, acc_cw = 0, acc_fw = 0;
+#pragma omp simd reduction(+ : back_cg, back_fg, back_cw, back_fw, vel_cg, vel_fg, vel_cw, vel_fw, acc_cg, acc_fg, \
+                               acc_cw, acc_fw)
     for (std::int64_t i = first; i < last; ++i) {
       const double kick_scale = half_dt * inv_mass[i];
-      vx[i] += kick_scale * (fx[i] - gx[i]);
-      vy[i] += kick_scale * (fy[i] - gy[i]);
-      vz[i] += kick_scale * (fz[i] - gz[i]);
+      if constexpr (Kick) {
+        vx[i] += kick_scale * (fx[i] - gx[i]);
+        vy[i] += kick_scale * (fy[i] - gy[i]);
+        vz[i] += kick_scale * (fz[i] - gz[i]);
+      }
       if constexpr (Ledger) {
-        const double ux = vx[i] - kick_scale * fx[i];
-        const double uy = vy[i] - kick_scale * fy[i];
-        const double uz = vz[i] - kick_scale * fz[i] + half_dt * gravity;
-        collision_grain += (now.cg_x[i] + before.cg_x[i]) * ux + (now.cg_y[i] + before.cg_y[i]) * uy +
-                           (now.cg_z[i] + before.cg_z[i]) * uz;
-        collision_wall += (now.cw_x[i] + before.cw_x[i]) * ux + (now.cw_y[i] + before.cw_y[i]) * uy +
-                          (now.cw_z[i] + before.cw_z[i]) * uz;
+        const double ax = fx[i] * inv_mass[i], ay = fy[i] * inv_mass[i], az = fz[i] * inv_mass[i] - gravity;
+        const double ux = vx[i] - half_dt * ax, uy = vy[i] - half_dt * ay, uz = vz[i] - half_dt * az;
+        auto channel = [&](const double* __restrict x, const double* __restrict y, const double* __restrict z,
+                           double& back, double& velocity, double& acceleration) {
+          back += x[i] * ux + y[i] * uy + z[i] * uz;
+          velocity += x[i] * vx[i] + y[i] * vy[i] + z[i] * vz[i];
+          acceleration += x[i] * ax + y[i] * ay + z[i] * az;
+        };
+        channel(c.cg_x, c.cg_y, c.cg_z, back_cg, vel_cg, acc_cg);
+        channel(c.cw_x, c.cw_y, c.cw_z, back_cw, vel_cw, acc_cw);
         if constexpr (Rotation) {
-          friction_grain += (now.fg_x[i] + before.fg_x[i]) * ux + (now.fg_y[i] + before.fg_y[i]) * uy +
-                            (now.fg_z[i] + before.fg_z[i]) * uz;
-          friction_wall += (now.fw_x[i] + before.fw_x[i]) * ux + (now.fw_y[i] + before.fw_y[i]) * uy +
-                           (now.fw_z[i] + before.fw_z[i]) * uz;
+          channel(c.fg_x, c.fg_y, c.fg_z, back_fg, vel_fg, acc_fg);
+          channel(c.fw_x, c.fw_y, c.fw_z, back_fw, vel_fw, acc_fw);
         }
       }
     }
@@ -173,41 +190,73 @@ ChannelWork kick(ParticleArrays& p, double dt, double gravity, int threads) {
       const double* __restrict sy = p.ty_prev.data();
       const double* __restrict sz = p.tz_prev.data();
       const double* __restrict inv_inertia = p.inv_inertia.data();
-#pragma omp simd reduction(+ : friction_grain, friction_wall)
+#pragma omp simd reduction(+ : back_fg, back_fw, vel_fg, vel_fw, acc_fg, acc_fw)
       for (std::int64_t i = first; i < last; ++i) {
-        const double spin_scale = half_dt * inv_inertia[i];
-        wx[i] += spin_scale * (tx[i] - sx[i]);
-        wy[i] += spin_scale * (ty[i] - sy[i]);
-        wz[i] += spin_scale * (tz[i] - sz[i]);
+        if constexpr (Kick) {
+          const double spin_scale = half_dt * inv_inertia[i];
+          wx[i] += spin_scale * (tx[i] - sx[i]);
+          wy[i] += spin_scale * (ty[i] - sy[i]);
+          wz[i] += spin_scale * (tz[i] - sz[i]);
+        }
         if constexpr (Ledger) {
           // Spin part of the frictional work; the walls exert every torque that grain contacts do not.
-          const double ox = wx[i] - spin_scale * tx[i], oy = wy[i] - spin_scale * ty[i],
-                       oz = wz[i] - spin_scale * tz[i];
-          const double grain_x = now.tg_x[i] + before.tg_x[i];
-          const double grain_y = now.tg_y[i] + before.tg_y[i];
-          const double grain_z = now.tg_z[i] + before.tg_z[i];
-          friction_grain += grain_x * ox + grain_y * oy + grain_z * oz;
-          friction_wall +=
-              (tx[i] + sx[i] - grain_x) * ox + (ty[i] + sy[i] - grain_y) * oy + (tz[i] + sz[i] - grain_z) * oz;
+          const double bx = tx[i] * inv_inertia[i], by = ty[i] * inv_inertia[i], bz = tz[i] * inv_inertia[i];
+          const double ox = wx[i] - half_dt * bx, oy = wy[i] - half_dt * by, oz = wz[i] - half_dt * bz;
+          const double grain_x = c.tg_x[i], grain_y = c.tg_y[i], grain_z = c.tg_z[i];
+          const double wall_x = tx[i] - grain_x, wall_y = ty[i] - grain_y, wall_z = tz[i] - grain_z;
+          back_fg += grain_x * ox + grain_y * oy + grain_z * oz;
+          vel_fg += grain_x * wx[i] + grain_y * wy[i] + grain_z * wz[i];
+          acc_fg += grain_x * bx + grain_y * by + grain_z * bz;
+          back_fw += wall_x * ox + wall_y * oy + wall_z * oz;
+          vel_fw += wall_x * wx[i] + wall_y * wy[i] + wall_z * wz[i];
+          acc_fw += wall_x * bx + wall_y * by + wall_z * bz;
         }
       }
     }
-    return ChannelWork{collision_grain, friction_grain, collision_wall, friction_wall};
+    return ChannelSums{{back_cg, back_fg, back_cw, back_fw}, {vel_cg, vel_fg, vel_cw, vel_fw},
+                       {acc_cg, acc_fg, acc_cw, acc_fw}};
   };
-  const ChannelWork sums = over_grain_ranges<ChannelWork>(n, threads, range, [](ChannelWork a, ChannelWork b) {
-    return ChannelWork{a.collision_grain + b.collision_grain, a.friction_grain + b.friction_grain,
-                       a.collision_wall + b.collision_wall, a.friction_wall + b.friction_wall};
+  return over_grain_ranges<ChannelSums>(n, threads, range, [](const ChannelSums& a, const ChannelSums& b) {
+    return ChannelSums{add(a.back, b.back), add(a.velocity, b.velocity), add(a.acceleration, b.acceleration)};
   });
-  return ChannelWork{half_dt * sums.collision_grain, half_dt * sums.friction_grain, half_dt * sums.collision_wall,
-                     half_dt * sums.friction_wall};
+}
+
+}  // namespace
+
+template <bool Rotation, bool Ledger>
+ChannelWork kick(ParticleArrays& p, double dt, double gravity, int threads, PendingWork& pending) {
+  const ChannelSums sums = advance<Rotation, Ledger, true>(p, dt, gravity, threads);
+  if constexpr (!Ledger) return ChannelWork{};
+  // The work of a channel over the step: the trapezoid of its force along the
+  // displacement, W = (F(t) + F(t+dt))/2 . dx, dx = dt (v(t) + dt/2 a(t)). The
+  // F(t) half was prepared at the end of the previous step as F . v and F . a.
+  const double half_dt = 0.5 * dt;
+  auto work = [&](double back, double velocity, double acceleration) {
+    return half_dt * (back + velocity + half_dt * acceleration);
+  };
+  const ChannelWork done{
+      work(sums.back.collision_grain, pending.velocity.collision_grain, pending.acceleration.collision_grain),
+      work(sums.back.friction_grain, pending.velocity.friction_grain, pending.acceleration.friction_grain),
+      work(sums.back.collision_wall, pending.velocity.collision_wall, pending.acceleration.collision_wall),
+      work(sums.back.friction_wall, pending.velocity.friction_wall, pending.acceleration.friction_wall)};
+  pending = {sums.velocity, sums.acceleration};
+  return done;
+}
+
+template <bool Rotation>
+PendingWork pending_work(ParticleArrays& p, double gravity, int threads) {
+  const ChannelSums sums = advance<Rotation, true, false>(p, 0.0, gravity, threads);
+  return {sums.velocity, sums.acceleration};
 }
 
 template DriftReport drift<true>(ParticleArrays&, double, double, const BoxGeometry&, double, const NeighborList&, int);
 template DriftReport drift<false>(ParticleArrays&, double, double, const BoxGeometry&, double, const NeighborList&,
                                   int);
-template ChannelWork kick<true, true>(ParticleArrays&, double, double, int);
-template ChannelWork kick<true, false>(ParticleArrays&, double, double, int);
-template ChannelWork kick<false, true>(ParticleArrays&, double, double, int);
-template ChannelWork kick<false, false>(ParticleArrays&, double, double, int);
+template ChannelWork kick<true, true>(ParticleArrays&, double, double, int, PendingWork&);
+template ChannelWork kick<true, false>(ParticleArrays&, double, double, int, PendingWork&);
+template ChannelWork kick<false, true>(ParticleArrays&, double, double, int, PendingWork&);
+template ChannelWork kick<false, false>(ParticleArrays&, double, double, int, PendingWork&);
+template PendingWork pending_work<true>(ParticleArrays&, double, int);
+template PendingWork pending_work<false>(ParticleArrays&, double, int);
 
 }  // namespace pdem

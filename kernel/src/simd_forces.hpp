@@ -53,6 +53,7 @@ GrainTotals grain_forces_simd(const ContactParameters& law, const GrainArrays& a
       const Real radius_i(a.radius[i]);
       V force{zero, zero, zero}, torque{zero, zero, zero}, collision{zero, zero, zero}, friction{zero, zero, zero};
       Real energy = zero, fraction = zero;
+      bool touched = false;
       const std::int32_t end = a.offsets[i + 1];
       for (std::int32_t k = a.offsets[i]; k < end; k += width) {
         const std::int32_t* j = a.neighbors + k;
@@ -64,6 +65,7 @@ GrainTotals grain_forces_simd(const ContactParameters& law, const GrainArrays& a
         const int lanes = end - k < width ? end - k : width;
         const auto touching = Real::first(lanes) & (distance_squared < contact_distance * contact_distance);
         if (none(touching)) continue;
+        touched = true;
         // Lanes without contact get a harmless unit distance and zero overlap.
         const Real distance = sqrt(select(touching, distance_squared, one));
         const V normal = (one / distance) * separation;
@@ -96,6 +98,15 @@ GrainTotals grain_forces_simd(const ContactParameters& law, const GrainArrays& a
           collision = collision + (normal_force - select(touching, c.elastic_force, zero)) * normal;
         energy = energy + select(touching, c.elastic_energy, zero);
         fraction = fmax(fraction, overlap / fmin(radius_i, radius_j));
+      }
+      if (!touched) {  // no contact: zeros, without the horizontal sums
+        a.fx[i] = a.fy[i] = a.fz[i] = 0.0;
+        if constexpr (Tangential) a.tx[i] = a.ty[i] = a.tz[i] = 0.0;
+        if constexpr (Ledger) {
+          a.collision_x[i] = a.collision_y[i] = a.collision_z[i] = 0.0;
+          a.friction_x[i] = a.friction_y[i] = a.friction_z[i] = 0.0;
+        }
+        continue;
       }
       a.fx[i] = sum(force.x), a.fy[i] = sum(force.y), a.fz[i] = sum(force.z);
       if constexpr (Tangential) a.tx[i] = sum(torque.x), a.ty[i] = sum(torque.y), a.tz[i] = sum(torque.z);

@@ -152,6 +152,10 @@ void System::refresh_forces() {
   check_inside_box();
   if (!neighbors_current_ || neighbors_.needs_rebuild(particles_, floor_z_)) rebuild_neighbors();
   evaluate_forces();
+  if (config_.ledger) {
+    pending_ = rotation_ ? pending_work<true>(particles_, config_.gravity, config_.threads)
+                         : pending_work<false>(particles_, config_.gravity, config_.threads);
+  }
   forces_current_ = true;
   if (baseline_pending_) reset_ledger();
 }
@@ -221,11 +225,11 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   evaluate_forces();
   ChannelWork work;
   if (config_.ledger) {
-    work = rotation_ ? kick<true, true>(particles_, dt, config_.gravity, threads)
-                     : kick<false, true>(particles_, dt, config_.gravity, threads);
+    work = rotation_ ? kick<true, true>(particles_, dt, config_.gravity, threads, pending_)
+                     : kick<false, true>(particles_, dt, config_.gravity, threads, pending_);
   } else {
-    work = rotation_ ? kick<true, false>(particles_, dt, config_.gravity, threads)
-                     : kick<false, false>(particles_, dt, config_.gravity, threads);
+    work = rotation_ ? kick<true, false>(particles_, dt, config_.gravity, threads, pending_)
+                     : kick<false, false>(particles_, dt, config_.gravity, threads, pending_);
   }
   if (config_.ledger) book_transfers(work, start, wall_height_start);
 

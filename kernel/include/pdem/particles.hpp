@@ -13,9 +13,9 @@
 
 namespace pdem {
 
-// Per-grain contact forces split by ledger channel (PHYSICS.md section 4), kept
-// at two successive evaluations so that the work of each channel over a step
-// is booked exactly as the integrator applies it (see System::step).
+// Per-grain contact forces split by ledger channel (PHYSICS.md section 4), at
+// the latest evaluation, so that the work of each channel over a step is
+// booked exactly as the integrator applies it (integrator.hpp, kick).
 struct LedgerChannels {
   AlignedArray<double> collision_grain_x, collision_grain_y, collision_grain_z;  // (F_n - F_el) n
   AlignedArray<double> friction_grain_x, friction_grain_y, friction_grain_z;     // F_t
@@ -46,14 +46,14 @@ struct ParticleArrays {
   AlignedArray<double> radius, mass, inv_mass, inv_inertia;
   AlignedArray<std::int32_t> id;
   // Present (sized like the rest) only when the energy ledger is on.
-  LedgerChannels channels, channels_prev;
+  LedgerChannels channels;
   bool has_channels = false;
 
   std::size_t size() const { return x.size(); }
   // Heap memory, bytes: every array has the same padded length (they are
-  // resized together); 25 state arrays, 30 ledger channels, one scratch.
+  // resized together); 25 state arrays, 15 ledger channels, one scratch.
   std::size_t memory_bytes() const {
-    const std::size_t real_arrays = 25 + (has_channels ? 30 : 0) + 1;
+    const std::size_t real_arrays = 25 + (has_channels ? 15 : 0) + 1;
     return real_arrays * x.padded_size() * sizeof(double) + 2 * id.padded_size() * sizeof(std::int32_t);
   }
 
@@ -63,10 +63,7 @@ struct ParticleArrays {
                                     &fx_prev, &fy_prev, &fz_prev, &tx_prev, &ty_prev, &tz_prev, &radius,
                                     &mass, &inv_mass, &inv_inertia})
       visit(*a);
-    if (has_channels) {
-      channels.for_each_array(visit);
-      channels_prev.for_each_array(visit);
-    }
+    if (has_channels) channels.for_each_array(visit);
   }
 
   void resize(std::size_t n) {
@@ -78,7 +75,6 @@ struct ParticleArrays {
   void rotate_forces() {
     fx.swap(fx_prev), fy.swap(fy_prev), fz.swap(fz_prev);
     tx.swap(tx_prev), ty.swap(ty_prev), tz.swap(tz_prev);
-    if (has_channels) std::swap(channels, channels_prev);
   }
 
   // Reorders every array so that new slot s holds what old slot order[s] held.

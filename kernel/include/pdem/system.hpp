@@ -24,7 +24,12 @@
 
 namespace pdem {
 
-struct ChannelWork;
+struct ChannelWork {  // per-step works of the ledger channels on the grains, J
+  double collision_grain = 0, friction_grain = 0, collision_wall = 0, friction_wall = 0;
+};
+struct PendingWork {  // see integrator.hpp
+  ChannelWork velocity, acceleration;
+};
 using ForceKernel = void (*)(const ContactParameters&, const BoxGeometry&, double, double, const NeighborList&,
                              ParticleArrays&, ForceEvaluation&, int);
 
@@ -158,6 +163,7 @@ class System {
 
   ForceEvaluation latest_;  // results of the latest force evaluation
 
+  PendingWork pending_;  // the latest forces' half of the next step's channel works
   // Ledger accumulators (PHYSICS.md section 4), compensated.
   CompensatedSum collision_grain_, collision_wall_, friction_grain_, friction_wall_, wall_work_;
   double baseline_stored_ = 0.0;
