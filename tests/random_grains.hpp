@@ -2,6 +2,7 @@
 // Random, non-overlapping grain configurations for the kernel tests.
 
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -37,6 +38,15 @@ inline void add_random_grains(System& system, int count, double radius, double m
     p.velocity = {speed * gauss(rng), speed * gauss(rng), speed * gauss(rng)};
     p.angular_velocity = {spin * gauss(rng), spin * gauss(rng), spin * gauss(rng)};
     system.add_particle(p);
+  }
+}
+
+// Steps the system with its floor shaken as z_f = A (cos(2 pi f t) - 1).
+inline void shake(System& system, int steps, double dt, double amplitude, double frequency) {
+  const double omega = 2.0 * std::numbers::pi * frequency;
+  for (int k = 1; k <= steps; ++k) {
+    const double t = system.time() + dt;
+    system.step(dt, amplitude * (std::cos(omega * t) - 1.0), -amplitude * omega * std::sin(omega * t));
   }
 }
 

@@ -23,9 +23,7 @@ ShakenRun shaken(pdem::ContactParameters law, bool specialize, bool ledger) {
   config.ledger = ledger;
   pdem::System system(config);
   pdem::testing::add_random_grains(system, 120, 0.0025, 6e-4, 1.0, 0.5, 80.0, 21, 0.0, 0.1);
-  const double dt = 2e-7, amplitude = 0.002, omega = 2 * std::numbers::pi * 40;
-  for (int k = 1; k <= 5000; ++k)
-    system.step(dt, amplitude * (std::cos(omega * k * dt) - 1.0), -amplitude * omega * std::sin(omega * k * dt));
+  pdem::testing::shake(system, 5000, 2e-7, 0.002, 40);
   ShakenRun run{{}, system.ledger()};
   for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) run.grains.push_back(system.particle(id));
   return run;

@@ -21,9 +21,7 @@ Result shaken_bed(int threads) {
   config.threads = threads;
   pdem::System system(config);
   pdem::testing::add_random_grains(system, 5000, 0.0025, 6e-4, 1.0, 0.3, 30.0, 4, 0.0, 0.1);
-  const double dt = 2e-7, amplitude = 0.001, omega = 2 * std::numbers::pi * 50;
-  for (int k = 1; k <= 300; ++k)
-    system.step(dt, amplitude * (std::cos(omega * k * dt) - 1.0), -amplitude * omega * std::sin(omega * k * dt));
+  pdem::testing::shake(system, 300, 2e-7, 0.001, 50);
   Result r{{}, system.ledger()};
   for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) r.grains.push_back(system.particle(id));
   return r;

@@ -29,9 +29,7 @@ Snapshot run(InstructionSet set, const pdem::ContactParameters& law, bool ledger
   config.ledger = ledger;
   pdem::System system(config);
   pdem::testing::add_random_grains(system, 150, 0.0025, 6e-4, 0.998, 0.5, 80.0, 17, 0.0, 0.1);
-  const double dt = 2e-7, amplitude = 0.002, omega = 2 * std::numbers::pi * 40;
-  for (int k = 1; k <= 2000; ++k)
-    system.step(dt, amplitude * (std::cos(omega * k * dt) - 1.0), -amplitude * omega * std::sin(omega * k * dt));
+  pdem::testing::shake(system, 2000, 2e-7, 0.002, 40);
   Snapshot s;
   s.ledger = system.ledger();
   for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) {

@@ -32,15 +32,9 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
 
   const double radius = 0.5 * scene.grains.diameter;
   const double mass = scene.grain_mass();
-  SystemConfig config;
-  // A box large enough that only the intended bodies touch.
+  SystemConfig config = scene.system_config();
+  // A box large enough that only the intended bodies touch, and no gravity.
   config.box = {40.0 * radius, 40.0 * radius, 40.0 * radius};
-  config.contact.kn = scene.hertz_stiffness();
-  config.contact.gamma_n = scene.contact.gamma_n;
-  config.contact.gamma_t = scene.contact.gamma_t;
-  config.contact.mu = scene.contact.mu;
-  config.contact.clamp = scene.contact.clamp;
-  config.contact.torque_arm = scene.contact.torque_arm;
   config.gravity = 0.0;
   // The impact itself must be allowed, whatever its speed.
   config.max_impact_speed = std::max(config.max_impact_speed, 2.0 * std::hypot(setup.normal_speed, setup.tangential_speed));

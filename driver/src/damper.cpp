@@ -12,25 +12,6 @@
 namespace pdem::damper {
 namespace {
 
-SystemConfig kernel_config(const Scene& s) {
-  SystemConfig c;
-  c.box = {s.enclosure.side, s.enclosure.side, s.enclosure.height};
-  c.contact.kn = s.hertz_stiffness();
-  c.contact.gamma_n = s.contact.gamma_n;
-  c.contact.gamma_t = s.contact.gamma_t;
-  c.contact.mu = s.contact.mu;
-  c.contact.clamp = s.contact.clamp;
-  c.contact.torque_arm = s.contact.torque_arm;
-  c.gravity = s.world.gravity;
-  c.ledger = s.run.ledger;
-  const std::string& set = s.run.instruction_set;
-  c.instruction_set = set == "scalar" ? InstructionSet::scalar
-                      : set == "avx2" ? InstructionSet::avx2
-                      : set == "avx512" ? InstructionSet::avx512
-                                        : InstructionSet::automatic;
-  return c;
-}
-
 // Default time step: 1/25 of the elastic contact time of two grains at 1 m/s
 // (0.85 us for the paper's grains); see the README for what it buys.
 double automatic_time_step(const Scene& s) {
@@ -41,7 +22,7 @@ double automatic_time_step(const Scene& s) {
 }  // namespace
 
 Damper::Damper(const Scene& scene)
-    : scene_(scene), system_(kernel_config(scene)), dt_target_(scene.run.dt > 0 ? scene.run.dt : automatic_time_step(scene)) {
+    : scene_(scene), system_(scene.system_config()), dt_target_(scene.run.dt > 0 ? scene.run.dt : automatic_time_step(scene)) {
   dt_ = dt_target_;
   // A jittered lattice, just wider than a grain, filled layer by layer from
   // the floor; the last layer's sites in random order.

@@ -192,6 +192,25 @@ double Scene::hertz_stiffness() const {
   return contact.kn;
 }
 
+SystemConfig Scene::system_config() const {
+  SystemConfig c;
+  c.box = {enclosure.side, enclosure.side, enclosure.height};
+  c.contact.kn = hertz_stiffness();
+  c.contact.gamma_n = contact.gamma_n;
+  c.contact.gamma_t = contact.gamma_t;
+  c.contact.mu = contact.mu;
+  c.contact.clamp = contact.clamp;
+  c.contact.torque_arm = contact.torque_arm;
+  c.gravity = world.gravity;
+  c.ledger = run.ledger;
+  const std::string& set = run.instruction_set;
+  c.instruction_set = set == "scalar"   ? InstructionSet::scalar
+                      : set == "avx2"   ? InstructionSet::avx2
+                      : set == "avx512" ? InstructionSet::avx512
+                                        : InstructionSet::automatic;
+  return c;
+}
+
 Scene load_scene(const std::string& path) {
   toml::table table;
   try {

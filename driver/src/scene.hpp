@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pdem/contact_law.hpp"
+#include "pdem/system.hpp"
 
 namespace pdem::damper {
 
@@ -66,6 +67,9 @@ struct Scene {
   double grain_mass() const;
   // k_n, given or derived from young and poisson as E sqrt(R) / (3 (1 - nu^2)) (PHYSICS.md section 1).
   double hertz_stiffness() const;
+  // The kernel's configuration: the enclosure as the box, the contact law,
+  // gravity, ledger and instruction set.
+  SystemConfig system_config() const;
 };
 
 // Reads a scene file over the defaults; throws SceneError.
