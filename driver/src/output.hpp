@@ -2,7 +2,6 @@
 // Results as CSV and JSON with the field names of DESIGN.md, written
 // atomically (a temporary name, renamed when complete).
 
-#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
