@@ -20,8 +20,17 @@ target_link_libraries(pdem_kernel PUBLIC OpenMP::OpenMP_CXX)
 target_compile_options(pdem_kernel PRIVATE ${PDEM_WARNINGS})
 # One translation unit per instruction set; dispatch.cpp picks at run time.
 # GCC 12 warns falsely (maybe-uninitialized) inside its own AVX-512 intrinsic headers.
-set_source_files_properties(src/simd_forces_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-Wno-maybe-uninitialized")
-set_source_files_properties(src/simd_forces_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mfma;-Wno-maybe-uninitialized")
+set(PDEM_INTRINSICS_WARNINGS "")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(PDEM_INTRINSICS_WARNINGS "-Wno-maybe-uninitialized")
+endif()
+set_source_files_properties(src/simd_forces_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;${PDEM_INTRINSICS_WARNINGS}")
+set_source_files_properties(src/simd_forces_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mfma;${PDEM_INTRINSICS_WARNINGS}")
+# Clang 14 cannot vectorise the integrator's reductions that `omp simd` asks
+# for (GCC does) and says so; the loops stay correct, only scalar.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set_source_files_properties(src/integrator.cpp PROPERTIES COMPILE_OPTIONS "-Wno-pass-failed")
+endif()
 if(PDEM_NATIVE)
   target_compile_options(pdem_kernel PRIVATE -march=native)
 endif()

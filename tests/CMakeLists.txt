@@ -26,4 +26,5 @@ add_test(NAME cli_scene_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene_err
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME sweep_csv_json_agree COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_outputs.py
   $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes/paper-empty.toml)
-add_test(NAME consumer_links_installed_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR})
+add_test(NAME consumer_links_installed_package
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CXX_COMPILER})
