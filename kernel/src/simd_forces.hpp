@@ -126,7 +126,8 @@ GrainTotals grain_forces_simd(const ContactParameters& law, const GrainArrays& a
   // totals, added in thread order: results depend on the thread count only.
   GrainTotals partial[max_threads];
   int team = 1;
-  const bool threaded = use_threads(a.threads, a.count);
+  // (use_threads() written out: this code calls no shared out-of-line function.)
+  const bool threaded = a.threads > 1 && a.count >= 2 * grains_per_thread_minimum;
 #pragma omp parallel num_threads(a.threads < max_threads ? a.threads : max_threads) if (threaded)
   {
 #pragma omp single
