@@ -14,6 +14,7 @@ packages=(
   libtomlplusplus-dev
   nlohmann-json3-dev
   python3-matplotlib
+  python3-scipy
 )
 
 missing=()

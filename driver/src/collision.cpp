@@ -74,15 +74,27 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
     const double dx = a.position.x - b.position.x, dy = a.position.y - b.position.y, dz = a.position.z - b.position.z;
     return 2.0 * radius - std::sqrt(dx * dx + dy * dy + dz * dz);
   };
-  auto normal_velocity = [&] {  // positive when separating
+  // The normal: the line of centres (it turns slightly during an oblique
+  // sphere-sphere contact; the outgoing velocities are resolved along the
+  // normal at separation), and the tangent in the collision plane.
+  auto relative_velocity = [&] {
     const ParticleState a = system.particle(0);
-    return setup.wall ? a.velocity.z : a.velocity.z - system.particle(1).velocity.z;
+    return setup.wall ? a.velocity : a.velocity - system.particle(1).velocity;
   };
-  auto contact_point_velocity = [&] {
-    const ParticleState a = system.particle(0);
-    if (setup.wall) return a.velocity.x - radius * a.angular_velocity.y;
-    const ParticleState b = system.particle(1);
-    return (a.velocity.x - b.velocity.x) - radius * (a.angular_velocity.y + b.angular_velocity.y);
+  double back_to_separation = 0.0;  // s: the line of centres is taken this long before now
+  auto normal = [&] {
+    if (setup.wall) return Vec3<double>{0.0, 0.0, 1.0};
+    // Free flight after separation: the centres were back_to_separation * v_rel closer together.
+    const Vec3<double> d = (system.particle(0).position - system.particle(1).position) -
+                           back_to_separation * relative_velocity();
+    return (1.0 / std::sqrt(dot(d, d))) * d;
+  };
+  auto normal_velocity = [&] { return dot(relative_velocity(), normal()); };  // positive when separating
+  auto contact_point_velocity = [&] {  // along the tangent (n_z, 0, -n_x); spins about y
+    const Vec3<double> n = normal();
+    const double spins = system.particle(0).angular_velocity.y +
+                         (setup.wall ? 0.0 : system.particle(1).angular_velocity.y);
+    return dot(relative_velocity(), Vec3<double>{n.z, 0.0, -n.x}) - radius * spins;
   };
 
   CollisionResult r{};
@@ -119,6 +131,7 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
 
   const EnergyLedger ledger = system.ledger();
   const ParticleState out = system.particle(0);
+  back_to_separation = system.time() - t_end;
   r.e_n = normal_velocity() / setup.normal_speed;
   r.vt_out = contact_point_velocity();
   r.e_t = r.vt_in != 0.0 ? -r.vt_out / r.vt_in : std::numeric_limits<double>::quiet_NaN();
