@@ -41,6 +41,13 @@ inline void add_random_grains(System& system, int count, double radius, double m
   }
 }
 
+// Every grain's state, by id.
+inline std::vector<ParticleState> grain_states(const System& system) {
+  std::vector<ParticleState> states;
+  for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) states.push_back(system.particle(id));
+  return states;
+}
+
 // Steps the system with its floor shaken as z_f = A (cos(2 pi f t) - 1).
 inline void shake(System& system, int steps, double dt, double amplitude, double frequency) {
   const double omega = 2.0 * std::numbers::pi * frequency;

@@ -24,9 +24,7 @@ ShakenRun shaken(pdem::ContactParameters law, bool specialize, bool ledger) {
   pdem::System system(config);
   pdem::testing::add_random_grains(system, 120, 0.0025, 6e-4, 1.0, 0.5, 80.0, 21, 0.0, 0.1);
   pdem::testing::shake(system, 5000, 2e-7, 0.002, 40);
-  ShakenRun run{{}, system.ledger()};
-  for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) run.grains.push_back(system.particle(id));
-  return run;
+  return ShakenRun{pdem::testing::grain_states(system), system.ledger()};
 }
 
 void expect_same_trajectory(const ShakenRun& a, const ShakenRun& b) {

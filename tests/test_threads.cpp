@@ -22,9 +22,7 @@ Result shaken_bed(int threads) {
   pdem::System system(config);
   pdem::testing::add_random_grains(system, 5000, 0.0025, 6e-4, 1.0, 0.3, 30.0, 4, 0.0, 0.1);
   pdem::testing::shake(system, 300, 2e-7, 0.001, 50);
-  Result r{{}, system.ledger()};
-  for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) r.grains.push_back(system.particle(id));
-  return r;
+  return Result{pdem::testing::grain_states(system), system.ledger()};
 }
 
 TEST(Threads, TwoThreadsReproduceOneThreadExactly) {

@@ -32,10 +32,10 @@ Snapshot run(InstructionSet set, const pdem::ContactParameters& law, bool ledger
   pdem::testing::shake(system, 2000, 2e-7, 0.002, 40);
   Snapshot s;
   s.ledger = system.ledger();
+  s.grains = pdem::testing::grain_states(system);
   for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) {
     s.force.push_back(system.contact_force(id));
     s.torque.push_back(system.contact_torque(id));
-    s.grains.push_back(system.particle(id));
   }
   return s;
 }
