@@ -31,7 +31,10 @@ void evaluate_forces_vector(const ContactParameters& law, const BoxGeometry& box
                            p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data(),
                            ch.collision_grain_x.data(), ch.collision_grain_y.data(), ch.collision_grain_z.data(),
                            ch.friction_grain_x.data(), ch.friction_grain_y.data(), ch.friction_grain_z.data(),
-                           law.arm_overlap_fraction(), threads};
+                           ch.friction_torque_grain_x.data(), ch.friction_torque_grain_y.data(),
+                           ch.friction_torque_grain_z.data(), ch.collision_wall_x.data(), ch.collision_wall_y.data(),
+                           ch.collision_wall_z.data(), ch.friction_wall_x.data(), ch.friction_wall_y.data(),
+                           ch.friction_wall_z.data(), law.arm_overlap_fraction(), threads};
   result = ForceEvaluation{};
   const GrainTotals totals = grains(law, arrays);
   result.contact_energy = totals.contact_energy;
@@ -46,15 +49,6 @@ void evaluate_forces_vector(const ContactParameters& law, const BoxGeometry& box
       const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
       const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
       if (overlap > best) best = overlap, result.deepest_other = j;
-    }
-  }
-  if constexpr (Ledger) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      ch.friction_torque_grain_x[i] = Tangential ? p.tx[i] : 0.0;
-      ch.friction_torque_grain_y[i] = Tangential ? p.ty[i] : 0.0;
-      ch.friction_torque_grain_z[i] = Tangential ? p.tz[i] : 0.0;
-      ch.collision_wall_x[i] = ch.collision_wall_y[i] = ch.collision_wall_z[i] = 0.0;
-      ch.friction_wall_x[i] = ch.friction_wall_y[i] = ch.friction_wall_z[i] = 0.0;
     }
   }
   add_wall_contacts<NormalDamping, Tangential, Ledger>(law, box, floor_z, floor_vz, neighbors, p, result);

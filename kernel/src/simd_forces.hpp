@@ -24,8 +24,11 @@ struct GrainArrays {
   const std::int32_t* neighbors;  // padded: reading 8 entries past any offset is safe
   const double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *radius;
   double *fx, *fy, *fz, *tx, *ty, *tz;
-  // Ledger channels (grain-grain parts); unused without the ledger.
+  // Ledger channels, unused without the ledger: the grain-grain parts, and the
+  // wall parts, which this loop clears for the wall loop to add to.
   double *collision_x, *collision_y, *collision_z, *friction_x, *friction_y, *friction_z;
+  double *friction_torque_x, *friction_torque_y, *friction_torque_z;
+  double *wall_collision_x, *wall_collision_y, *wall_collision_z, *wall_friction_x, *wall_friction_y, *wall_friction_z;
   double arm_fraction;
   int threads;  // OpenMP threads over grains (1: none)
 };
@@ -105,6 +108,9 @@ GrainTotals grain_forces_simd(const ContactParameters& law, const GrainArrays& a
         if constexpr (Ledger) {
           a.collision_x[i] = a.collision_y[i] = a.collision_z[i] = 0.0;
           a.friction_x[i] = a.friction_y[i] = a.friction_z[i] = 0.0;
+          a.friction_torque_x[i] = a.friction_torque_y[i] = a.friction_torque_z[i] = 0.0;
+          a.wall_collision_x[i] = a.wall_collision_y[i] = a.wall_collision_z[i] = 0.0;
+          a.wall_friction_x[i] = a.wall_friction_y[i] = a.wall_friction_z[i] = 0.0;
         }
         continue;
       }
@@ -113,6 +119,11 @@ GrainTotals grain_forces_simd(const ContactParameters& law, const GrainArrays& a
       if constexpr (Ledger) {
         a.collision_x[i] = sum(collision.x), a.collision_y[i] = sum(collision.y), a.collision_z[i] = sum(collision.z);
         a.friction_x[i] = sum(friction.x), a.friction_y[i] = sum(friction.y), a.friction_z[i] = sum(friction.z);
+        a.friction_torque_x[i] = Tangential ? a.tx[i] : 0.0;
+        a.friction_torque_y[i] = Tangential ? a.ty[i] : 0.0;
+        a.friction_torque_z[i] = Tangential ? a.tz[i] : 0.0;
+        a.wall_collision_x[i] = a.wall_collision_y[i] = a.wall_collision_z[i] = 0.0;
+        a.wall_friction_x[i] = a.wall_friction_y[i] = a.wall_friction_z[i] = 0.0;
       }
       // Each pair is visited from both sides: each visit books half its energy.
       totals.contact_energy += 0.5 * sum(energy);
