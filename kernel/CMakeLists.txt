@@ -1,13 +1,12 @@
 add_library(pdem_kernel
   src/system.cpp
   src/neighbor_list.cpp
-  src/scalar_forces.cpp
+  src/scalar_kernels.cpp
   src/validation.cpp
   src/particles.cpp
-  src/integrator.cpp
   src/dispatch.cpp
-  src/simd_forces_avx2.cpp
-  src/simd_forces_avx512.cpp
+  src/simd_kernels_avx2.cpp
+  src/simd_kernels_avx512.cpp
 )
 add_library(pdem::kernel ALIAS pdem_kernel)
 set_target_properties(pdem_kernel PROPERTIES OUTPUT_NAME pdem_kernel EXPORT_NAME kernel)
@@ -19,18 +18,13 @@ find_package(OpenMP REQUIRED)
 target_link_libraries(pdem_kernel PUBLIC OpenMP::OpenMP_CXX)
 target_compile_options(pdem_kernel PRIVATE ${PDEM_WARNINGS})
 # One translation unit per instruction set; dispatch.cpp picks at run time.
-# GCC 12 warns falsely (maybe-uninitialized) inside its own AVX-512 intrinsic headers.
+# GCC 12 warns falsely ((maybe-)uninitialized) inside its own AVX-512 intrinsic headers.
 set(PDEM_INTRINSICS_WARNINGS "")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set(PDEM_INTRINSICS_WARNINGS "-Wno-maybe-uninitialized")
+  set(PDEM_INTRINSICS_WARNINGS "-Wno-maybe-uninitialized;-Wno-uninitialized")
 endif()
-set_source_files_properties(src/simd_forces_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;${PDEM_INTRINSICS_WARNINGS}")
-set_source_files_properties(src/simd_forces_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mfma;${PDEM_INTRINSICS_WARNINGS}")
-# Clang 14 cannot vectorise the integrator's reductions that `omp simd` asks
-# for (GCC does) and says so; the loops stay correct, only scalar.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  set_source_files_properties(src/integrator.cpp PROPERTIES COMPILE_OPTIONS "-Wno-pass-failed")
-endif()
+set_source_files_properties(src/simd_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;${PDEM_INTRINSICS_WARNINGS}")
+set_source_files_properties(src/simd_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mfma;${PDEM_INTRINSICS_WARNINGS}")
 if(PDEM_NATIVE)
   target_compile_options(pdem_kernel PRIVATE -march=native)
 endif()

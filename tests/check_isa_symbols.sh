@@ -9,16 +9,16 @@ set -u
 library=$1
 failures=0
 for isa in avx2 avx512; do
-  symbols=$(nm -C --defined-only -A "$library" 2>/dev/null | grep "simd_forces_$isa.cpp.o:" | grep -E ' [TWVu] ' |
+  symbols=$(nm -C --defined-only -A "$library" 2>/dev/null | grep "simd_kernels_$isa.cpp.o:" | grep -E ' [TWVu] ' |
     sed 's/^[^ ]* [0-9a-f]* [A-Za-z] //')
   if [ -z "$symbols" ]; then
-    echo "FAIL: no symbols found for simd_forces_$isa.cpp.o in $library"
+    echo "FAIL: no symbols found for simd_kernels_$isa.cpp.o in $library"
     failures=$((failures + 1))
     continue
   fi
-  foreign=$(grep -v -e "simd_$isa::" -e "select_${isa}_grain_kernel" -e "DW.ref.__gxx_personality_v0" <<<"$symbols")
+  foreign=$(grep -v -e "simd_$isa::" -e "select_${isa}_kernels" -e "DW.ref.__gxx_personality_v0" <<<"$symbols")
   if [ -n "$foreign" ]; then
-    echo "FAIL: simd_forces_$isa.cpp.o defines shared symbols:"
+    echo "FAIL: simd_kernels_$isa.cpp.o defines shared symbols:"
     echo "$foreign"
     failures=$((failures + 1))
   fi

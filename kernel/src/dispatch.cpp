@@ -1,67 +1,115 @@
-// Run-time choice of the force kernel: instruction set (cpuid) and the
-// compile-time instance for the features the scene uses.
+// Run-time choice of the step kernels: instruction set (cpuid) and the
+// compile-time instance for the features the scene uses; and the adapters
+// between the System's types and the vector code's plain ones.
 #include <cmath>
 #include <string>
 
 #include "pdem/error.hpp"
 #include "pdem/instruction_set.hpp"
-#include "scalar_forces.hpp"
-#include "simd_forces.hpp"
-#include "wall_contacts.hpp"
+#include "simd_kernels.hpp"
+#include "step_kernels.hpp"
 
 namespace pdem {
 
-GrainKernel select_avx512_grain_kernel(bool damping, bool tangential, bool ledger);
-GrainKernel select_avx2_grain_kernel(bool damping, bool tangential, bool ledger);
+VectorKernels select_avx512_kernels(bool damping, bool tangential, bool ledger);
+VectorKernels select_avx2_kernels(bool damping, bool tangential, bool ledger);
 
 namespace {
 
-// The vector grain-grain loop of one instruction set, then the walls (scalar:
-// few grains touch them) and the ledger's wall channels.
+GroupArrays group_arrays(const NeighborList& list, ParticleArrays& p) {
+  return {static_cast<std::int64_t>(p.size()), static_cast<std::int64_t>(list.group_count()),
+          NeighborList::group_width, list.counts(), list.group_offsets(), list.group_rows(), list.entries(),
+          list.reference_x(), list.reference_y(), list.reference_z(),
+          p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
+          p.wx.data(), p.wy.data(), p.wz.data(), p.vx_kicked.data(), p.vy_kicked.data(), p.vz_kicked.data(),
+          p.wx_kicked.data(), p.wy_kicked.data(), p.wz_kicked.data(),
+          p.radius.data(), p.inv_mass.data(), p.inv_inertia.data(),
+          p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()};
+}
+
+// The neighbour or wall that makes grain i's deepest overlap (for the
+// stability guard's message), coded as in ForceEvaluation.
+std::int32_t deepest_partner(const NeighborList& list, const ParticleArrays& p, const BoxGeometry& box,
+                             double floor_z, std::int32_t i) {
+  double best = -1.0;
+  std::int32_t partner = -1;
+  for (std::int32_t k = 0; k < list.neighbor_count(i); ++k) {
+    const std::int32_t j = list.neighbor(i, k);
+    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+    const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double fraction = overlap / std::fmin(p.radius[i], p.radius[j]);
+    if (fraction > best) best = fraction, partner = j;
+  }
+  const auto distance = wall_distances(box, p.x[i], p.y[i], p.z[i] - floor_z);
+  for (int w = 0; w < wall_count; ++w) {
+    const double fraction = (p.radius[i] - distance[w]) / p.radius[i];
+    if (fraction > best) best = fraction, partner = -1 - w;
+  }
+  return partner;
+}
+
 template <InstructionSet Set, bool NormalDamping, bool Tangential, bool Ledger>
-void evaluate_forces_vector(const ContactParameters& law, const BoxGeometry& box, double floor_z, double floor_vz,
-                            const NeighborList& neighbors, ParticleArrays& p, ForceEvaluation& result, int threads) {
-  static const GrainKernel grains = Set == InstructionSet::avx512
-                                        ? select_avx512_grain_kernel(NormalDamping, Tangential, Ledger)
-                                        : select_avx2_grain_kernel(NormalDamping, Tangential, Ledger);
-  LedgerChannels& ch = p.channels;
-  const GrainArrays arrays{static_cast<std::int64_t>(p.size()), neighbors.offsets(), neighbors.neighbors(),
-                           p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
-                           p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data(),
-                           p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data(),
-                           ch.collision_grain_x.data(), ch.collision_grain_y.data(), ch.collision_grain_z.data(),
-                           ch.friction_grain_x.data(), ch.friction_grain_y.data(), ch.friction_grain_z.data(),
-                           ch.friction_torque_grain_x.data(), ch.friction_torque_grain_y.data(),
-                           ch.friction_torque_grain_z.data(), ch.collision_wall_x.data(), ch.collision_wall_y.data(),
-                           ch.collision_wall_z.data(), ch.friction_wall_x.data(), ch.friction_wall_y.data(),
-                           ch.friction_wall_z.data(), law.arm_overlap_fraction(), threads};
+void force_and_kick_vector(const KernelInput& in, const NeighborList& list, ParticleArrays& p,
+                           ForceEvaluation& result, ChannelSums& sums) {
+  static const VectorForceKernel kernel = (Set == InstructionSet::avx512
+                                               ? select_avx512_kernels(NormalDamping, Tangential, Ledger)
+                                               : select_avx2_kernels(NormalDamping, Tangential, Ledger))
+                                              .force_and_kick;
+  const VectorInput input{in.law, in.box.length_x, in.box.length_y, in.box.height, in.floor_z, in.floor_vz,
+                          in.gravity, in.dt, in.kick, in.threads};
+  const VectorTotals t = kernel(input, group_arrays(list, p));
   result = ForceEvaluation{};
-  const GrainTotals totals = grains(law, arrays);
-  result.contact_energy = totals.contact_energy;
-  if (totals.deepest_slot >= 0) {
-    // Which neighbour: looked up once, for the stability guard's message.
-    const std::int32_t i = static_cast<std::int32_t>(totals.deepest_slot);
-    result.deepest_overlap_fraction = totals.deepest_overlap_fraction;
-    result.deepest_slot = i;
-    double best = -1.0;
-    for (std::int32_t k = neighbors.offsets()[i]; k < neighbors.offsets()[i + 1]; ++k) {
-      const std::int32_t j = neighbors.neighbors()[k];
-      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
-      const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
-      if (overlap > best) best = overlap, result.deepest_other = j;
+  result.contact_energy = t.contact_energy;
+  result.wall_force_z = t.wall_force_z;
+  result.wall_collision_force_z = t.wall_collision_force_z;
+  result.wall_friction_force_z = t.wall_friction_force_z;
+  for (int w = 0; w < wall_count; ++w) {
+    WallLoad& load = result.wall_loads[w];
+    load.force = {t.wall_force[w][0], t.wall_force[w][1], t.wall_force[w][2]};
+    load.power = load.force.z * in.floor_vz;  // the walls move along z
+  }
+  if (t.deepest_slot >= 0) {
+    result.deepest_overlap_fraction = t.deepest_overlap_fraction;
+    result.deepest_slot = static_cast<std::int32_t>(t.deepest_slot);
+    result.deepest_other = deepest_partner(list, p, in.box, in.floor_z, result.deepest_slot);
+  }
+  auto channels = [](const double (&c)[4]) { return ChannelWork{c[0], c[1], c[2], c[3]}; };
+  sums = {channels(t.channel[0]), channels(t.channel[1]), channels(t.channel[2])};
+  if (in.kick) p.swap_in_kicked(Tangential);
+}
+
+template <InstructionSet Set, bool Rotation>
+DriftReport drift_vector(const DriftInput& in, const NeighborList& list, ParticleArrays& p) {
+  static const VectorDriftKernel kernel =
+      (Set == InstructionSet::avx512 ? select_avx512_kernels(true, Rotation, false)
+                                     : select_avx2_kernels(true, Rotation, false))
+          .drift;
+  const VectorInput input{ContactParameters{}, in.box.length_x, in.box.length_y, in.box.height, in.floor_z_end, 0.0,
+                          in.gravity, in.dt, false, in.threads};
+  const DriftTotals t = kernel(input, group_arrays(list, p));
+  DriftReport report{t.largest_displacement_squared, -1};
+  if (t.outside > 0) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double zb = p.z[i] - in.floor_z_end;
+      if (!(p.x[i] >= 0.0 && p.x[i] <= in.box.length_x && p.y[i] >= 0.0 && p.y[i] <= in.box.length_y && zb >= 0.0 &&
+            zb <= in.box.height)) {
+        report.first_outside = static_cast<std::int64_t>(i);
+        break;
+      }
     }
   }
-  add_wall_contacts<NormalDamping, Tangential, Ledger>(law, box, floor_z, floor_vz, neighbors, p, result);
+  return report;
 }
 
 template <InstructionSet Set>
-ForceKernel select_vector_kernel(bool damping, bool tangential, bool ledger) {
-  const ForceKernel table[2][2][2] = {
-      {{evaluate_forces_vector<Set, false, false, false>, evaluate_forces_vector<Set, false, false, true>},
-       {evaluate_forces_vector<Set, false, true, false>, evaluate_forces_vector<Set, false, true, true>}},
-      {{evaluate_forces_vector<Set, true, false, false>, evaluate_forces_vector<Set, true, false, true>},
-       {evaluate_forces_vector<Set, true, true, false>, evaluate_forces_vector<Set, true, true, true>}}};
-  return table[damping][tangential][ledger];
+StepKernels select_vector_kernels(bool damping, bool tangential, bool ledger) {
+  using ForceAndKick = decltype(StepKernels::force_and_kick);
+  const ForceAndKick table[2][2][2] = {
+      {{force_and_kick_vector<Set, false, false, false>, force_and_kick_vector<Set, false, false, true>},
+       {force_and_kick_vector<Set, false, true, false>, force_and_kick_vector<Set, false, true, true>}},
+      {{force_and_kick_vector<Set, true, false, false>, force_and_kick_vector<Set, true, false, true>},
+       {force_and_kick_vector<Set, true, true, false>, force_and_kick_vector<Set, true, true, true>}}};
+  return {table[damping][tangential][ledger], tangential ? drift_vector<Set, true> : drift_vector<Set, false>};
 }
 
 }  // namespace
@@ -92,7 +140,7 @@ const char* instruction_set_name(InstructionSet set) {
   return "unknown";
 }
 
-ForceKernel select_force_kernel(const ContactParameters& law, bool ledger, bool specialize, InstructionSet set) {
+StepKernels select_step_kernels(const ContactParameters& law, bool ledger, bool specialize, InstructionSet set) {
   if (!instruction_set_supported(set))
     throw Error(ErrorKind::invalid_argument, std::string("instruction set ") + instruction_set_name(set) +
                                                  " is not supported by this processor (it supports up to " +
@@ -100,9 +148,9 @@ ForceKernel select_force_kernel(const ContactParameters& law, bool ledger, bool 
   const bool damping = !specialize || law.gamma_n > 0.0;
   const bool tangential = !specialize || law.has_tangential_force();
   switch (set == InstructionSet::automatic ? detect_instruction_set() : set) {
-    case InstructionSet::avx512: return select_vector_kernel<InstructionSet::avx512>(damping, tangential, ledger);
-    case InstructionSet::avx2: return select_vector_kernel<InstructionSet::avx2>(damping, tangential, ledger);
-    default: return select_scalar_kernel(damping, tangential, ledger);
+    case InstructionSet::avx512: return select_vector_kernels<InstructionSet::avx512>(damping, tangential, ledger);
+    case InstructionSet::avx2: return select_vector_kernels<InstructionSet::avx2>(damping, tangential, ledger);
+    default: return select_scalar_kernels(damping, tangential, ledger);
   }
 }
 

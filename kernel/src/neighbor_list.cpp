@@ -53,8 +53,9 @@ void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor
   for (std::size_t i = 0; i < n; ++i) order_[cell_fill_[cell_of_[i]]++] = static_cast<std::int32_t>(i);
   p.permute(order_);
 
-  offsets_.assign(n + 1, 0);
-  neighbors_.clear();
+  // Each grain's neighbours, found cell by cell (CSR).
+  found_offsets_.assign(n + 1, 0);
+  found_.clear();
   for (std::size_t i = 0; i < n; ++i) {
     const double zi = p.z[i] - floor_z;
     const int ix = grid.cx(p.x[i]), iy = grid.cy(p.y[i]), iz = grid.cz(zi);
@@ -66,27 +67,41 @@ void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor
             if (static_cast<std::size_t>(j) == i) continue;
             const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
             const double reach = p.radius[i] + p.radius[j] + skin;
-            if (dx * dx + dy * dy + dz * dz < reach * reach) neighbors_.push_back(j);
+            if (dx * dx + dy * dy + dz * dz < reach * reach) found_.push_back(j);
           }
         }
       }
     }
-    offsets_[i + 1] = static_cast<std::int32_t>(neighbors_.size());
+    found_offsets_[i + 1] = static_cast<std::int32_t>(found_.size());
   }
-  // Padding, so that a vector kernel may load a full register of indices
-  // from any offset: valid slots (0), masked off by the kernel.
-  neighbors_.insert(neighbors_.end(), simd_block, 0);
+  pair_count_ = found_.size();
 
-  for (auto& candidates : wall_candidates_) candidates.clear();
-  reference_x_.resize(n), reference_y_.resize(n), reference_z_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double zi = p.z[i] - floor_z;
-    const double reach = p.radius[i] + 0.5 * skin;
-    const auto distance = wall_distances(box, p.x[i], p.y[i], zi);
-    for (int w = 0; w < wall_count; ++w)
-      if (distance[w] < reach) wall_candidates_[w].push_back(static_cast<std::int32_t>(i));
-    reference_x_[i] = p.x[i], reference_y_[i] = p.y[i], reference_z_[i] = zi;
+  // Transposed into groups of group_width slots, row s holding each grain's
+  // s-th neighbour; a lane with fewer neighbours (or no grain) repeats its own slot.
+  const std::size_t groups = (n + group_width - 1) / group_width;
+  counts_.resize(n);
+  group_offsets_.resize(groups);
+  group_rows_.resize(groups);
+  entries_.clear();
+  for (std::size_t g = 0; g < groups; ++g) {
+    std::int32_t rows = 0;
+    for (std::size_t i = g * group_width; i < std::min(n, (g + 1) * group_width); ++i) {
+      counts_[i] = found_offsets_[i + 1] - found_offsets_[i];
+      rows = std::max(rows, counts_[i]);
+    }
+    group_offsets_[g] = static_cast<std::int32_t>(entries_.size());
+    group_rows_[g] = rows;
+    for (std::int32_t s = 0; s < rows; ++s) {
+      for (std::size_t lane = 0; lane < static_cast<std::size_t>(group_width); ++lane) {
+        const std::size_t i = g * group_width + lane;
+        const bool listed = i < n && s < counts_[i];
+        entries_.push_back(listed ? found_[found_offsets_[i] + s] : static_cast<std::int32_t>(i));
+      }
+    }
   }
+
+  reference_x_.resize(n), reference_y_.resize(n), reference_z_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) reference_x_[i] = p.x[i], reference_y_[i] = p.y[i], reference_z_[i] = p.z[i] - floor_z;
 }
 
 bool NeighborList::needs_rebuild(const ParticleArrays& p, double floor_z) const {
@@ -104,10 +119,10 @@ bool NeighborList::needs_rebuild(const ParticleArrays& p, double floor_z) const 
 }
 
 std::size_t NeighborList::memory_bytes() const {
-  std::size_t bytes = offsets_.capacity() * sizeof(std::int32_t) + neighbors_.capacity() * sizeof(std::int32_t);
-  for (const auto& c : wall_candidates_) bytes += c.capacity() * sizeof(std::int32_t);
-  bytes += 3 * reference_x_.padded_size() * sizeof(double);
-  bytes += (cell_of_.capacity() + cell_start_.capacity() + order_.capacity()) * sizeof(std::int32_t);
+  std::size_t bytes = counts_.padded_size() * sizeof(std::int32_t) + 3 * reference_x_.padded_size() * sizeof(double);
+  for (const auto* v : {&group_offsets_, &group_rows_, &entries_, &cell_of_, &cell_start_, &cell_fill_, &order_,
+                        &found_offsets_, &found_})
+    bytes += v->capacity() * sizeof(std::int32_t);
   return bytes;
 }
 

@@ -7,19 +7,16 @@
 
 #include "pdem/error.hpp"
 #include "pdem/hertz.hpp"
-#include "integrator.hpp"
-#include "scalar_forces.hpp"
+#include "step_kernels.hpp"
 #include "validation.hpp"
 
 namespace pdem {
 
 System::System(const SystemConfig& config) : config_(config) {
   validate_config(config_);
-  particles_.has_channels = config_.ledger;
   instruction_set_ = config_.instruction_set == InstructionSet::automatic ? detect_instruction_set()
                                                                           : config_.instruction_set;
-  force_kernel_ = select_force_kernel(config_.contact, config_.ledger, config_.specialize, instruction_set_);
-  rotation_ = !config_.specialize || config_.contact.has_tangential_force();
+  kernels_ = select_step_kernels(config_.contact, config_.ledger, config_.specialize, instruction_set_);
 }
 
 std::int32_t System::add_particle(const ParticleState& state) {
@@ -142,20 +139,16 @@ void System::rebuild_neighbors() {
   neighbors_current_ = true;
 }
 
-void System::evaluate_forces() {
-  force_kernel_(config_.contact, config_.box, floor_z_, floor_vz_, neighbors_, particles_, latest_, config_.threads);
-}
-
 void System::refresh_forces() {
   if (forces_current_) return;
   if (failed_) throw Error(ErrorKind::unstable, failure_);
   check_inside_box();
   if (!neighbors_current_ || neighbors_.needs_rebuild(particles_, floor_z_)) rebuild_neighbors();
-  evaluate_forces();
-  if (config_.ledger) {
-    pending_ = rotation_ ? pending_work<true>(particles_, config_.gravity, config_.threads)
-                         : pending_work<false>(particles_, config_.gravity, config_.threads);
-  }
+  const KernelInput input{config_.contact, config_.box, floor_z_, floor_vz_, config_.gravity, 0.0, false,
+                          config_.threads};
+  ChannelSums sums;
+  kernels_.force_and_kick(input, neighbors_, particles_, latest_, sums);
+  pending_ = {sums.velocity, sums.acceleration};
   forces_current_ = true;
   if (baseline_pending_) reset_ledger();
 }
@@ -182,9 +175,19 @@ void System::report_outside(std::int64_t slot) {
   fail(s.str());
 }
 
-void System::book_transfers(const ChannelWork& work, const ForceEvaluation& start, double wall_height_start) {
-  // The grains' channel works come from the kick (see integrator.hpp). A
-  // wall's dissipation is the work of its force relative to the wall; the
+void System::book_transfers(double dt, const ChannelSums& sums, const ForceEvaluation& start,
+                            double wall_height_start) {
+  // The work of each channel on the grains over the step (step_kernels.hpp):
+  // the trapezoid (F(t) + F(t+dt))/2 . dx, dx = dt (v(t) + dt/2 a(t)), whose
+  // F(t) half was prepared at the end of the previous step as F . v and F . a.
+  const double half_dt = 0.5 * dt;
+  auto channel = [&](double ChannelWork::*c) {
+    return half_dt * (sums.back.*c + pending_.velocity.*c + half_dt * pending_.acceleration.*c);
+  };
+  const ChannelWork work{channel(&ChannelWork::collision_grain), channel(&ChannelWork::friction_grain),
+                         channel(&ChannelWork::collision_wall), channel(&ChannelWork::friction_wall)};
+  pending_ = {sums.velocity, sums.acceleration};
+  // A wall's dissipation is the work of its force relative to the wall; the
   // part along the wall's own displacement is work the wall does, booked in
   // wall_work.
   const double wall_displacement = floor_z_ - wall_height_start;
@@ -209,29 +212,21 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   const ForceEvaluation start = latest_;
   const double wall_height_start = floor_z_;
 
-  const int threads = config_.threads;
-  const DriftReport moved =
-      rotation_ ? drift<true>(particles_, dt, config_.gravity, config_.box, floor_height_end, neighbors_, threads)
-                : drift<false>(particles_, dt, config_.gravity, config_.box, floor_height_end, neighbors_, threads);
+  const DriftReport moved = kernels_.drift({config_.box, floor_height_end, config_.gravity, dt, config_.threads},
+                                           neighbors_, particles_);
   floor_z_ = floor_height_end;
   floor_vz_ = floor_velocity_end;
   time_ += dt;
   ++steps_;
   if (moved.first_outside >= 0) report_outside(moved.first_outside);
-  particles_.rotate_forces();
   // Rebuild once some grain has moved more than half the skin (a NaN
   // displacement is caught above as a grain outside the box).
   if (moved.largest_displacement_squared > 0.25 * skin_ * skin_) rebuild_neighbors();
-  evaluate_forces();
-  ChannelWork work;
-  if (config_.ledger) {
-    work = rotation_ ? kick<true, true>(particles_, dt, config_.gravity, threads, pending_)
-                     : kick<false, true>(particles_, dt, config_.gravity, threads, pending_);
-  } else {
-    work = rotation_ ? kick<true, false>(particles_, dt, config_.gravity, threads, pending_)
-                     : kick<false, false>(particles_, dt, config_.gravity, threads, pending_);
-  }
-  if (config_.ledger) book_transfers(work, start, wall_height_start);
+  const KernelInput input{config_.contact, config_.box, floor_z_, floor_vz_, config_.gravity, dt, true,
+                          config_.threads};
+  ChannelSums sums;
+  kernels_.force_and_kick(input, neighbors_, particles_, latest_, sums);
+  if (config_.ledger) book_transfers(dt, sums, start, wall_height_start);
 
   if (latest_.deepest_overlap_fraction > config_.max_overlap_fraction) {
     std::ostringstream s;
@@ -279,20 +274,18 @@ std::vector<Contact> System::contacts() {
   refresh_forces();
   const ParticleArrays& p = particles_;
   std::vector<Contact> found;
-  const std::int32_t* offsets = neighbors_.offsets();
-  const std::int32_t* list = neighbors_.neighbors();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    for (std::int32_t k = offsets[i]; k < offsets[i + 1]; ++k) {
-      const std::int32_t j = list[k];
+    for (std::int32_t k = 0; k < neighbors_.neighbor_count(i); ++k) {
+      const std::int32_t j = neighbors_.neighbor(i, k);
       if (p.id[j] < p.id[i]) continue;  // each pair once
       const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
       const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
       if (overlap > 0.0) found.push_back({p.id[i], p.id[j], Wall::x_low, overlap});
     }
   }
-  for (int w = 0; w < wall_count; ++w) {
-    for (const std::int32_t i : neighbors_.wall_candidates(static_cast<Wall>(w))) {
-      const auto distance = wall_distances(config_.box, p.x[i], p.y[i], p.z[i] - floor_z_);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto distance = wall_distances(config_.box, p.x[i], p.y[i], p.z[i] - floor_z_);
+    for (int w = 0; w < wall_count; ++w) {
       const double overlap = p.radius[i] - distance[w];
       if (overlap > 0.0) found.push_back({p.id[i], -1, static_cast<Wall>(w), overlap});
     }

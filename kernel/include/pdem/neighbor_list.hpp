@@ -1,12 +1,17 @@
 #pragma once
 // Cell list feeding a Verlet neighbour list with a skin (DESIGN.md, Kernel).
 // Positions are taken in the box frame (z measured from the floor), where the
-// walls are fixed, so one displacement criterion serves pairs and walls.
+// walls are fixed, so one displacement criterion serves every contact.
 //
-// The list is full: each pair is stored for both grains, so a force loop over
-// grain i writes grain i only (no write conflicts in SIMD or threaded loops).
+// The list is full (each pair is stored for both grains, so a force loop over
+// grain i writes grain i only: no write conflicts in SIMD or threaded loops)
+// and neighbour-slot-major: the grains are taken in groups of group_width
+// consecutive slots, and a group stores the s-th neighbour of each of its
+// grains side by side. A vector loop over the grains of a group then loads
+// one register of indices per slot s and keeps each grain in its own lane,
+// with no sums across lanes (perf/results/list-layouts-*.md compares this
+// with a list per grain).
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -19,19 +24,35 @@ namespace pdem {
 
 class NeighborList {
  public:
+  static constexpr int group_width = static_cast<int>(simd_block);
+
   // Bins the grains into cells (counting sort), reorders `particles` by cell,
-  // and lists every pair closer than R_i + R_j + skin and every grain closer
-  // than R + skin/2 to each wall. Valid while no grain moves more than skin/2
-  // (box frame) from where it was at the build.
+  // and lists every pair closer than R_i + R_j + skin. Valid while no grain
+  // moves more than skin/2 (box frame) from where it was at the build.
   void build(ParticleArrays& particles, const BoxGeometry& box, double floor_z, double skin);
 
   // True when some grain has moved more than skin/2 since the last build.
   bool needs_rebuild(const ParticleArrays& particles, double floor_z) const;
 
-  std::size_t pair_count() const { return offsets_.empty() ? 0 : offsets_.back(); }  // entries (twice the pairs)
-  const std::int32_t* offsets() const { return offsets_.data(); }
-  const std::int32_t* neighbors() const { return neighbors_.data(); }
-  const std::vector<std::int32_t>& wall_candidates(Wall w) const { return wall_candidates_[static_cast<int>(w)]; }
+  // Neighbours of the grain in slot i: neighbor(i, s) for s < neighbor_count(i).
+  std::int32_t neighbor_count(std::size_t i) const { return counts_[i]; }
+  std::int32_t neighbor(std::size_t i, std::int32_t s) const {
+    return entries_[group_offsets_[i / group_width] + s * group_width + i % group_width];
+  }
+
+  // The layout itself, for the vector loops. Group g holds the slots
+  // [g w, g w + w), w = group_width; its s-th row of neighbours is
+  // entries()[group_offsets()[g] + s w + lane] for s < group_rows()[g]. A
+  // lane past its grain's neighbour_count (or past the last grain) holds its
+  // own slot: a valid index, to be masked off.
+  std::size_t group_count() const { return group_rows_.size(); }
+  const std::int32_t* counts() const { return counts_.data(); }  // padded to group_width with zeros
+  const std::int32_t* group_offsets() const { return group_offsets_.data(); }
+  const std::int32_t* group_rows() const { return group_rows_.data(); }
+  const std::int32_t* entries() const { return entries_.data(); }
+
+  std::size_t pair_count() const { return pair_count_; }  // entries (twice the pairs)
+  std::size_t stored_entries() const { return entries_.size(); }  // with the padding of each group's rows
   double skin() const { return skin_; }
   // Box-frame positions at the last build, by slot.
   const double* reference_x() const { return reference_x_.data(); }
@@ -41,12 +62,13 @@ class NeighborList {
   std::size_t memory_bytes() const;
 
  private:
-  std::vector<std::int32_t> offsets_;
-  std::vector<std::int32_t> neighbors_;
-  std::array<std::vector<std::int32_t>, wall_count> wall_candidates_;
+  AlignedArray<std::int32_t> counts_;
+  std::vector<std::int32_t> group_offsets_, group_rows_, entries_;
   AlignedArray<double> reference_x_, reference_y_, reference_z_;  // box-frame positions at the build
-  // Binning scratch, kept to avoid allocation at each build.
-  std::vector<std::int32_t> cell_of_, cell_start_, cell_fill_, order_;
+  // Build scratch, kept to avoid allocation at each build: the binning, and
+  // the list per grain (CSR) that the groups are transposed from.
+  std::vector<std::int32_t> cell_of_, cell_start_, cell_fill_, order_, found_offsets_, found_;
+  std::size_t pair_count_ = 0;
   double skin_ = 0.0;
   std::size_t builds_ = 0;
 };

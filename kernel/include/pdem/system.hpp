@@ -27,11 +27,21 @@ namespace pdem {
 struct ChannelWork {  // per-step works of the ledger channels on the grains, J
   double collision_grain = 0, friction_grain = 0, collision_wall = 0, friction_wall = 0;
 };
-struct PendingWork {  // see integrator.hpp
+struct PendingWork {  // each channel's F . v and F . a at the latest evaluation (kernel/src/step_kernels.hpp)
   ChannelWork velocity, acceleration;
 };
-using ForceKernel = void (*)(const ContactParameters&, const BoxGeometry&, double, double, const NeighborList&,
-                             ParticleArrays&, ForceEvaluation&, int);
+
+// The particle passes of a step, chosen for the instruction set and the
+// scene's features (defined in kernel/src/step_kernels.hpp).
+struct KernelInput;
+struct ChannelSums;
+struct DriftInput;
+struct DriftReport;
+struct StepKernels {
+  // Forces at the current state; with KernelInput::kick, also the second half-kick and the ledger's sums.
+  void (*force_and_kick)(const KernelInput&, const NeighborList&, ParticleArrays&, ForceEvaluation&, ChannelSums&);
+  DriftReport (*drift)(const DriftInput&, const NeighborList&, ParticleArrays&);
+};
 
 struct SystemConfig {
   BoxGeometry box;
@@ -54,7 +64,7 @@ struct SystemConfig {
   // processor has (cpuid). The scalar kernel is the reference.
   InstructionSet instruction_set = InstructionSet::automatic;
   // OpenMP threads over grains for large systems (used from 4096 grains on,
-  // by the vector kernels and the integration; the scalar kernel is serial).
+  // by the vector kernels; the scalar kernel is serial).
   // Results depend on the thread count, never on scheduling.
   int threads = 1;
 };
@@ -132,9 +142,8 @@ class System {
   void write_particle(std::size_t slot, const ParticleState& state);
   void update_limits();  // after a grain changed: skin, time-step check, lists and forces
   void refresh_forces();  // evaluates forces at the current state if anything changed since
-  void evaluate_forces();
   void rebuild_neighbors();
-  void book_transfers(const ChannelWork& work, const ForceEvaluation& start, double wall_height_start);
+  void book_transfers(double dt, const ChannelSums& sums, const ForceEvaluation& start, double wall_height_start);
   void check_inside_box();
   [[noreturn]] void report_outside(std::int64_t slot);
   void check_time_step(double dt);
@@ -142,8 +151,7 @@ class System {
 
   SystemConfig config_;
   InstructionSet instruction_set_;
-  ForceKernel force_kernel_;
-  bool rotation_;  // integrate spins (there is a tangential force)
+  StepKernels kernels_;
   ParticleArrays particles_;
   NeighborList neighbors_;
   std::vector<std::int32_t> slot_of_id_;

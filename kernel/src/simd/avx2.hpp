@@ -1,6 +1,6 @@
 #pragma once
 // Four doubles in an AVX2 register, with the operations the contact law
-// (contact_law.hpp) and the vector force loop (simd_forces.hpp) use. Include
+// (contact_law.hpp) and the vector passes (simd_kernels.hpp) use. Include
 // only in translation units compiled for AVX2 (-mavx2).
 
 #include <immintrin.h>
@@ -13,6 +13,8 @@ struct Mask {
   __m256d bits;  // all ones or all zeros per lane
   friend Mask operator&(Mask a, Mask b) { return {_mm256_and_pd(a.bits, b.bits)}; }
 };
+inline Mask and_not(Mask a, Mask b) { return {_mm256_andnot_pd(b.bits, a.bits)}; }  // a and not b
+inline int count(Mask m) { return __builtin_popcount(static_cast<unsigned>(_mm256_movemask_pd(m.bits))); }
 
 struct Real {
   static constexpr int width = 4;
@@ -27,9 +29,14 @@ struct Real {
     return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base, _mm_loadu_si128(reinterpret_cast<const __m128i*>(index)),
                                     all, 8);
   }
-  static Mask first(int lanes) {
-    return {_mm256_cmp_pd(_mm256_set_pd(3.0, 2.0, 1.0, 0.0), _mm256_set1_pd(lanes), _CMP_LT_OQ)};
+  static Real load(const double* p) { return _mm256_loadu_pd(p); }
+  static Real load_int32(const std::int32_t* p) {
+    return _mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
   }
+  static Real lane_index() { return _mm256_set_pd(3.0, 2.0, 1.0, 0.0); }
+  // The first `lanes` lanes, 0 <= lanes <= width.
+  static Mask first(int lanes) { return {_mm256_cmp_pd(lane_index().v, _mm256_set1_pd(lanes), _CMP_LT_OQ)}; }
+  void store(double* p) const { _mm256_storeu_pd(p, v); }
 };
 
 inline Real operator+(Real a, Real b) { return _mm256_add_pd(a.v, b.v); }
@@ -39,6 +46,8 @@ inline Real operator/(Real a, Real b) { return _mm256_div_pd(a.v, b.v); }
 inline Real operator-(Real a) { return _mm256_sub_pd(_mm256_setzero_pd(), a.v); }
 inline Mask operator>(Real a, Real b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GT_OQ)}; }
 inline Mask operator<(Real a, Real b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LT_OQ)}; }
+inline Mask operator>=(Real a, Real b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_GE_OQ)}; }
+inline Mask operator<=(Real a, Real b) { return {_mm256_cmp_pd(a.v, b.v, _CMP_LE_OQ)}; }
 inline Real sqrt(Real a) { return _mm256_sqrt_pd(a.v); }
 inline Real fmax(Real a, Real b) { return _mm256_max_pd(a.v, b.v); }
 inline Real fmin(Real a, Real b) { return _mm256_min_pd(a.v, b.v); }

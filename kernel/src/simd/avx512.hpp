@@ -1,6 +1,6 @@
 #pragma once
 // Eight doubles in an AVX-512 register, with the operations the contact law
-// (contact_law.hpp) and the vector force loop (simd_forces.hpp) use. Include
+// (contact_law.hpp) and the vector passes (simd_kernels.hpp) use. Include
 // only in translation units compiled for AVX-512 (-mavx512f).
 
 #include <immintrin.h>
@@ -13,6 +13,8 @@ struct Mask {
   __mmask8 bits;
   friend Mask operator&(Mask a, Mask b) { return {static_cast<__mmask8>(a.bits & b.bits)}; }
 };
+inline Mask and_not(Mask a, Mask b) { return {static_cast<__mmask8>(a.bits & ~b.bits)}; }  // a and not b
+inline int count(Mask m) { return __builtin_popcount(m.bits); }
 
 struct Real {
   static constexpr int width = 8;
@@ -26,7 +28,14 @@ struct Real {
     return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xff,
                                     _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)), base, 8);
   }
+  static Real load(const double* p) { return _mm512_loadu_pd(p); }
+  static Real load_int32(const std::int32_t* p) {
+    return _mm512_cvtepi32_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
+  }
+  static Real lane_index() { return _mm512_set_pd(7, 6, 5, 4, 3, 2, 1, 0); }
+  // The first `lanes` lanes, 0 <= lanes <= width.
   static Mask first(int lanes) { return {static_cast<__mmask8>((1u << lanes) - 1u)}; }
+  void store(double* p) const { _mm512_storeu_pd(p, v); }
 };
 
 inline Real operator+(Real a, Real b) { return _mm512_add_pd(a.v, b.v); }
@@ -36,6 +45,8 @@ inline Real operator/(Real a, Real b) { return _mm512_div_pd(a.v, b.v); }
 inline Real operator-(Real a) { return _mm512_sub_pd(_mm512_setzero_pd(), a.v); }
 inline Mask operator>(Real a, Real b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GT_OQ)}; }
 inline Mask operator<(Real a, Real b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
+inline Mask operator>=(Real a, Real b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ)}; }
+inline Mask operator<=(Real a, Real b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LE_OQ)}; }
 inline Real sqrt(Real a) { return _mm512_sqrt_pd(a.v); }
 inline Real fmax(Real a, Real b) { return _mm512_max_pd(a.v, b.v); }
 inline Real fmin(Real a, Real b) { return _mm512_min_pd(a.v, b.v); }

@@ -1,0 +1,199 @@
+// The scalar reference: the contact forces written plainly, grain by grain
+// (its neighbours, then the six walls), followed for each grain by the
+// half-kick and the ledger's sums; and the drift. One template over the
+// features a scene may not need; the instance with every feature on is the
+// general kernel, which the specialised and vector kernels are tested against.
+#include <algorithm>
+#include <array>
+
+#include "step_kernels.hpp"
+
+namespace pdem {
+namespace {
+
+struct WallPlane {
+  Vec3<double> normal;  // inward, towards the grains
+  double offset;        // plane: normal . r = offset
+};
+
+std::array<WallPlane, wall_count> wall_planes(const BoxGeometry& box, double floor_z) {
+  return {{
+      {{1.0, 0.0, 0.0}, 0.0},
+      {{-1.0, 0.0, 0.0}, -box.length_x},
+      {{0.0, 1.0, 0.0}, 0.0},
+      {{0.0, -1.0, 0.0}, -box.length_y},
+      {{0.0, 0.0, 1.0}, floor_z},
+      {{0.0, 0.0, -1.0}, -(floor_z + box.height)},
+  }};
+}
+
+void add(ChannelWork& sum, const ChannelWork& terms) {
+  sum.collision_grain += terms.collision_grain, sum.friction_grain += terms.friction_grain;
+  sum.collision_wall += terms.collision_wall, sum.friction_wall += terms.friction_wall;
+}
+
+template <bool NormalDamping, bool Tangential, bool Ledger>
+void force_and_kick(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& p, ForceEvaluation& result,
+                    ChannelSums& sums) {
+  result = ForceEvaluation{};
+  sums = ChannelSums{};
+  const ContactParameters& law = in.law;
+  const double arm_fraction = law.arm_overlap_fraction();
+  const Vec3<double> wall_velocity{0.0, 0.0, in.floor_vz};
+  const auto planes = wall_planes(in.box, in.floor_z);
+  const double half_dt = 0.5 * in.dt;
+  auto note_overlap = [&](double fraction, std::size_t i, std::int32_t other) {
+    if (fraction > result.deepest_overlap_fraction) {
+      result.deepest_overlap_fraction = fraction;
+      result.deepest_slot = static_cast<std::int32_t>(i);
+      result.deepest_other = other;
+    }
+  };
+
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3<double> ri{p.x[i], p.y[i], p.z[i]};
+    const Vec3<double> vi{p.vx[i], p.vy[i], p.vz[i]};
+    const Vec3<double> wi{p.wx[i], p.wy[i], p.wz[i]};
+    const double radius_i = p.radius[i];
+    const Vec3<double> zero{0.0, 0.0, 0.0};
+    Vec3<double> force = zero, torque = zero;
+    // Ledger channels: collisional (F_n - F_el) n and frictional F_t forces, from
+    // grains and from walls, and the torque from grains.
+    Vec3<double> collision = zero, friction = zero, grain_torque = zero, wall_collision = zero, wall_friction = zero;
+
+    for (std::int32_t k = 0; k < neighbors.neighbor_count(i); ++k) {
+      const std::int32_t j = neighbors.neighbor(i, k);
+      const Vec3<double> separation = ri - Vec3<double>{p.x[j], p.y[j], p.z[j]};
+      const double contact_distance = radius_i + p.radius[j];
+      const double distance_squared = dot(separation, separation);
+      if (distance_squared >= contact_distance * contact_distance) continue;
+      const double distance = std::sqrt(distance_squared);
+      const Vec3<double> normal = (1.0 / distance) * separation;
+      const double overlap = contact_distance - distance;
+      const double arm_i = radius_i - arm_fraction * overlap;
+      const double arm_j = p.radius[j] - arm_fraction * overlap;
+      const Vec3<double> spin_sum = arm_i * wi + arm_j * Vec3<double>{p.wx[j], p.wy[j], p.wz[j]};
+      const Vec3<double> contact_velocity =
+          (vi - Vec3<double>{p.vx[j], p.vy[j], p.vz[j]}) - cross(spin_sum, normal);
+      const auto c = contact_response<double, NormalDamping, Tangential>(law, overlap, normal, contact_velocity);
+      force = force + c.normal_force * normal;
+      if constexpr (Tangential) {
+        force = force + c.tangential_force;
+        grain_torque = grain_torque - arm_i * cross(normal, c.tangential_force);
+        friction = friction + c.tangential_force;
+      }
+      if constexpr (NormalDamping) collision = collision + (c.normal_force - c.elastic_force) * normal;
+      // Each pair is visited from both sides: each visit books half its energy.
+      result.contact_energy += 0.5 * c.elastic_energy;
+      note_overlap(overlap / std::fmin(radius_i, p.radius[j]), i, j);
+    }
+    torque = grain_torque;
+
+    // The walls: rigid, massive, moving at (0, 0, floor_vz).
+    for (int w = 0; w < wall_count; ++w) {
+      const WallPlane& plane = planes[w];
+      const double overlap = radius_i - (dot(ri, plane.normal) - plane.offset);
+      if (overlap <= 0.0) continue;
+      const double arm = radius_i - 2.0 * arm_fraction * overlap;
+      const Vec3<double> contact_velocity = (vi - wall_velocity) - arm * cross(wi, plane.normal);
+      const auto c = contact_response<double, NormalDamping, Tangential>(law, overlap, plane.normal, contact_velocity);
+      const Vec3<double> wall_force = c.normal_force * plane.normal + c.tangential_force;
+      force = force + wall_force;
+      if constexpr (Tangential) torque = torque - arm * cross(plane.normal, c.tangential_force);
+      const Vec3<double> wall_collision_force = (c.normal_force - c.elastic_force) * plane.normal;
+      wall_collision = wall_collision + wall_collision_force;
+      wall_friction = wall_friction + c.tangential_force;
+      WallLoad& load = result.wall_loads[w];
+      load.force = load.force - wall_force;
+      result.contact_energy += c.elastic_energy;
+      result.wall_force_z += wall_force.z;
+      result.wall_collision_force_z += wall_collision_force.z;
+      result.wall_friction_force_z += c.tangential_force.z;
+      note_overlap(overlap / radius_i, i, -1 - w);
+    }
+
+    // The second half-kick: v(t+dt) = v_predicted + dt/2 (a(t+dt) - a(t)).
+    const double inv_mass = p.inv_mass[i], inv_inertia = p.inv_inertia[i];
+    const Vec3<double> force_before{p.fx[i], p.fy[i], p.fz[i]};
+    const Vec3<double> torque_before{p.tx[i], p.ty[i], p.tz[i]};
+    Vec3<double> v = vi, w = wi;
+    if (in.kick) {
+      v = vi + (half_dt * inv_mass) * (force - force_before);
+      if constexpr (Tangential) w = wi + (half_dt * inv_inertia) * (torque - torque_before);
+      p.vx_kicked[i] = v.x, p.vy_kicked[i] = v.y, p.vz_kicked[i] = v.z;
+      if constexpr (Tangential) p.wx_kicked[i] = w.x, p.wy_kicked[i] = w.y, p.wz_kicked[i] = w.z;
+    }
+    p.fx[i] = force.x, p.fy[i] = force.y, p.fz[i] = force.z;
+    if constexpr (Tangential) p.tx[i] = torque.x, p.ty[i] = torque.y, p.tz[i] = torque.z;
+
+    if constexpr (Ledger) {
+      const Vec3<double> gravity{0.0, 0.0, in.gravity};
+      const Vec3<double> a = inv_mass * force - gravity;
+      const Vec3<double> step_velocity = vi - half_dt * (inv_mass * force_before - gravity);  // dx/dt
+      auto terms = [&](const Vec3<double>& along) {
+        return ChannelWork{dot(collision, along), dot(friction, along), dot(wall_collision, along),
+                           dot(wall_friction, along)};
+      };
+      add(sums.back, terms(step_velocity));
+      add(sums.velocity, terms(v));
+      add(sums.acceleration, terms(a));
+      if constexpr (Tangential) {
+        // The spin part of the frictional work; the walls exert every torque the grains do not.
+        const Vec3<double> wall_torque = torque - grain_torque;
+        const Vec3<double> b = inv_inertia * torque;
+        const Vec3<double> step_spin = wi - (half_dt * inv_inertia) * torque_before;
+        auto spin_terms = [&](const Vec3<double>& along) {
+          return ChannelWork{0.0, dot(grain_torque, along), 0.0, dot(wall_torque, along)};
+        };
+        add(sums.back, spin_terms(step_spin));
+        add(sums.velocity, spin_terms(w));
+        add(sums.acceleration, spin_terms(b));
+      }
+    }
+  }
+  for (int w = 0; w < wall_count; ++w) result.wall_loads[w].power = dot(result.wall_loads[w].force, wall_velocity);
+  if (in.kick) p.swap_in_kicked(Tangential);
+}
+
+template <bool Rotation>
+DriftReport drift(const DriftInput& in, const NeighborList& neighbors, ParticleArrays& p) {
+  const double dt = in.dt, half_dt = 0.5 * dt;
+  const BoxGeometry& box = in.box;
+  DriftReport report{0.0, -1};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double ax = p.fx[i] * p.inv_mass[i], ay = p.fy[i] * p.inv_mass[i];
+    const double az = p.fz[i] * p.inv_mass[i] - in.gravity;
+    p.x[i] += dt * (p.vx[i] + half_dt * ax);
+    p.y[i] += dt * (p.vy[i] + half_dt * ay);
+    p.z[i] += dt * (p.vz[i] + half_dt * az);
+    p.vx[i] += dt * ax, p.vy[i] += dt * ay, p.vz[i] += dt * az;
+    if constexpr (Rotation) {
+      p.wx[i] += dt * p.tx[i] * p.inv_inertia[i];
+      p.wy[i] += dt * p.ty[i] * p.inv_inertia[i];
+      p.wz[i] += dt * p.tz[i] * p.inv_inertia[i];
+    }
+    const double zb = p.z[i] - in.floor_z_end;
+    const double dx = p.x[i] - neighbors.reference_x()[i], dy = p.y[i] - neighbors.reference_y()[i];
+    const double dz = zb - neighbors.reference_z()[i];
+    report.largest_displacement_squared = std::max(report.largest_displacement_squared, dx * dx + dy * dy + dz * dz);
+    // Written so that a NaN coordinate counts as outside.
+    const bool inside = p.x[i] >= 0.0 && p.x[i] <= box.length_x && p.y[i] >= 0.0 && p.y[i] <= box.length_y &&
+                        zb >= 0.0 && zb <= box.height;
+    if (!inside && report.first_outside < 0) report.first_outside = static_cast<std::int64_t>(i);
+  }
+  return report;
+}
+
+}  // namespace
+
+StepKernels select_scalar_kernels(bool damping, bool tangential, bool ledger) {
+  using ForceAndKick = decltype(StepKernels::force_and_kick);
+  const ForceAndKick table[2][2][2] = {
+      {{force_and_kick<false, false, false>, force_and_kick<false, false, true>},
+       {force_and_kick<false, true, false>, force_and_kick<false, true, true>}},
+      {{force_and_kick<true, false, false>, force_and_kick<true, false, true>},
+       {force_and_kick<true, true, false>, force_and_kick<true, true, true>}}};
+  return {table[damping][tangential][ledger], tangential ? drift<true> : drift<false>};
+}
+
+}  // namespace pdem

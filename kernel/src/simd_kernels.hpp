@@ -1,0 +1,349 @@
+#pragma once
+// The vector passes of a step, one lane per grain. The force-and-kick pass
+// walks the neighbour list's groups (neighbor_list.hpp): the grains of a
+// group are loaded contiguously, and row s of the group gives each lane its
+// s-th neighbour, whose data is gathered from the structure-of-arrays; lanes
+// past their grain's neighbour count, and non-contacts, are masked off. The
+// contact law is contact_law.hpp, the same expressions as the scalar kernel.
+// Then, still in registers, the six walls, the half-kick, and the ledger's
+// sums: no sum across lanes until the end of a thread's range.
+//
+// Included by one translation unit per instruction set, compiled for it. So
+// that no function compiled for a wider instruction set can stand in for a
+// shared one at link time, this code sees plain pointers and numbers only
+// (GroupArrays, VectorInput) and calls nothing but inline functions of its
+// own vector type.
+
+#include <omp.h>
+
+#include <cstdint>
+
+#include "pdem/contact_law.hpp"
+#include "threading.hpp"
+
+namespace pdem {
+
+struct GroupArrays {
+  std::int64_t count;   // grains
+  std::int64_t groups;  // ceil(count / group width)
+  int group_width;
+  const std::int32_t *counts, *group_offsets, *group_rows, *entries;
+  const double *reference_x, *reference_y, *reference_z;
+  double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz;
+  double *vx_kicked, *vy_kicked, *vz_kicked, *wx_kicked, *wy_kicked, *wz_kicked;  // written by the kick
+  const double *radius, *inv_mass, *inv_inertia;
+  double *fx, *fy, *fz, *tx, *ty, *tz;
+};
+
+struct VectorInput {
+  ContactParameters law;
+  double length_x, length_y, height, floor_z, floor_vz, gravity, dt;
+  bool kick;
+  int threads;
+};
+
+// What a pass adds up over the grains.
+struct VectorTotals {
+  double contact_energy;
+  double wall_force[6][3];  // force of the grains on each wall
+  double wall_force_z, wall_collision_force_z, wall_friction_force_z;  // on the grains, summed over the walls
+  // Ledger sums: [back, velocity, acceleration][collision grain, friction grain, collision wall, friction wall].
+  double channel[3][4];
+  double deepest_overlap_fraction;
+  std::int64_t deepest_slot;  // -1 when no contact
+};
+
+struct DriftTotals {
+  double largest_displacement_squared;
+  std::int64_t outside;  // grains outside the box (or not finite)
+};
+
+// Threads take fixed, contiguous ranges of groups and keep their own totals,
+// combined in thread order: results depend on the thread count only. (The
+// test of use_threads() is written out: this code calls no shared
+// out-of-line function.)
+template <class Partial, class Body, class Combine>
+Partial over_group_ranges(std::int64_t groups, std::int64_t grains, int threads, Body body, Combine combine) {
+  if (!(threads > 1 && grains >= 2 * grains_per_thread_minimum)) return body(0, groups);
+  Partial partial[max_threads];
+  int team = 1;
+#pragma omp parallel num_threads(threads < max_threads ? threads : max_threads)
+  {
+#pragma omp single
+    team = omp_get_num_threads();
+    const int thread = omp_get_thread_num();
+    partial[thread] = body(groups * thread / team, groups * (thread + 1) / team);
+  }
+  Partial total = partial[0];
+  for (int t = 1; t < team; ++t) total = combine(total, partial[t]);
+  return total;
+}
+
+template <class Real, bool NormalDamping, bool Tangential, bool Ledger>
+VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& a) {
+  using V = Vec3<Real>;
+  constexpr int width = Real::width;
+  const ContactParameters& law = in.law;
+  const Real zero(0.0), one(1.0), half_dt(0.5 * in.dt), gravity(in.gravity);
+  const Real arm_fraction(law.arm_overlap_fraction()), wall_arm_fraction(2.0 * law.arm_overlap_fraction());
+  const V wall_velocity{zero, zero, Real(in.floor_vz)};
+  // The six planes n . r = offset, n inward (wall_distances order).
+  const double plane_normal[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  const double plane_offset[6] = {0.0, -in.length_x, 0.0, -in.length_y, in.floor_z, -(in.floor_z + in.height)};
+
+  auto range = [&](std::int64_t first_group, std::int64_t last_group) {
+    Real energy = zero, wall_force_z = zero, wall_collision_z = zero, wall_friction_z = zero;
+    Real wall_force[6][3];
+    for (auto& wall : wall_force) wall[0] = wall[1] = wall[2] = zero;
+    Real channel[3][4];
+    for (auto& kind : channel) kind[0] = kind[1] = kind[2] = kind[3] = zero;
+    Real deepest = zero, deepest_slot(-1.0);
+    for (std::int64_t g = first_group; g < last_group; ++g) {
+      for (int part = 0; part < a.group_width; part += width) {
+        const std::int64_t base = g * a.group_width + part;
+        if (base >= a.count) break;
+        const auto valid = Real::first(a.count - base < width ? static_cast<int>(a.count - base) : width);
+        const V ri{Real::load(a.x + base), Real::load(a.y + base), Real::load(a.z + base)};
+        const V vi{Real::load(a.vx + base), Real::load(a.vy + base), Real::load(a.vz + base)};
+        V wi{zero, zero, zero};
+        if constexpr (Tangential) wi = V{Real::load(a.wx + base), Real::load(a.wy + base), Real::load(a.wz + base)};
+        const Real radius_i = Real::load(a.radius + base);
+        const Real neighbours = Real::load_int32(a.counts + base);
+        V force{zero, zero, zero}, grain_torque{zero, zero, zero}, collision{zero, zero, zero},
+            friction{zero, zero, zero};
+        Real fraction = zero;
+
+        const std::int32_t* row = a.entries + a.group_offsets[g] + part;
+        const std::int32_t rows = a.group_rows[g];
+        for (std::int32_t s = 0; s < rows; ++s, row += a.group_width) {
+          const V rj{Real::gather(a.x, row), Real::gather(a.y, row), Real::gather(a.z, row)};
+          const Real radius_j = Real::gather(a.radius, row);
+          const V separation = ri - rj;
+          const Real distance_squared = dot(separation, separation);
+          const Real contact_distance = radius_i + radius_j;
+          const auto touching =
+              (Real(static_cast<double>(s)) < neighbours) & (distance_squared < contact_distance * contact_distance);
+          if (none(touching)) continue;
+          // Lanes without contact get a harmless unit distance and zero overlap.
+          const Real distance = sqrt(select(touching, distance_squared, one));
+          const V normal = (one / distance) * separation;
+          const Real overlap = select(touching, contact_distance - distance, zero);
+          V contact_velocity{zero, zero, zero};
+          if constexpr (NormalDamping || Tangential)
+            contact_velocity = vi - V{Real::gather(a.vx, row), Real::gather(a.vy, row), Real::gather(a.vz, row)};
+          Real arm_i = radius_i;
+          if constexpr (Tangential) {
+            // The spin term is normal to n: it matters only to the tangential force.
+            arm_i = radius_i - arm_fraction * overlap;
+            const Real arm_j = radius_j - arm_fraction * overlap;
+            const V wj{Real::gather(a.wx, row), Real::gather(a.wy, row), Real::gather(a.wz, row)};
+            contact_velocity = contact_velocity - cross(arm_i * wi + arm_j * wj, normal);
+          }
+          const auto c = contact_response<Real, NormalDamping, Tangential>(law, overlap, normal, contact_velocity);
+          const Real normal_force = select(touching, c.normal_force, zero);
+          force = force + normal_force * normal;
+          if constexpr (Tangential) {
+            const V tangential{select(touching, c.tangential_force.x, zero),
+                               select(touching, c.tangential_force.y, zero),
+                               select(touching, c.tangential_force.z, zero)};
+            force = force + tangential;
+            grain_torque = grain_torque - arm_i * cross(normal, tangential);
+            friction = friction + tangential;
+          }
+          if constexpr (NormalDamping && Ledger)
+            collision = collision + (normal_force - select(touching, c.elastic_force, zero)) * normal;
+          // Each pair is visited from both sides: each visit books half its energy.
+          energy = energy + Real(0.5) * select(touching, c.elastic_energy, zero);
+          fraction = fmax(fraction, select(touching, overlap / fmin(radius_i, radius_j), zero));
+        }
+
+        V torque = grain_torque, wall_collision{zero, zero, zero}, wall_friction{zero, zero, zero};
+        for (int w = 0; w < 6; ++w) {
+          const V n{Real(plane_normal[w][0]), Real(plane_normal[w][1]), Real(plane_normal[w][2])};
+          const Real overlap_raw = radius_i - (dot(ri, n) - Real(plane_offset[w]));
+          const auto touching = valid & (overlap_raw > zero);
+          if (none(touching)) continue;
+          const Real overlap = select(touching, overlap_raw, zero);
+          const Real arm = radius_i - wall_arm_fraction * overlap;
+          const V contact_velocity = (vi - wall_velocity) - arm * cross(wi, n);
+          const auto c = contact_response<Real, NormalDamping, Tangential>(law, overlap, n, contact_velocity);
+          const Real normal_force = select(touching, c.normal_force, zero);
+          const V tangential{select(touching, c.tangential_force.x, zero),
+                             select(touching, c.tangential_force.y, zero),
+                             select(touching, c.tangential_force.z, zero)};
+          const V on_grain = normal_force * n + tangential;
+          force = force + on_grain;
+          if constexpr (Tangential) torque = torque - arm * cross(n, tangential);
+          const V collision_part = (normal_force - select(touching, c.elastic_force, zero)) * n;
+          if constexpr (Ledger) {
+            wall_collision = wall_collision + collision_part;
+            wall_friction = wall_friction + tangential;
+          }
+          wall_force[w][0] = wall_force[w][0] - on_grain.x;
+          wall_force[w][1] = wall_force[w][1] - on_grain.y;
+          wall_force[w][2] = wall_force[w][2] - on_grain.z;
+          wall_force_z = wall_force_z + on_grain.z;
+          wall_collision_z = wall_collision_z + collision_part.z;
+          wall_friction_z = wall_friction_z + tangential.z;
+          energy = energy + select(touching, c.elastic_energy, zero);
+          fraction = fmax(fraction, select(touching, overlap / radius_i, zero));
+        }
+
+        // The second half-kick: v(t+dt) = v_predicted + dt/2 (a(t+dt) - a(t)).
+        const Real inv_mass = Real::load(a.inv_mass + base);
+        const V force_before{Real::load(a.fx + base), Real::load(a.fy + base), Real::load(a.fz + base)};
+        V v = vi;
+        if (in.kick) {
+          v = vi + (half_dt * inv_mass) * (force - force_before);
+          v.x.store(a.vx_kicked + base), v.y.store(a.vy_kicked + base), v.z.store(a.vz_kicked + base);
+        }
+        force.x.store(a.fx + base), force.y.store(a.fy + base), force.z.store(a.fz + base);
+        V w = wi, torque_before{zero, zero, zero};
+        Real inv_inertia = zero;
+        if constexpr (Tangential) {
+          inv_inertia = Real::load(a.inv_inertia + base);
+          torque_before = V{Real::load(a.tx + base), Real::load(a.ty + base), Real::load(a.tz + base)};
+          if (in.kick) {
+            w = wi + (half_dt * inv_inertia) * (torque - torque_before);
+            w.x.store(a.wx_kicked + base), w.y.store(a.wy_kicked + base), w.z.store(a.wz_kicked + base);
+          }
+          torque.x.store(a.tx + base), torque.y.store(a.ty + base), torque.z.store(a.tz + base);
+        }
+
+        if constexpr (Ledger) {
+          const V g{zero, zero, gravity};
+          const V acceleration = inv_mass * force - g;
+          const V step_velocity = vi - half_dt * (inv_mass * force_before - g);  // dx/dt
+          const V* along[3] = {&step_velocity, &v, &acceleration};
+          for (int kind = 0; kind < 3; ++kind) {
+            channel[kind][0] = channel[kind][0] + dot(collision, *along[kind]);
+            channel[kind][1] = channel[kind][1] + dot(friction, *along[kind]);
+            channel[kind][2] = channel[kind][2] + dot(wall_collision, *along[kind]);
+            channel[kind][3] = channel[kind][3] + dot(wall_friction, *along[kind]);
+          }
+          if constexpr (Tangential) {
+            // The spin part of the frictional work; the walls exert every torque the grains do not.
+            const V wall_torque = torque - grain_torque;
+            const V spin_acceleration = inv_inertia * torque;
+            const V step_spin = wi - (half_dt * inv_inertia) * torque_before;
+            const V* spin_along[3] = {&step_spin, &w, &spin_acceleration};
+            for (int kind = 0; kind < 3; ++kind) {
+              channel[kind][1] = channel[kind][1] + dot(grain_torque, *spin_along[kind]);
+              channel[kind][3] = channel[kind][3] + dot(wall_torque, *spin_along[kind]);
+            }
+          }
+        }
+        // Per lane, the deepest overlap so far and its slot (the first on ties).
+        const auto deeper = fraction > deepest;
+        deepest = select(deeper, fraction, deepest);
+        deepest_slot = select(deeper, Real::lane_index() + Real(static_cast<double>(base)), deepest_slot);
+      }
+    }
+
+    VectorTotals totals{};
+    totals.contact_energy = sum(energy);
+    for (int w = 0; w < 6; ++w)
+      for (int k = 0; k < 3; ++k) totals.wall_force[w][k] = sum(wall_force[w][k]);
+    totals.wall_force_z = sum(wall_force_z);
+    totals.wall_collision_force_z = sum(wall_collision_z);
+    totals.wall_friction_force_z = sum(wall_friction_z);
+    for (int kind = 0; kind < 3; ++kind)
+      for (int c = 0; c < 4; ++c) totals.channel[kind][c] = sum(channel[kind][c]);
+    double fractions[width], slots[width];
+    deepest.store(fractions), deepest_slot.store(slots);
+    totals.deepest_overlap_fraction = 0.0;
+    totals.deepest_slot = -1;
+    for (int lane = 0; lane < width; ++lane) {
+      const bool better = fractions[lane] > totals.deepest_overlap_fraction ||
+                          (fractions[lane] == totals.deepest_overlap_fraction && fractions[lane] > 0.0 &&
+                           static_cast<std::int64_t>(slots[lane]) < totals.deepest_slot);
+      if (better)
+        totals.deepest_overlap_fraction = fractions[lane], totals.deepest_slot = static_cast<std::int64_t>(slots[lane]);
+    }
+    return totals;
+  };
+  return over_group_ranges<VectorTotals>(a.groups, a.count, in.threads, range,
+                                         [](VectorTotals total, const VectorTotals& part) {
+                                           total.contact_energy += part.contact_energy;
+                                           for (int w = 0; w < 6; ++w)
+                                             for (int k = 0; k < 3; ++k) total.wall_force[w][k] += part.wall_force[w][k];
+                                           total.wall_force_z += part.wall_force_z;
+                                           total.wall_collision_force_z += part.wall_collision_force_z;
+                                           total.wall_friction_force_z += part.wall_friction_force_z;
+                                           for (int kind = 0; kind < 3; ++kind)
+                                             for (int c = 0; c < 4; ++c) total.channel[kind][c] += part.channel[kind][c];
+                                           if (part.deepest_overlap_fraction > total.deepest_overlap_fraction)
+                                             total.deepest_overlap_fraction = part.deepest_overlap_fraction,
+                                             total.deepest_slot = part.deepest_slot;
+                                           return total;
+                                         });
+}
+
+// x += dt (v + dt/2 a), v += dt a, spin likewise; lanes past the last grain
+// are left as they are (zero).
+template <class Real, bool Rotation>
+DriftTotals drift_simd(const VectorInput& in, const GroupArrays& a) {
+  constexpr int width = Real::width;
+  const Real dt(in.dt), half_dt(0.5 * in.dt), gravity(in.gravity), zero(0.0);
+  const Real length_x(in.length_x), length_y(in.length_y), height(in.height), floor_z(in.floor_z);
+  auto range = [&](std::int64_t first_group, std::int64_t last_group) {
+    Real farthest = zero;
+    std::int64_t outside = 0;
+    const std::int64_t end = last_group * a.group_width < a.count ? last_group * a.group_width : a.count;
+    for (std::int64_t i = first_group * a.group_width; i < end; i += width) {
+      const auto valid = Real::first(end - i < width ? static_cast<int>(end - i) : width);
+      const Real inv_mass = Real::load(a.inv_mass + i);
+      const Real ax = Real::load(a.fx + i) * inv_mass, ay = Real::load(a.fy + i) * inv_mass;
+      const Real az = Real::load(a.fz + i) * inv_mass - gravity;
+      const Real vx = Real::load(a.vx + i), vy = Real::load(a.vy + i), vz = Real::load(a.vz + i);
+      const Real x = select(valid, Real::load(a.x + i) + dt * (vx + half_dt * ax), zero);
+      const Real y = select(valid, Real::load(a.y + i) + dt * (vy + half_dt * ay), zero);
+      const Real z = select(valid, Real::load(a.z + i) + dt * (vz + half_dt * az), zero);
+      x.store(a.x + i), y.store(a.y + i), z.store(a.z + i);
+      select(valid, vx + dt * ax, zero).store(a.vx + i);
+      select(valid, vy + dt * ay, zero).store(a.vy + i);
+      select(valid, vz + dt * az, zero).store(a.vz + i);
+      if constexpr (Rotation) {
+        const Real inv_inertia = Real::load(a.inv_inertia + i);  // zero past the last grain
+        (Real::load(a.wx + i) + dt * Real::load(a.tx + i) * inv_inertia).store(a.wx + i);
+        (Real::load(a.wy + i) + dt * Real::load(a.ty + i) * inv_inertia).store(a.wy + i);
+        (Real::load(a.wz + i) + dt * Real::load(a.tz + i) * inv_inertia).store(a.wz + i);
+      }
+      const Real zb = z - floor_z;
+      const Real dx = x - Real::load(a.reference_x + i), dy = y - Real::load(a.reference_y + i);
+      const Real dz = zb - Real::load(a.reference_z + i);
+      farthest = fmax(farthest, select(valid, dx * dx + dy * dy + dz * dz, zero));
+      // Ordered comparisons: a NaN coordinate counts as outside.
+      const auto inside = (x >= zero) & (x <= length_x) & (y >= zero) & (y <= length_y) & (zb >= zero) &
+                          (zb <= height);
+      outside += count(and_not(valid, inside));
+    }
+    return DriftTotals{largest(farthest), outside};
+  };
+  return over_group_ranges<DriftTotals>(a.groups, a.count, in.threads, range, [](DriftTotals t, DriftTotals part) {
+    return DriftTotals{t.largest_displacement_squared > part.largest_displacement_squared
+                           ? t.largest_displacement_squared
+                           : part.largest_displacement_squared,
+                       t.outside + part.outside};
+  });
+}
+
+using VectorForceKernel = VectorTotals (*)(const VectorInput&, const GroupArrays&);
+using VectorDriftKernel = DriftTotals (*)(const VectorInput&, const GroupArrays&);
+struct VectorKernels {
+  VectorForceKernel force_and_kick;
+  VectorDriftKernel drift;
+};
+
+// The instances for the features in use.
+template <class Real>
+VectorKernels select_vector_kernels(bool damping, bool tangential, bool ledger) {
+  const VectorForceKernel table[2][2][2] = {
+      {{force_and_kick_simd<Real, false, false, false>, force_and_kick_simd<Real, false, false, true>},
+       {force_and_kick_simd<Real, false, true, false>, force_and_kick_simd<Real, false, true, true>}},
+      {{force_and_kick_simd<Real, true, false, false>, force_and_kick_simd<Real, true, false, true>},
+       {force_and_kick_simd<Real, true, true, false>, force_and_kick_simd<Real, true, true, true>}}};
+  return {table[damping][tangential][ledger], tangential ? drift_simd<Real, true> : drift_simd<Real, false>};
+}
+
+}  // namespace pdem
