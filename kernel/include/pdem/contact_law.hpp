@@ -42,6 +42,7 @@ struct ContactResponse {
 };
 
 inline double select(bool condition, double if_true, double if_false) { return condition ? if_true : if_false; }
+inline bool any(bool condition) { return condition; }
 using std::fmax;
 using std::fabs;
 using std::fmin;
@@ -72,11 +73,14 @@ inline ContactResponse<Real> contact_response(const ContactParameters& law, cons
     // Viscous tangential force, capped by Coulomb: |F_t| = min(gamma_t sqrt(a) |v_t|, mu |F_n|).
     const Vec3<Real> tangential_velocity = contact_velocity - normal_velocity * n;
     const Real viscous_coefficient = Real(law.gamma_t) * root_overlap;
-    const Real speed_t = sqrt(dot(tangential_velocity, tangential_velocity));
-    const Real viscous = viscous_coefficient * speed_t;
+    const Real speed_squared = dot(tangential_velocity, tangential_velocity);
     const Real coulomb = Real(law.mu) * fabs(normal);
-    // Where the cap binds, |v_t| > 0 is guaranteed (viscous > coulomb >= 0).
-    const Real coefficient = select(viscous > coulomb, coulomb / speed_t, viscous_coefficient);
+    // The cap binds where (gamma_t sqrt(a) |v_t|)^2 > (mu |F_n|)^2, and then |v_t| > 0.
+    // Compared squared, so that the square root and division are taken only
+    // where (for a vector, in any lane where) the cap binds.
+    const auto capped = viscous_coefficient * viscous_coefficient * speed_squared > coulomb * coulomb;
+    Real coefficient = viscous_coefficient;
+    if (any(capped)) coefficient = select(capped, coulomb / sqrt(speed_squared), viscous_coefficient);
     response.tangential_force = -(coefficient * tangential_velocity);
   } else {
     response.tangential_force = {Real(0.0), Real(0.0), Real(0.0)};

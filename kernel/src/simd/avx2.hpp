@@ -53,6 +53,7 @@ inline Real fmax(Real a, Real b) { return _mm256_max_pd(a.v, b.v); }
 inline Real fmin(Real a, Real b) { return _mm256_min_pd(a.v, b.v); }
 inline Real fabs(Real a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v); }
 inline Real select(Mask m, Real if_true, Real if_false) { return _mm256_blendv_pd(if_false.v, if_true.v, m.bits); }
+inline bool any(Mask m) { return _mm256_movemask_pd(m.bits) != 0; }
 inline bool none(Mask m) { return _mm256_movemask_pd(m.bits) == 0; }
 inline double sum(Real a) {
   const __m128d pair = _mm_add_pd(_mm256_castpd256_pd128(a.v), _mm256_extractf128_pd(a.v, 1));

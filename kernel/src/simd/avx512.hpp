@@ -52,6 +52,7 @@ inline Real fmax(Real a, Real b) { return _mm512_max_pd(a.v, b.v); }
 inline Real fmin(Real a, Real b) { return _mm512_min_pd(a.v, b.v); }
 inline Real fabs(Real a) { return _mm512_abs_pd(a.v); }
 inline Real select(Mask m, Real if_true, Real if_false) { return _mm512_mask_blend_pd(m.bits, if_false.v, if_true.v); }
+inline bool any(Mask m) { return m.bits != 0; }
 inline bool none(Mask m) { return m.bits == 0; }
 inline double sum(Real a) { return _mm512_reduce_add_pd(a.v); }
 inline double largest(Real a) { return _mm512_reduce_max_pd(a.v); }
