@@ -61,6 +61,8 @@ void bed_step(benchmark::State& state) {
   for (auto _ : state) bed.step(dt);
   const auto n = static_cast<double>(count);
   state.counters["contacts_per_grain"] = 2.0 * static_cast<double>(bed.contacts().size()) / n;
+  state.counters["list_lane_fill"] = static_cast<double>(bed.neighbor_list_entries()) /
+                                     static_cast<double>(bed.neighbor_list_stored_entries());
   state.counters["bytes_per_grain"] = static_cast<double>(bed.memory_bytes()) / n;
   state.counters["time_per_particle_step"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);

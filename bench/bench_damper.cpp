@@ -32,6 +32,9 @@ void damper_step(benchmark::State& state) {
   state.counters["contacts"] = static_cast<double>(damper.grains().contacts().size());
   state.counters["list_entries_per_grain"] =
       static_cast<double>(damper.grains().neighbor_list_entries()) / static_cast<double>(scene.grains.count);
+  // Listed entries over stored ones: the share of vector lanes that hold a neighbour.
+  state.counters["list_lane_fill"] = static_cast<double>(damper.grains().neighbor_list_entries()) /
+                                     static_cast<double>(damper.grains().neighbor_list_stored_entries());
   state.counters["list_builds"] = static_cast<double>(damper.grains().neighbor_list_builds());
   state.SetLabel(std::string(pdem::instruction_set_name(damper.grains().instruction_set())));
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "random_grains.hpp"
 
@@ -35,11 +36,12 @@ double norm(const Vec3<double>& v) { return std::sqrt(dot(v, v)); }
 
 // A dense, spinning cluster in the middle of a large box: many frictional
 // collisions, and no grain reaches a wall within the run.
-System colliding_cluster(pdem::TorqueArm arm) {
+System colliding_cluster(pdem::TorqueArm arm, pdem::InstructionSet set) {
   SystemConfig config;
   config.box = {0.3, 0.3, 0.3};
   config.gravity = 0.0;
   config.contact.torque_arm = arm;
+  config.instruction_set = set;
   System system(config);
   SystemConfig cluster = config;
   cluster.box = {0.03, 0.03, 0.03};
@@ -63,8 +65,11 @@ int run_and_count_contacts(System& system, int steps) {
   return contact_samples;
 }
 
-TEST(Conservation, LinearAndAngularMomentumToRoundOffWithContactPointArm) {
-  System system = colliding_cluster(pdem::TorqueArm::contact_point);
+// The scalar reference kernel and the widest vector kernel of this processor.
+class Conservation : public ::testing::TestWithParam<pdem::InstructionSet> {};
+
+TEST_P(Conservation, LinearAndAngularMomentumToRoundOffWithContactPointArm) {
+  System system = colliding_cluster(pdem::TorqueArm::contact_point, GetParam());
   const Momenta before = momenta(system);
   const int contacts = run_and_count_contacts(system, 20000);
   const Momenta after = momenta(system);
@@ -75,11 +80,11 @@ TEST(Conservation, LinearAndAngularMomentumToRoundOffWithContactPointArm) {
   EXPECT_LT(norm(after.angular - before.angular), 1e-12 * before.angular_scale);
 }
 
-TEST(Conservation, RadiusArmConservesLinearMomentumAndAngularMomentumToOverlapOrder) {
+TEST_P(Conservation, RadiusArmConservesLinearMomentumAndAngularMomentumToOverlapOrder) {
   // With the paper's arm R_i, the pair torques miss the centre distance by
   // the overlap a: angular momentum changes by about a/d of the frictional
   // angular impulse (a/d ~ 1e-3), linear momentum is still exact.
-  System system = colliding_cluster(pdem::TorqueArm::radius);
+  System system = colliding_cluster(pdem::TorqueArm::radius, GetParam());
   const Momenta before = momenta(system);
   run_and_count_contacts(system, 20000);
   const Momenta after = momenta(system);
@@ -88,5 +93,11 @@ TEST(Conservation, RadiusArmConservesLinearMomentumAndAngularMomentumToOverlapOr
   EXPECT_GT(change, 1e-10 * before.angular_scale);
   EXPECT_LT(change, 1e-3 * before.angular_scale);
 }
+
+INSTANTIATE_TEST_SUITE_P(Kernels, Conservation,
+                         ::testing::Values(pdem::InstructionSet::scalar, pdem::InstructionSet::automatic),
+                         [](const auto& info) {
+                           return std::string(info.param == pdem::InstructionSet::scalar ? "scalar" : "vector");
+                         });
 
 }  // namespace

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <set>
 #include <tuple>
 
+#include "pdem/neighbor_list.hpp"
 #include "random_grains.hpp"
 
 namespace {
@@ -65,6 +67,61 @@ void check_against_brute_force(double skin_fraction, unsigned seed) {
   EXPECT_EQ(compared, 400u);
   EXPECT_GT(contacts, 500u);                    // many contacts compared
   EXPECT_GT(system.neighbor_list_builds(), 20u);  // and many rebuilds
+}
+
+// The layout the vector kernel reads: each grain's listed neighbours are
+// exactly the grains within R_i + R_j + skin; group g's row s holds, in lane
+// l, the s-th neighbour of slot 8 g + l, or that slot itself where the grain
+// has fewer neighbours (or there is no grain); a group has as many rows as
+// its grain with the most neighbours.
+TEST(NeighborList, GroupLayoutHoldsEveryPairWithinReach) {
+  const pdem::BoxGeometry box{0.04, 0.04, 0.05};
+  pdem::ParticleArrays p;
+  const std::size_t n = 203;  // not a whole number of groups
+  p.resize(n);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.radius[i] = 0.0025 * (0.9 + 0.2 * u(rng));
+    p.x[i] = p.radius[i] + (box.length_x - 2 * p.radius[i]) * u(rng);
+    p.y[i] = p.radius[i] + (box.length_y - 2 * p.radius[i]) * u(rng);
+    p.z[i] = p.radius[i] + (box.height - 2 * p.radius[i]) * u(rng);
+    p.id[i] = static_cast<std::int32_t>(i);
+  }
+  const double skin = 0.0005;
+  pdem::NeighborList list;
+  list.build(p, box, 0.0, skin);
+  const int w = pdem::NeighborList::group_width;
+  ASSERT_EQ(list.group_count(), (n + w - 1) / w);
+  std::size_t listed = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::set<std::int32_t> expected, found;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      const double reach = p.radius[i] + p.radius[j] + skin;
+      if (j != i && dx * dx + dy * dy + dz * dz < reach * reach) expected.insert(static_cast<std::int32_t>(j));
+    }
+    for (std::int32_t s = 0; s < list.neighbor_count(i); ++s) found.insert(list.neighbor(i, s));
+    EXPECT_EQ(found, expected) << "slot " << i;
+    EXPECT_EQ(static_cast<std::size_t>(list.neighbor_count(i)), found.size()) << "slot " << i << " lists a grain twice";
+    listed += found.size();
+  }
+  EXPECT_EQ(list.pair_count(), listed);
+  EXPECT_GT(listed, 2 * n);  // dense enough to matter
+  for (std::size_t g = 0; g < list.group_count(); ++g) {
+    std::int32_t most = 0;
+    for (int lane = 0; lane < w; ++lane) {
+      const std::size_t i = g * w + lane;
+      const std::int32_t count = i < n ? list.neighbor_count(i) : 0;
+      EXPECT_EQ(list.counts()[i], count) << "slot " << i;
+      most = std::max(most, count);
+      for (std::int32_t s = 0; s < list.group_rows()[g]; ++s) {
+        const std::int32_t entry = list.entries()[list.group_offsets()[g] + s * w + lane];
+        EXPECT_EQ(entry, s < count ? list.neighbor(i, s) : static_cast<std::int32_t>(i)) << "slot " << i << " row " << s;
+      }
+    }
+    EXPECT_EQ(list.group_rows()[g], most) << "group " << g;
+  }
 }
 
 TEST(NeighborList, MatchesBruteForceAcrossRebuilds) { check_against_brute_force(0.1, 5); }

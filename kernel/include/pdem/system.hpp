@@ -131,6 +131,8 @@ class System {
   std::int64_t steps() const { return steps_; }
   std::size_t neighbor_list_builds() const { return neighbors_.builds(); }
   std::size_t neighbor_list_entries() const { return neighbors_.pair_count(); }
+  // Entries as stored for the vector kernel, with each group's padding (>= neighbor_list_entries()).
+  std::size_t neighbor_list_stored_entries() const { return neighbors_.stored_entries(); }
   // Heap memory of the particle arrays and the neighbour list, bytes.
   std::size_t memory_bytes() const;
   const SystemConfig& config() const { return config_; }

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Measures two builds of pdem against each other on the same benchmarks, in
+# alternating rounds of one run (the machine is shared: only ratios measured
+# together mean anything), and writes a table of medians to
+# perf/results/list-layouts-STAMP.md. Made to compare the neighbour-list
+# layouts: BEFORE defaults to the last commit with the list per grain (a
+# grain's neighbours contiguous, one register of them at a time: a
+# j-vectorised loop with sums across lanes), AFTER to the working tree's
+# commit with the neighbour-slot-major list (one grain per lane).
+#   perf/compare_list_layouts.sh [BEFORE] [AFTER] [ROUNDS]   (defaults: bdbeff0 HEAD 3)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+before=${1:-bdbeff0}
+after=${2:-HEAD}
+rounds=${3:-3}
+work=$(mktemp -d)
+cleanup() {
+  for name in before after; do git -C "$root" worktree remove --force "$work/$name" 2>/dev/null || true; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+for name in before after; do
+  commit=$([ "$name" = before ] && echo "$before" || echo "$after")
+  git -C "$root" worktree add --detach "$work/$name" "$commit" >/dev/null 2>&1
+  cmake -S "$work/$name" -B "$work/$name/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$work/$name/build" -j "$(nproc)" --target bench_bed bench_damper >/dev/null
+done
+bed_filter='bed_step/N:(10000|100000)/isa:(1|3)/threads:1$'
+damper_filter='damper_step/prescribed:[01]/variant:0/vector:[01]$'
+for round in $(seq "$rounds"); do
+  for name in before after; do
+    "$work/$name/build/bench/bench_bed" --benchmark_filter="$bed_filter" \
+      --benchmark_out="$work/$name-bed-$round.json" --benchmark_out_format=json >/dev/null
+    "$work/$name/build/bench/bench_damper" --benchmark_filter="$damper_filter" \
+      --benchmark_out="$work/$name-damper-$round.json" --benchmark_out_format=json >/dev/null
+  done
+done
+stamp=$(date -u +%Y%m%dT%H%M%SZ)
+mkdir -p "$root/perf/results"
+out="$root/perf/results/list-layouts-$stamp.md"
+machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
+/usr/bin/python3 - "$work" "$rounds" "$before" "$(git -C "$root" rev-parse --short "$after")" "$machine" \
+  "perf/compare_list_layouts.sh $before $after $rounds" >"$out.tmp" <<'PY'
+import glob, json, statistics, sys
+work, rounds, before, after, machine, command = sys.argv[1:]
+times = {}
+for name in ("before", "after"):
+    for path in glob.glob(f"{work}/{name}-*.json"):
+        for b in json.load(open(path))["benchmarks"]:
+            times.setdefault(b["name"], {}).setdefault(name, []).append(b["real_time"])
+            times[b["name"]]["unit"] = b["time_unit"]
+print(f"# Neighbour-list layouts: {before} (list per grain) against {after} (neighbour-slot-major)\n")
+print(f"Machine: {machine}. Command: `{command}`. Medians of {rounds} alternating rounds, one thread.\n")
+print("| benchmark | before | after | before / after |\n|---|---|---|---|")
+for name in sorted(times):
+    t = times[name]
+    if "before" not in t or "after" not in t:
+        continue
+    b, a = statistics.median(t["before"]), statistics.median(t["after"])
+    print(f"| {name} | {b:.3g} {t['unit']} | {a:.3g} {t['unit']} | {b / a:.2f} |")
+PY
+mv "$out.tmp" "$out"
+echo "results: $out"
+cat "$out"
