@@ -55,7 +55,7 @@ void force_and_kick_vector(const KernelInput& in, const NeighborList& list, Part
                                                ? select_avx512_kernels(NormalDamping, Tangential, Ledger)
                                                : select_avx2_kernels(NormalDamping, Tangential, Ledger))
                                               .force_and_kick;
-  const VectorInput input{in.law, in.box.length_x, in.box.length_y, in.box.height, in.floor_z, in.floor_vz,
+  const VectorInput input{in.law, in.largest_radius, in.box.length_x, in.box.length_y, in.box.height, in.floor_z, in.floor_vz,
                           in.gravity, in.dt, in.kick, in.threads};
   const VectorTotals t = kernel(input, group_arrays(list, p));
   result = ForceEvaluation{};
@@ -84,7 +84,7 @@ DriftReport drift_vector(const DriftInput& in, const NeighborList& list, Particl
       (Set == InstructionSet::avx512 ? select_avx512_kernels(true, Rotation, false)
                                      : select_avx2_kernels(true, Rotation, false))
           .drift;
-  const VectorInput input{ContactParameters{}, in.box.length_x, in.box.length_y, in.box.height, in.floor_z_end, 0.0,
+  const VectorInput input{ContactParameters{}, 0.0, in.box.length_x, in.box.length_y, in.box.height, in.floor_z_end, 0.0,
                           in.gravity, in.dt, false, in.threads};
   const DriftTotals t = kernel(input, group_arrays(list, p));
   DriftReport report{t.largest_displacement_squared, -1};

@@ -37,6 +37,7 @@ struct GroupArrays {
 
 struct VectorInput {
   ContactParameters law;
+  double largest_radius;
   double length_x, length_y, height, floor_z, floor_vz, gravity, dt;
   bool kick;
   int threads;
@@ -87,6 +88,7 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& a) {
   const Real zero(0.0), one(1.0), half_dt(0.5 * in.dt), gravity(in.gravity);
   const Real arm_fraction(law.arm_overlap_fraction()), wall_arm_fraction(2.0 * law.arm_overlap_fraction());
   const V wall_velocity{zero, zero, Real(in.floor_vz)};
+  const Real largest_radius(in.largest_radius);
   // The six planes n . r = offset, n inward (wall_distances order).
   const double plane_normal[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   const double plane_offset[6] = {0.0, -in.length_x, 0.0, -in.length_y, in.floor_z, -(in.floor_z + in.height)};
@@ -109,6 +111,8 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& a) {
         if constexpr (Tangential) wi = V{Real::load(a.wx + base), Real::load(a.wy + base), Real::load(a.wz + base)};
         const Real radius_i = Real::load(a.radius + base);
         const Real neighbours = Real::load_int32(a.counts + base);
+        const Real reach = radius_i + largest_radius;
+        const Real reach_squared = reach * reach;
         V force{zero, zero, zero}, grain_torque{zero, zero, zero}, collision{zero, zero, zero},
             friction{zero, zero, zero};
         Real fraction = zero;
@@ -117,16 +121,20 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& a) {
         const std::int32_t rows = a.group_rows[g];
         for (std::int32_t s = 0; s < rows; ++s, row += a.group_width) {
           const V rj{Real::gather(a.x, row), Real::gather(a.y, row), Real::gather(a.z, row)};
-          const Real radius_j = Real::gather(a.radius, row);
           const V separation = ri - rj;
           const Real distance_squared = dot(separation, separation);
+          // Most rows hold no contact: the largest radius rules them out before
+          // the radii are gathered.
+          const auto near = (Real(static_cast<double>(s)) < neighbours) & (distance_squared < reach_squared);
+          if (none(near)) continue;
+          const Real radius_j = Real::gather(a.radius, row);
           const Real contact_distance = radius_i + radius_j;
-          const auto touching =
-              (Real(static_cast<double>(s)) < neighbours) & (distance_squared < contact_distance * contact_distance);
+          const auto touching = near & (distance_squared < contact_distance * contact_distance);
           if (none(touching)) continue;
           // Lanes without contact get a harmless unit distance and zero overlap.
-          const Real distance = sqrt(select(touching, distance_squared, one));
-          const V normal = (one / distance) * separation;
+          const Real inverse_distance = inverse_sqrt(select(touching, distance_squared, one));
+          const Real distance = select(touching, distance_squared, one) * inverse_distance;
+          const V normal = inverse_distance * separation;
           const Real overlap = select(touching, contact_distance - distance, zero);
           V contact_velocity{zero, zero, zero};
           if constexpr (NormalDamping || Tangential)

@@ -31,6 +31,7 @@ namespace pdem {
 
 struct KernelInput {
   ContactParameters law;
+  double largest_radius;  // of any grain
   BoxGeometry box;
   double floor_z, floor_vz;  // the floor now
   double gravity;

@@ -144,7 +144,7 @@ void System::refresh_forces() {
   if (failed_) throw Error(ErrorKind::unstable, failure_);
   check_inside_box();
   if (!neighbors_current_ || neighbors_.needs_rebuild(particles_, floor_z_)) rebuild_neighbors();
-  const KernelInput input{config_.contact, config_.box, floor_z_, floor_vz_, config_.gravity, 0.0, false,
+  const KernelInput input{config_.contact, max_radius_, config_.box, floor_z_, floor_vz_, config_.gravity, 0.0, false,
                           config_.threads};
   ChannelSums sums;
   kernels_.force_and_kick(input, neighbors_, particles_, latest_, sums);
@@ -222,7 +222,7 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   // Rebuild once some grain has moved more than half the skin (a NaN
   // displacement is caught above as a grain outside the box).
   if (moved.largest_displacement_squared > 0.25 * skin_ * skin_) rebuild_neighbors();
-  const KernelInput input{config_.contact, config_.box, floor_z_, floor_vz_, config_.gravity, dt, true,
+  const KernelInput input{config_.contact, max_radius_, config_.box, floor_z_, floor_vz_, config_.gravity, dt, true,
                           config_.threads};
   ChannelSums sums;
   kernels_.force_and_kick(input, neighbors_, particles_, latest_, sums);

@@ -55,6 +55,8 @@ inline Real fabs(Real a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v); }
 inline Real select(Mask m, Real if_true, Real if_false) { return _mm256_blendv_pd(if_false.v, if_true.v, m.bits); }
 inline bool any(Mask m) { return _mm256_movemask_pd(m.bits) != 0; }
 inline bool none(Mask m) { return _mm256_movemask_pd(m.bits) == 0; }
+// 1/sqrt(x), correctly rounded steps (AVX2 has no double-precision estimate).
+inline Real inverse_sqrt(Real x) { return _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_sqrt_pd(x.v)); }
 inline double sum(Real a) {
   const __m128d pair = _mm_add_pd(_mm256_castpd256_pd128(a.v), _mm256_extractf128_pd(a.v, 1));
   return _mm_cvtsd_f64(_mm_add_sd(pair, _mm_unpackhi_pd(pair, pair)));

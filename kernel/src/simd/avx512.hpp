@@ -54,6 +54,16 @@ inline Real fabs(Real a) { return _mm512_abs_pd(a.v); }
 inline Real select(Mask m, Real if_true, Real if_false) { return _mm512_mask_blend_pd(m.bits, if_false.v, if_true.v); }
 inline bool any(Mask m) { return m.bits != 0; }
 inline bool none(Mask m) { return m.bits == 0; }
+// 1/sqrt(x), x > 0: the 14-bit estimate and two Newton steps y (3 - x y^2)/2
+// (relative error 2^-14 -> 2^-27 -> 2^-54, then a few ulp of rounding), in
+// place of a square root and a division, which share one slow unit.
+inline Real inverse_sqrt(Real x) {
+  const __m512d half = _mm512_set1_pd(0.5), three = _mm512_set1_pd(3.0);
+  __m512d y = _mm512_rsqrt14_pd(x.v);
+  for (int step = 0; step < 2; ++step)
+    y = _mm512_mul_pd(_mm512_mul_pd(half, y), _mm512_fnmadd_pd(_mm512_mul_pd(x.v, y), y, three));
+  return y;
+}
 inline double sum(Real a) { return _mm512_reduce_add_pd(a.v); }
 inline double largest(Real a) { return _mm512_reduce_max_pd(a.v); }
 
