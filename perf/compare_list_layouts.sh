@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
-# Measures two builds of pdem against each other on the same benchmarks, in
+# Measures two commits of pdem against each other on the same benchmarks, in
 # alternating rounds of one run (the machine is shared: only ratios measured
 # together mean anything), and writes a table of medians to
-# perf/results/list-layouts-STAMP.md. Made to compare the neighbour-list
-# layouts: BEFORE defaults to the last commit with the list per grain (a
-# grain's neighbours contiguous, one register of them at a time: a
-# j-vectorised loop with sums across lanes), AFTER to the working tree's
-# commit with the neighbour-slot-major list (one grain per lane).
-#   perf/compare_list_layouts.sh [BEFORE] [AFTER] [ROUNDS]   (defaults: bdbeff0 HEAD 3)
+# perf/results/LABEL-STAMP.md. Made to compare the neighbour-list layouts:
+# BEFORE defaults to the last commit with the list per grain (a grain's
+# neighbours contiguous, one register of them at a time: a j-vectorised loop
+# with sums across lanes), AFTER to the checkout's commit with the
+# neighbour-slot-major list (one grain per lane).
+#   perf/compare_list_layouts.sh [BEFORE] [AFTER] [ROUNDS] [LABEL]
+#   (defaults: bdbeff0 HEAD 3 list-layouts)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 before=${1:-bdbeff0}
 after=${2:-HEAD}
 rounds=${3:-3}
+label=${4:-list-layouts}
 work=$(mktemp -d)
 cleanup() {
   for name in before after; do git -C "$root" worktree remove --force "$work/$name" 2>/dev/null || true; done
@@ -37,19 +39,21 @@ for round in $(seq "$rounds"); do
 done
 stamp=$(date -u +%Y%m%dT%H%M%SZ)
 mkdir -p "$root/perf/results"
-out="$root/perf/results/list-layouts-$stamp.md"
+out="$root/perf/results/$label-$stamp.md"
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
 /usr/bin/python3 - "$work" "$rounds" "$before" "$(git -C "$root" rev-parse --short "$after")" "$machine" \
-  "perf/compare_list_layouts.sh $before $after $rounds" >"$out.tmp" <<'PY'
+  "perf/compare_list_layouts.sh $before $after $rounds $label" "$label" >"$out.tmp" <<'PY'
 import glob, json, statistics, sys
-work, rounds, before, after, machine, command = sys.argv[1:]
+work, rounds, before, after, machine, command, label = sys.argv[1:]
 times = {}
 for name in ("before", "after"):
     for path in glob.glob(f"{work}/{name}-*.json"):
         for b in json.load(open(path))["benchmarks"]:
             times.setdefault(b["name"], {}).setdefault(name, []).append(b["real_time"])
             times[b["name"]]["unit"] = b["time_unit"]
-print(f"# Neighbour-list layouts: {before} (list per grain) against {after} (neighbour-slot-major)\n")
+title = "Neighbour-list layouts" if label == "list-layouts" else label
+detail = " (list per grain) against {} (neighbour-slot-major)" if label == "list-layouts" else " against {}"
+print(f"# {title}: {before}" + detail.format(after) + "\n")
 print(f"Machine: {machine}. Command: `{command}`. Medians of {rounds} alternating rounds, one thread.\n")
 print("| benchmark | before | after | before / after |\n|---|---|---|---|")
 for name in sorted(times):
