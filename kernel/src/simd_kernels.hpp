@@ -81,7 +81,7 @@ Partial over_group_ranges(std::int64_t groups, std::int64_t grains, int threads,
 }
 
 template <class Real, bool NormalDamping, bool Tangential, bool Ledger>
-VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& a) {
+VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& arrays) {
   using V = Vec3<Real>;
   constexpr int width = Real::width;
   const ContactParameters& law = in.law;
@@ -94,6 +94,9 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& a) {
   const double plane_offset[6] = {0.0, -in.length_x, 0.0, -in.length_y, in.floor_z, -(in.floor_z + in.height)};
 
   auto range = [&](std::int64_t first_group, std::int64_t last_group) {
+    // A local copy: the compiler then knows the stores below leave these pointers alone.
+    const GroupArrays a = arrays;
+    const bool kick = in.kick;
     Real energy = zero, wall_force_z = zero, wall_collision_z = zero, wall_friction_z = zero;
     Real wall_force[6][3];
     for (auto& wall : wall_force) wall[0] = wall[1] = wall[2] = zero;
@@ -201,7 +204,7 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& a) {
         const Real inv_mass = Real::load(a.inv_mass + base);
         const V force_before{Real::load(a.fx + base), Real::load(a.fy + base), Real::load(a.fz + base)};
         V v = vi;
-        if (in.kick) {
+        if (kick) {
           v = vi + (half_dt * inv_mass) * (force - force_before);
           v.x.store(a.vx_kicked + base), v.y.store(a.vy_kicked + base), v.z.store(a.vz_kicked + base);
         }
@@ -211,7 +214,7 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& a) {
         if constexpr (Tangential) {
           inv_inertia = Real::load(a.inv_inertia + base);
           torque_before = V{Real::load(a.tx + base), Real::load(a.ty + base), Real::load(a.tz + base)};
-          if (in.kick) {
+          if (kick) {
             w = wi + (half_dt * inv_inertia) * (torque - torque_before);
             w.x.store(a.wx_kicked + base), w.y.store(a.wy_kicked + base), w.z.store(a.wz_kicked + base);
           }
@@ -270,7 +273,7 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& a) {
     }
     return totals;
   };
-  return over_group_ranges<VectorTotals>(a.groups, a.count, in.threads, range,
+  return over_group_ranges<VectorTotals>(arrays.groups, arrays.count, in.threads, range,
                                          [](VectorTotals total, const VectorTotals& part) {
                                            total.contact_energy += part.contact_energy;
                                            for (int w = 0; w < 6; ++w)
@@ -290,11 +293,12 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& a) {
 // x += dt (v + dt/2 a), v += dt a, spin likewise; lanes past the last grain
 // are left as they are (zero).
 template <class Real, bool Rotation>
-DriftTotals drift_simd(const VectorInput& in, const GroupArrays& a) {
+DriftTotals drift_simd(const VectorInput& in, const GroupArrays& arrays) {
   constexpr int width = Real::width;
   const Real dt(in.dt), half_dt(0.5 * in.dt), gravity(in.gravity), zero(0.0);
   const Real length_x(in.length_x), length_y(in.length_y), height(in.height), floor_z(in.floor_z);
   auto range = [&](std::int64_t first_group, std::int64_t last_group) {
+    const GroupArrays a = arrays;  // a local copy, as above
     Real farthest = zero;
     std::int64_t outside = 0;
     const std::int64_t end = last_group * a.group_width < a.count ? last_group * a.group_width : a.count;
@@ -328,7 +332,7 @@ DriftTotals drift_simd(const VectorInput& in, const GroupArrays& a) {
     }
     return DriftTotals{largest(farthest), outside};
   };
-  return over_group_ranges<DriftTotals>(a.groups, a.count, in.threads, range, [](DriftTotals t, DriftTotals part) {
+  return over_group_ranges<DriftTotals>(arrays.groups, arrays.count, in.threads, range, [](DriftTotals t, DriftTotals part) {
     return DriftTotals{t.largest_displacement_squared > part.largest_displacement_squared
                            ? t.largest_displacement_squared
                            : part.largest_displacement_squared,
