@@ -3,7 +3,10 @@
 # symbol another translation unit could share (an inline or template function
 # whose copy the linker might pick for everyone, and which would then crash a
 # processor without those instructions). Each such object may define only
-# functions of its own vector type and its selector.
+# functions of its own vector type and its selector, and the compilers' own
+# helpers, which hold no vector code: GCC's personality reference, and
+# clang's __clang_call_terminate (two calls, for an exception leaving an
+# OpenMP region).
 #   check_isa_symbols.sh LIBPDEM_KERNEL.a
 set -u
 library=$1
@@ -16,7 +19,8 @@ for isa in avx2 avx512; do
     failures=$((failures + 1))
     continue
   fi
-  foreign=$(grep -v -e "simd_$isa::" -e "select_${isa}_kernels" -e "DW.ref.__gxx_personality_v0" <<<"$symbols")
+  foreign=$(grep -v -e "simd_$isa::" -e "select_${isa}_kernels" -e "DW.ref.__gxx_personality_v0" \
+    -e " __clang_call_terminate$" <<<"$symbols")
   if [ -n "$foreign" ]; then
     echo "FAIL: simd_kernels_$isa.cpp.o defines shared symbols:"
     echo "$foreign"
