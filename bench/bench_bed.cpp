@@ -47,6 +47,7 @@ void bed_step(benchmark::State& state) {
   config.instruction_set = static_cast<pdem::InstructionSet>(state.range(1));
   config.threads = static_cast<int>(state.range(2));
   pdem::System bed(config);
+  bed.reserve(static_cast<std::size_t>(count));
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> speed(-1e-3, 1e-3);
   for (std::int64_t k = 0; k < count; ++k) {

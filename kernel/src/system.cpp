@@ -38,6 +38,11 @@ std::int32_t System::add_particle(const ParticleState& state) {
   return id;
 }
 
+void System::reserve(std::size_t count) {
+  particles_.reserve(count);
+  slot_of_id_.reserve(count);
+}
+
 std::int32_t System::slot_of(std::int32_t id) const {
   if (id < 0 || static_cast<std::size_t>(id) >= slot_of_id_.size()) {
     std::ostringstream s;

@@ -43,25 +43,17 @@ class AlignedArray {
   void resize(std::size_t n) {
     const std::size_t capacity = n == 0 ? 0 : std::max(padded_length(n), n > capacity_ ? 2 * capacity_ : capacity_);
     if (capacity != capacity_) {
-      T* fresh = nullptr;
-      if (capacity > 0) {
-        // aligned_alloc wants a size that is a multiple of the alignment.
-        const std::size_t bytes =
-            (capacity * sizeof(T) + simd_alignment_bytes - 1) / simd_alignment_bytes * simd_alignment_bytes;
-        fresh = static_cast<T*>(std::aligned_alloc(simd_alignment_bytes, bytes));
-        if (fresh == nullptr) throw std::bad_alloc();
-        std::memset(static_cast<void*>(fresh), 0, capacity * sizeof(T));
-        const std::size_t keep = n < size_ ? n : size_;
-        if (keep > 0) std::memcpy(static_cast<void*>(fresh), data_, keep * sizeof(T));
-      }
-      std::free(data_);
-      data_ = fresh;
-      capacity_ = capacity;
+      reallocate(capacity, n < size_ ? n : size_);
     } else if (n < size_) {
       // Entries past the size are kept zero, so growing needs no fill.
       std::fill(data_ + n, data_ + size_, T{});
     }
     size_ = n;
+  }
+
+  // Room for n entries without reallocation (for a caller that knows the final size).
+  void reserve(std::size_t n) {
+    if (padded_length(n) > capacity_) reallocate(padded_length(n), size_);
   }
 
   void fill(T value) {
@@ -82,6 +74,23 @@ class AlignedArray {
   }
 
  private:
+  // New zero-filled storage of `capacity` entries holding the first `keep` entries.
+  void reallocate(std::size_t capacity, std::size_t keep) {
+    T* fresh = nullptr;
+    if (capacity > 0) {
+      // aligned_alloc wants a size that is a multiple of the alignment.
+      const std::size_t bytes =
+          (capacity * sizeof(T) + simd_alignment_bytes - 1) / simd_alignment_bytes * simd_alignment_bytes;
+      fresh = static_cast<T*>(std::aligned_alloc(simd_alignment_bytes, bytes));
+      if (fresh == nullptr) throw std::bad_alloc();
+      std::memset(static_cast<void*>(fresh), 0, capacity * sizeof(T));
+      if (keep > 0) std::memcpy(static_cast<void*>(fresh), data_, keep * sizeof(T));
+    }
+    std::free(data_);
+    data_ = fresh;
+    capacity_ = capacity;
+  }
+
   void copy_from(const AlignedArray& other) {
     resize(0);
     resize(other.size_);

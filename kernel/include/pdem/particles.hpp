@@ -49,6 +49,13 @@ struct ParticleArrays {
     id.resize(n);
   }
 
+  void reserve(std::size_t n) {
+    for_each_real_array([n](AlignedArray<double>& a) { a.reserve(n); });
+    for (AlignedArray<double>* a : {&vx_kicked, &vy_kicked, &vz_kicked, &wx_kicked, &wy_kicked, &wz_kicked})
+      a->reserve(n);
+    id.reserve(n);
+  }
+
   // After a force pass with the kick: the kicked velocities (and spins) become current.
   void swap_in_kicked(bool spin) {
     vx.swap(vx_kicked), vy.swap(vy_kicked), vz.swap(vz_kicked);

@@ -92,6 +92,9 @@ class System {
 
   // Adds a grain; returns its stable id (0, 1, 2, ... in order of addition).
   std::int32_t add_particle(const ParticleState& state);
+  // Makes room for `count` grains in all, so that adding them allocates once
+  // (the arrays otherwise grow geometrically and may keep up to twice the room).
+  void reserve(std::size_t count);
   std::size_t size() const { return particles_.size(); }
   ParticleState particle(std::int32_t id) const;
   // Replaces a grain's state. Energy put in or taken out this way is outside the
