@@ -14,8 +14,6 @@
 // (GroupArrays, VectorInput) and calls nothing but inline functions of its
 // own vector type.
 
-#include <omp.h>
-
 #include <cstdint>
 
 #include "pdem/contact_law.hpp"
@@ -58,27 +56,6 @@ struct DriftTotals {
   double largest_displacement_squared;
   std::int64_t outside;  // grains outside the box (or not finite)
 };
-
-// Threads take fixed, contiguous ranges of groups and keep their own totals,
-// combined in thread order: results depend on the thread count only. (The
-// test of use_threads() is written out: this code calls no shared
-// out-of-line function.)
-template <class Partial, class Body, class Combine>
-Partial over_group_ranges(std::int64_t groups, std::int64_t grains, int threads, Body body, Combine combine) {
-  if (!(threads > 1 && grains >= 2 * grains_per_thread_minimum)) return body(0, groups);
-  Partial partial[max_threads];
-  int team = 1;
-#pragma omp parallel num_threads(threads < max_threads ? threads : max_threads)
-  {
-#pragma omp single
-    team = omp_get_num_threads();
-    const int thread = omp_get_thread_num();
-    partial[thread] = body(groups * thread / team, groups * (thread + 1) / team);
-  }
-  Partial total = partial[0];
-  for (int t = 1; t < team; ++t) total = combine(total, partial[t]);
-  return total;
-}
 
 template <class Real, bool NormalDamping, bool Tangential, bool Ledger>
 VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& arrays) {

@@ -1,7 +1,11 @@
 #pragma once
-// OpenMP over grains: fixed, contiguous ranges of grains, one per thread, with
-// partial results combined in thread order, so that a run's numbers depend on
-// the thread count only (never on scheduling).
+// OpenMP over grains: fixed, contiguous ranges of neighbour-list groups, one
+// per thread, with partial results combined in thread order, so that a run's
+// numbers depend on the thread count only (never on scheduling).
+//
+// Used by the vector passes, which are compiled per instruction set: this
+// header therefore holds only templates (their instances carry the caller's
+// types) and constants, no out-of-line function another unit could share.
 
 #include <omp.h>
 
@@ -13,15 +17,12 @@ namespace pdem {
 inline constexpr std::int64_t grains_per_thread_minimum = 2048;
 inline constexpr int max_threads = 256;
 
-inline bool use_threads(int threads, std::int64_t grains) {
-  return threads > 1 && grains >= 2 * grains_per_thread_minimum;
-}
-
-// body(first, last) -> Partial for the grains [first, last); the partials are
-// combined in thread order by combine(total, partial).
+// body(first, last) -> Partial for the groups [first, last) of a system of
+// `grains` grains; the partials are combined in thread order by
+// combine(total, partial).
 template <class Partial, class Body, class Combine>
-Partial over_grain_ranges(std::int64_t grains, int threads, Body body, Combine combine) {
-  if (!use_threads(threads, grains)) return body(0, grains);
+Partial over_group_ranges(std::int64_t groups, std::int64_t grains, int threads, Body body, Combine combine) {
+  if (!(threads > 1 && grains >= 2 * grains_per_thread_minimum)) return body(0, groups);
   Partial partial[max_threads];
   int team = 1;
 #pragma omp parallel num_threads(threads < max_threads ? threads : max_threads)
@@ -29,7 +30,7 @@ Partial over_grain_ranges(std::int64_t grains, int threads, Body body, Combine c
 #pragma omp single
     team = omp_get_num_threads();
     const int thread = omp_get_thread_num();
-    partial[thread] = body(grains * thread / team, grains * (thread + 1) / team);
+    partial[thread] = body(groups * thread / team, groups * (thread + 1) / team);
   }
   Partial total = partial[0];
   for (int t = 1; t < team; ++t) total = combine(total, partial[t]);
