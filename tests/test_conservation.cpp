@@ -66,7 +66,13 @@ int run_and_count_contacts(System& system, int steps) {
 }
 
 // The scalar reference kernel and the widest vector kernel of this processor.
-class Conservation : public ::testing::TestWithParam<pdem::InstructionSet> {};
+class Conservation : public ::testing::TestWithParam<pdem::InstructionSet> {
+ protected:
+  void SetUp() override {
+    if (GetParam() != pdem::InstructionSet::scalar && pdem::detect_instruction_set() == pdem::InstructionSet::scalar)
+      GTEST_SKIP() << "no vector kernel on this processor";
+  }
+};
 
 TEST_P(Conservation, LinearAndAngularMomentumToRoundOffWithContactPointArm) {
   System system = colliding_cluster(pdem::TorqueArm::contact_point, GetParam());

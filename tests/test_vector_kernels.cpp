@@ -15,24 +15,26 @@ using pdem::InstructionSet;
 
 struct Snapshot {
   std::vector<pdem::Vec3<double>> force, torque;
+  pdem::WallLoads walls;
   pdem::EnergyLedger ledger;
   std::vector<pdem::ParticleState> grains;
 };
 
-// 150 grains packed so densely that the largest overlap slightly, shaken for
-// 2000 steps; the forces at the end and the ledger over the run.
-Snapshot run(InstructionSet set, const pdem::ContactParameters& law, bool ledger = true) {
+// `count` grains packed so densely that the largest overlap slightly, shaken
+// for 2000 steps; the forces at the end and the ledger over the run.
+Snapshot run(InstructionSet set, const pdem::ContactParameters& law, bool ledger = true, int count = 150) {
   pdem::SystemConfig config;
   config.box = {0.03, 0.03, 0.04};
   config.contact = law;
   config.instruction_set = set;
   config.ledger = ledger;
   pdem::System system(config);
-  pdem::testing::add_random_grains(system, 150, 0.0025, 6e-4, 0.998, 0.5, 80.0, 17, 0.0, 0.1);
+  pdem::testing::add_random_grains(system, count, 0.0025, 6e-4, 0.998, 0.5, 80.0, 17, 0.0, 0.1);
   pdem::testing::shake(system, 2000, 2e-7, 0.002, 40);
   Snapshot s;
   s.ledger = system.ledger();
   s.grains = pdem::testing::grain_states(system);
+  s.walls = system.wall_loads();
   for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) {
     s.force.push_back(system.contact_force(id));
     s.torque.push_back(system.contact_torque(id));
@@ -56,6 +58,8 @@ void expect_agree(const Snapshot& scalar, const Snapshot& vector, const char* wh
     EXPECT_LT(norm(scalar.torque[i] - vector.torque[i]), 1e-7 * torque_scale + 1e-300) << what << " grain " << i;
     EXPECT_LT(norm(scalar.grains[i].position - vector.grains[i].position), 1e-12) << what << " grain " << i;
   }
+  for (int w = 0; w < pdem::wall_count; ++w)
+    EXPECT_LT(norm(scalar.walls[w].force - vector.walls[w].force), 1e-7 * force_scale * 150) << what << " wall " << w;
   const double scale = 1e-9 * scalar.ledger.throughput() + 1e-300;
   EXPECT_NEAR(scalar.ledger.collision_grain, vector.ledger.collision_grain, scale) << what;
   EXPECT_NEAR(scalar.ledger.collision_wall, vector.ledger.collision_wall, scale) << what;
@@ -82,6 +86,9 @@ void check_all_instances(InstructionSet set) {
                                   std::pair{contact_point_arm, "contact-point arm, no clamp"}}) {
     expect_agree(run(InstructionSet::scalar, law), run(set, law), name);
   }
+  // 150 grains fill the last group of 8 to 6 lanes; 147 leave its second
+  // half (AVX2 takes a group as two halves of 4) empty.
+  expect_agree(run(InstructionSet::scalar, paper, true, 147), run(set, paper, true, 147), "paper law, 147 grains");
   const Snapshot without = run(set, paper, false), scalar = run(InstructionSet::scalar, paper, false);
   for (std::size_t i = 0; i < scalar.force.size(); ++i)
     EXPECT_LT(norm(scalar.grains[i].position - without.grains[i].position), 1e-12) << "ledger off, grain " << i;

@@ -55,7 +55,7 @@ void force_and_kick_vector(const KernelInput& in, const NeighborList& list, Part
                                                ? select_avx512_kernels(NormalDamping, Tangential, Ledger)
                                                : select_avx2_kernels(NormalDamping, Tangential, Ledger))
                                               .force_and_kick;
-  const VectorInput input{in.law, in.largest_radius, in.box.length_x, in.box.length_y, in.box.height, in.floor_z, in.floor_vz,
+  const VectorInput input{in.law, in.law.arm_overlap_fraction(), in.largest_radius, in.box.length_x, in.box.length_y, in.box.height, in.floor_z, in.floor_vz,
                           in.gravity, in.dt, in.kick, in.threads};
   const VectorTotals t = kernel(input, group_arrays(list, p));
   result = ForceEvaluation{};
@@ -84,7 +84,7 @@ DriftReport drift_vector(const DriftInput& in, const NeighborList& list, Particl
       (Set == InstructionSet::avx512 ? select_avx512_kernels(true, Rotation, false)
                                      : select_avx2_kernels(true, Rotation, false))
           .drift;
-  const VectorInput input{ContactParameters{}, 0.0, in.box.length_x, in.box.length_y, in.box.height, in.floor_z_end, 0.0,
+  const VectorInput input{ContactParameters{}, 0.0, 0.0, in.box.length_x, in.box.length_y, in.box.height, in.floor_z_end, 0.0,
                           in.gravity, in.dt, false, in.threads};
   const DriftTotals t = kernel(input, group_arrays(list, p));
   DriftReport report{t.largest_displacement_squared, -1};
@@ -102,7 +102,7 @@ DriftReport drift_vector(const DriftInput& in, const NeighborList& list, Particl
 }
 
 template <InstructionSet Set>
-StepKernels select_vector_kernels(bool damping, bool tangential, bool ledger) {
+StepKernels select_vector_step_kernels(bool damping, bool tangential, bool ledger) {
   using ForceAndKick = decltype(StepKernels::force_and_kick);
   const ForceAndKick table[2][2][2] = {
       {{force_and_kick_vector<Set, false, false, false>, force_and_kick_vector<Set, false, false, true>},
@@ -148,8 +148,8 @@ StepKernels select_step_kernels(const ContactParameters& law, bool ledger, bool 
   const bool damping = !specialize || law.gamma_n > 0.0;
   const bool tangential = !specialize || law.has_tangential_force();
   switch (set == InstructionSet::automatic ? detect_instruction_set() : set) {
-    case InstructionSet::avx512: return select_vector_kernels<InstructionSet::avx512>(damping, tangential, ledger);
-    case InstructionSet::avx2: return select_vector_kernels<InstructionSet::avx2>(damping, tangential, ledger);
+    case InstructionSet::avx512: return select_vector_step_kernels<InstructionSet::avx512>(damping, tangential, ledger);
+    case InstructionSet::avx2: return select_vector_step_kernels<InstructionSet::avx2>(damping, tangential, ledger);
     default: return select_scalar_kernels(damping, tangential, ledger);
   }
 }

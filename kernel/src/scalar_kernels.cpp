@@ -71,10 +71,12 @@ void force_and_kick(const KernelInput& in, const NeighborList& neighbors, Partic
       const Vec3<double> normal = (1.0 / distance) * separation;
       const double overlap = contact_distance - distance;
       const double arm_i = radius_i - arm_fraction * overlap;
-      const double arm_j = p.radius[j] - arm_fraction * overlap;
-      const Vec3<double> spin_sum = arm_i * wi + arm_j * Vec3<double>{p.wx[j], p.wy[j], p.wz[j]};
-      const Vec3<double> contact_velocity =
-          (vi - Vec3<double>{p.vx[j], p.vy[j], p.vz[j]}) - cross(spin_sum, normal);
+      Vec3<double> contact_velocity = vi - Vec3<double>{p.vx[j], p.vy[j], p.vz[j]};
+      if constexpr (Tangential) {
+        // The spin term is normal to n: it matters only to the tangential force.
+        const double arm_j = p.radius[j] - arm_fraction * overlap;
+        contact_velocity = contact_velocity - cross(arm_i * wi + arm_j * Vec3<double>{p.wx[j], p.wy[j], p.wz[j]}, normal);
+      }
       const auto c = contact_response<double, NormalDamping, Tangential>(law, overlap, normal, contact_velocity);
       force = force + c.normal_force * normal;
       if constexpr (Tangential) {
@@ -95,7 +97,8 @@ void force_and_kick(const KernelInput& in, const NeighborList& neighbors, Partic
       const double overlap = radius_i - (dot(ri, plane.normal) - plane.offset);
       if (overlap <= 0.0) continue;
       const double arm = radius_i - 2.0 * arm_fraction * overlap;
-      const Vec3<double> contact_velocity = (vi - wall_velocity) - arm * cross(wi, plane.normal);
+      Vec3<double> contact_velocity = vi - wall_velocity;
+      if constexpr (Tangential) contact_velocity = contact_velocity - arm * cross(wi, plane.normal);
       const auto c = contact_response<double, NormalDamping, Tangential>(law, overlap, plane.normal, contact_velocity);
       const Vec3<double> wall_force = c.normal_force * plane.normal + c.tangential_force;
       force = force + wall_force;

@@ -11,8 +11,8 @@
 // Included by one translation unit per instruction set, compiled for it. So
 // that no function compiled for a wider instruction set can stand in for a
 // shared one at link time, this code sees plain pointers and numbers only
-// (GroupArrays, VectorInput) and calls nothing but inline functions of its
-// own vector type.
+// (GroupArrays, VectorInput) and calls only templates instantiated for its
+// own vector type, that type's inline functions, and the OpenMP runtime.
 
 #include <cstdint>
 
@@ -34,7 +34,8 @@ struct GroupArrays {
 };
 
 struct VectorInput {
-  ContactParameters law;
+  ContactParameters law;  // read as data only: its member functions are not this code's to call
+  double arm_fraction;    // law.arm_overlap_fraction()
   double largest_radius;
   double length_x, length_y, height, floor_z, floor_vz, gravity, dt;
   bool kick;
@@ -63,7 +64,7 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
   constexpr int width = Real::width;
   const ContactParameters& law = in.law;
   const Real zero(0.0), one(1.0), half_dt(0.5 * in.dt), gravity(in.gravity);
-  const Real arm_fraction(law.arm_overlap_fraction()), wall_arm_fraction(2.0 * law.arm_overlap_fraction());
+  const Real arm_fraction(in.arm_fraction), wall_arm_fraction(2.0 * in.arm_fraction);
   const V wall_velocity{zero, zero, Real(in.floor_vz)};
   const Real largest_radius(in.largest_radius);
   // The six planes n . r = offset, n inward (wall_distances order).

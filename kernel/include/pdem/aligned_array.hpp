@@ -94,7 +94,8 @@ class AlignedArray {
   void copy_from(const AlignedArray& other) {
     resize(0);
     resize(other.size_);
-    if (other.capacity_ > 0) std::memcpy(static_cast<void*>(data_), other.data_, other.capacity_ * sizeof(T));
+    // The entries past the size are zero on both sides; the other's capacity may exceed this one's.
+    if (other.size_ > 0) std::memcpy(static_cast<void*>(data_), other.data_, other.size_ * sizeof(T));
   }
 
   T* data_ = nullptr;

@@ -27,12 +27,17 @@ struct ParticleArrays {
   AlignedArray<double> vx_kicked, vy_kicked, vz_kicked, wx_kicked, wy_kicked, wz_kicked;
 
   std::size_t size() const { return x.size(); }
-  // Heap memory, bytes: every array has the same padded length (they are
-  // resized together); 19 state arrays, 6 kicked velocities and one scratch.
-  // The ledger needs no per-grain storage: the force pass books it as it goes.
+  // Heap memory, bytes: 19 state arrays, 6 kicked velocities, the scratch of
+  // the reorder, and the ids. (A reorder swaps buffers between arrays, so each
+  // is counted by its own capacity.) The ledger needs no per-grain storage:
+  // the force pass books it as it goes.
   std::size_t memory_bytes() const {
-    const std::size_t real_arrays = 19 + 6 + 1;
-    return real_arrays * x.padded_size() * sizeof(double) + 2 * id.padded_size() * sizeof(std::int32_t);
+    std::size_t doubles = scratch_.padded_size();
+    for (const AlignedArray<double>* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz,
+                                          &radius, &mass, &inv_mass, &inv_inertia, &vx_kicked, &vy_kicked,
+                                          &vz_kicked, &wx_kicked, &wy_kicked, &wz_kicked})
+      doubles += a->padded_size();
+    return doubles * sizeof(double) + (id.padded_size() + id_scratch_.padded_size()) * sizeof(std::int32_t);
   }
 
   template <class Visitor>

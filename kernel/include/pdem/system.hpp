@@ -38,7 +38,7 @@ struct ChannelSums;
 struct DriftInput;
 struct DriftReport;
 struct StepKernels {
-  // Forces at the current state; with KernelInput::kick, also the second half-kick and the ledger's sums.
+  // Forces at the current state and the ledger's sums; with KernelInput::kick, also the second half-kick.
   void (*force_and_kick)(const KernelInput&, const NeighborList&, ParticleArrays&, ForceEvaluation&, ChannelSums&);
   DriftReport (*drift)(const DriftInput&, const NeighborList&, ParticleArrays&);
 };
