@@ -42,6 +42,16 @@ TEST(Memory, ReservedSystemStaysWithin400BytesPerGrain) {
   }
 }
 
+TEST(Memory, ACopyOfAReservedSystemStepsLikeTheOriginal) {
+  pdem::System original = lattice(true);
+  original.reserve(4000);  // room to spare, which a copy must not overrun
+  pdem::System copy = original;
+  for (int k = 0; k < 20; ++k) original.step(1e-6), copy.step(1e-6);
+  const auto a = pdem::testing::grain_states(original), b = pdem::testing::grain_states(copy);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].position.z, b[i].position.z);
+}
+
 TEST(Memory, GrainsBeyondTheReservationStillFit) {
   pdem::System system{pdem::SystemConfig{}};
   system.reserve(2);
