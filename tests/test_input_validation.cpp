@@ -120,7 +120,18 @@ TEST(InputValidation, ReportsADeepOverlap) {
   b.velocity.x = -150.0;
   s.add_particle(a);
   s.add_particle(b);
-  expect_refused([&] { for (int k = 0; k < 200; ++k) s.step(1e-6); }, ErrorKind::unstable, "overlap of grain");
+  expect_refused([&] { for (int k = 0; k < 200; ++k) s.step(1e-6); }, ErrorKind::unstable, "with grain");
+}
+
+TEST(InputValidation, ReportsADeepOverlapWithAWall) {
+  SystemConfig c;
+  c.gravity = 0.0;
+  System s(c);
+  ParticleState a = grain_at(0.018, 0.018, 0.0035);
+  a.velocity.z = -150.0;  // into the floor, far beyond max_impact_speed
+  s.add_particle(a);
+  expect_refused([&] { for (int k = 0; k < 200; ++k) s.step(1e-6); }, ErrorKind::unstable,
+                 "overlap of grain 0 with the floor wall");
 }
 
 }  // namespace

@@ -27,27 +27,6 @@ GroupArrays group_arrays(const NeighborList& list, ParticleArrays& p) {
           p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()};
 }
 
-// The neighbour or wall that makes grain i's deepest overlap (for the
-// stability guard's message), coded as in ForceEvaluation.
-std::int32_t deepest_partner(const NeighborList& list, const ParticleArrays& p, const BoxGeometry& box,
-                             double floor_z, std::int32_t i) {
-  double best = -1.0;
-  std::int32_t partner = -1;
-  for (std::int32_t k = 0; k < list.neighbor_count(i); ++k) {
-    const std::int32_t j = list.neighbor(i, k);
-    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
-    const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
-    const double fraction = overlap / std::fmin(p.radius[i], p.radius[j]);
-    if (fraction > best) best = fraction, partner = j;
-  }
-  const auto distance = wall_distances(box, p.x[i], p.y[i], p.z[i] - floor_z);
-  for (int w = 0; w < wall_count; ++w) {
-    const double fraction = (p.radius[i] - distance[w]) / p.radius[i];
-    if (fraction > best) best = fraction, partner = -1 - w;
-  }
-  return partner;
-}
-
 template <InstructionSet Set, bool NormalDamping, bool Tangential, bool Ledger>
 void force_and_kick_vector(const KernelInput& in, const NeighborList& list, ParticleArrays& p,
                            ForceEvaluation& result, ChannelSums& sums) {
@@ -71,7 +50,6 @@ void force_and_kick_vector(const KernelInput& in, const NeighborList& list, Part
   if (t.deepest_slot >= 0) {
     result.deepest_overlap_fraction = t.deepest_overlap_fraction;
     result.deepest_slot = static_cast<std::int32_t>(t.deepest_slot);
-    result.deepest_other = deepest_partner(list, p, in.box, in.floor_z, result.deepest_slot);
   }
   auto channels = [](const double (&c)[4]) { return ChannelWork{c[0], c[1], c[2], c[3]}; };
   sums = {channels(t.channel[0]), channels(t.channel[1]), channels(t.channel[2])};

@@ -236,16 +236,38 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   if (latest_.deepest_overlap_fraction > config_.max_overlap_fraction) {
     std::ostringstream s;
     s.precision(6);
-    const std::int32_t grain = particles_.id[latest_.deepest_slot];
-    s << "overlap of grain " << grain << " with ";
-    if (latest_.deepest_other >= 0)
-      s << "grain " << particles_.id[latest_.deepest_other];
+    const std::int32_t slot = latest_.deepest_slot;
+    s << "overlap of grain " << particles_.id[slot] << " with ";
+    const std::int32_t other = deepest_partner(slot);
+    if (other >= 0)
+      s << "grain " << particles_.id[other];
     else
-      s << "the " << wall_name(static_cast<Wall>(-1 - latest_.deepest_other)) << " wall";
+      s << "the " << wall_name(static_cast<Wall>(-1 - other)) << " wall";
     s << " is " << latest_.deepest_overlap_fraction << " of the radius (limit max_overlap_fraction = "
       << config_.max_overlap_fraction << "); the time step is too large or the impact too fast";
     fail(s.str());
   }
+}
+
+std::int32_t System::deepest_partner(std::int32_t i) const {
+  // The neighbour (its slot) or wall (-1 - wall index) of grain slot i's
+  // deepest overlap, as a fraction of the smaller radius.
+  const ParticleArrays& p = particles_;
+  double best = -std::numeric_limits<double>::infinity();
+  std::int32_t partner = -1;
+  for (std::int32_t k = 0; k < neighbors_.neighbor_count(i); ++k) {
+    const std::int32_t j = neighbors_.neighbor(i, k);
+    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+    const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double fraction = overlap / std::fmin(p.radius[i], p.radius[j]);
+    if (fraction > best) best = fraction, partner = j;
+  }
+  const auto distance = wall_distances(config_.box, p.x[i], p.y[i], p.z[i] - floor_z_);
+  for (int w = 0; w < wall_count; ++w) {
+    const double fraction = (p.radius[i] - distance[w]) / p.radius[i];
+    if (fraction > best) best = fraction, partner = -1 - w;
+  }
+  return partner;
 }
 
 EnergyLedger System::ledger() {

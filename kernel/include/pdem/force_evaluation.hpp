@@ -17,11 +17,10 @@ struct ForceEvaluation {
   double wall_collision_force_z = 0.0;
   double wall_friction_force_z = 0.0;
   WallLoads wall_loads{};
-  // Deepest overlap as a fraction of the smaller radius, and where (slots; a
-  // wall is coded as other = -1 - wall index).
+  // Deepest overlap as a fraction of the smaller radius, and the slot of a
+  // grain in it (its partner is looked up only when the guard reports it).
   double deepest_overlap_fraction = 0.0;
   std::int32_t deepest_slot = -1;
-  std::int32_t deepest_other = -1;
 };
 
 }  // namespace pdem

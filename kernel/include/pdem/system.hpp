@@ -150,6 +150,7 @@ class System {
   void rebuild_neighbors();
   void book_transfers(double dt, const ChannelSums& sums, const ForceEvaluation& start, double wall_height_start);
   void check_inside_box();
+  std::int32_t deepest_partner(std::int32_t slot) const;  // for the overlap guard's message
   [[noreturn]] void report_outside(std::int64_t slot);
   void check_time_step(double dt);
   [[noreturn]] void fail(const std::string& message);
