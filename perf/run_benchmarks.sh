@@ -15,10 +15,11 @@ mkdir -p "$out"
 # Google Benchmark separates context entries with commas: none inside the values.
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1) with $(nproc) cores and $(free -g | awk '/Mem:/{print $2}') GiB"
 kernel="$("$build/driver/pdem" --version | tr -d ',;')"
+commit="$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)$(git -C "$root" diff --quiet HEAD 2>/dev/null || echo +changes)"
 echo "machine: $machine"
 for suite in bench_damper bench_bed; do
   "$build/bench/$suite" --benchmark_repetitions="$repetitions" --benchmark_report_aggregates_only=true \
-    --benchmark_context="machine=$machine,kernel=$kernel,command=perf/run_benchmarks.sh $repetitions" \
+    --benchmark_context="machine=$machine,kernel=$kernel,commit=$commit,command=perf/run_benchmarks.sh $repetitions" \
     --benchmark_out="$out/$suite-$stamp.json.tmp" --benchmark_out_format=json
   mv "$out/$suite-$stamp.json.tmp" "$out/$suite-$stamp.json"
 done
