@@ -1,7 +1,6 @@
 // Run-time choice of the step kernels: instruction set (cpuid) and the
 // compile-time instance for the features the scene uses; and the adapters
 // between the System's types and the vector code's plain ones.
-#include <cmath>
 #include <string>
 
 #include "pdem/error.hpp"

@@ -5,6 +5,7 @@
 // general kernel, which the specialised and vector kernels are tested against.
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "step_kernels.hpp"
 
