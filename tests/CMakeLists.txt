@@ -21,6 +21,7 @@ pdem_test(test_specialized_kernels)
 pdem_test(test_vector_kernels)
 pdem_test(test_threads)
 pdem_test(test_memory)
+pdem_test(test_allocation)
 
 add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:pdem>)
 add_test(NAME cli_scene_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene_errors.sh $<TARGET_FILE:pdem>)

@@ -30,7 +30,7 @@ void require_finite_vector(const std::string& name, const Vec3<double>& v) {
 
 }  // namespace
 
-void require_in_range(const std::string& name, double value, double low, double high, bool low_open,
+void require_in_range(std::string_view name, double value, double low, double high, bool low_open,
                       bool high_open) {
   const bool ok = std::isfinite(value) && (low_open ? value > low : value >= low) &&
                   (high_open ? value < high : value <= high);
