@@ -33,7 +33,7 @@ void force_and_kick_vector(const KernelInput& in, const NeighborList& list, Part
                                                ? select_avx512_kernels(NormalDamping, Tangential, Ledger)
                                                : select_avx2_kernels(NormalDamping, Tangential, Ledger))
                                               .force_and_kick;
-  const VectorInput input{in.law, in.law.arm_overlap_fraction(), in.largest_radius, in.box.length_x, in.box.length_y, in.box.height, in.floor_z, in.floor_vz,
+  const VectorInput input{in.law, in.law.arm_overlap_fraction(), in.overlap_limit, in.largest_radius, in.box.length_x, in.box.length_y, in.box.height, in.floor_z, in.floor_vz,
                           in.gravity, in.dt, in.kick, in.threads};
   const VectorTotals t = kernel(input, group_arrays(list, p));
   result = ForceEvaluation{};
@@ -46,10 +46,7 @@ void force_and_kick_vector(const KernelInput& in, const NeighborList& list, Part
     load.force = {t.wall_force[w][0], t.wall_force[w][1], t.wall_force[w][2]};
     load.power = load.force.z * in.floor_vz;  // the walls move along z
   }
-  if (t.deepest_slot >= 0) {
-    result.deepest_overlap_fraction = t.deepest_overlap_fraction;
-    result.deepest_slot = static_cast<std::int32_t>(t.deepest_slot);
-  }
+  result.overlap_limit_slot = static_cast<std::int32_t>(t.excess_slot);
   auto channels = [](const double (&c)[4]) { return ChannelWork{c[0], c[1], c[2], c[3]}; };
   sums = {channels(t.channel[0]), channels(t.channel[1]), channels(t.channel[2])};
   if (in.kick) p.swap_in_kicked(Tangential);
@@ -61,7 +58,7 @@ DriftReport drift_vector(const DriftInput& in, const NeighborList& list, Particl
       (Set == InstructionSet::avx512 ? select_avx512_kernels(true, Rotation, false)
                                      : select_avx2_kernels(true, Rotation, false))
           .drift;
-  const VectorInput input{ContactParameters{}, 0.0, 0.0, in.box.length_x, in.box.length_y, in.box.height, in.floor_z_end, 0.0,
+  const VectorInput input{ContactParameters{}, 0.0, 0.0, 0.0, in.box.length_x, in.box.length_y, in.box.height, in.floor_z_end, 0.0,
                           in.gravity, in.dt, false, in.threads};
   const DriftTotals t = kernel(input, group_arrays(list, p));
   DriftReport report{t.largest_displacement_squared, -1};

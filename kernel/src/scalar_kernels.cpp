@@ -43,11 +43,9 @@ void force_and_kick(const KernelInput& in, const NeighborList& neighbors, Partic
   const Vec3<double> wall_velocity{0.0, 0.0, in.floor_vz};
   const auto planes = wall_planes(in.box, in.floor_z);
   const double half_dt = 0.5 * in.dt;
-  auto note_overlap = [&](double fraction, std::size_t i) {
-    if (fraction > result.deepest_overlap_fraction) {
-      result.deepest_overlap_fraction = fraction;
-      result.deepest_slot = static_cast<std::int32_t>(i);
-    }
+  double largest_excess = 0.0;  // of an overlap over the guard's limit
+  auto note_overlap = [&](double excess, std::size_t i) {
+    if (excess > largest_excess) largest_excess = excess, result.overlap_limit_slot = static_cast<std::int32_t>(i);
   };
 
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -87,7 +85,7 @@ void force_and_kick(const KernelInput& in, const NeighborList& neighbors, Partic
       if constexpr (NormalDamping) collision = collision + (c.normal_force - c.elastic_force) * normal;
       // Each pair is visited from both sides: each visit books half its energy.
       result.contact_energy += 0.5 * c.elastic_energy;
-      note_overlap(overlap / std::fmin(radius_i, p.radius[j]), i);
+      note_overlap(overlap - in.overlap_limit * std::fmin(radius_i, p.radius[j]), i);
     }
     torque = grain_torque;
 
@@ -112,7 +110,7 @@ void force_and_kick(const KernelInput& in, const NeighborList& neighbors, Partic
       result.wall_force_z += wall_force.z;
       result.wall_collision_force_z += wall_collision_force.z;
       result.wall_friction_force_z += c.tangential_force.z;
-      note_overlap(overlap / radius_i, i);
+      note_overlap(overlap - in.overlap_limit * radius_i, i);
     }
 
     // The second half-kick: v(t+dt) = v_predicted + dt/2 (a(t+dt) - a(t)).

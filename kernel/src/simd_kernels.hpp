@@ -36,6 +36,7 @@ struct GroupArrays {
 struct VectorInput {
   ContactParameters law;  // read as data only: its member functions are not this code's to call
   double arm_fraction;    // law.arm_overlap_fraction()
+  double overlap_limit;   // the guard's largest overlap, as a fraction of the smaller radius
   double largest_radius;
   double length_x, length_y, height, floor_z, floor_vz, gravity, dt;
   bool kick;
@@ -49,8 +50,10 @@ struct VectorTotals {
   double wall_force_z, wall_collision_force_z, wall_friction_force_z;  // on the grains, summed over the walls
   // Ledger sums: [back, velocity, acceleration][collision grain, friction grain, collision wall, friction wall].
   double channel[3][4];
-  double deepest_overlap_fraction;
-  std::int64_t deepest_slot;  // -1 when no contact
+  // The grain whose overlap exceeds overlap_limit by most (a - limit min(R_i, R_j)),
+  // the first slot on ties, and that excess; -1 when no overlap exceeds it.
+  double largest_excess;
+  std::int64_t excess_slot;
 };
 
 struct DriftTotals {
@@ -62,25 +65,26 @@ template <class Real, bool NormalDamping, bool Tangential, bool Ledger>
 VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& arrays) {
   using V = Vec3<Real>;
   constexpr int width = Real::width;
-  const ContactParameters& law = in.law;
-  const Real zero(0.0), one(1.0), half_dt(0.5 * in.dt), gravity(in.gravity);
-  const Real arm_fraction(in.arm_fraction), wall_arm_fraction(2.0 * in.arm_fraction);
-  const V wall_velocity{zero, zero, Real(in.floor_vz)};
-  const Real largest_radius(in.largest_radius);
-  // The six planes n . r = offset, n inward (wall_distances order).
-  const double plane_normal[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  const double plane_offset[6] = {0.0, -in.length_x, 0.0, -in.length_y, in.floor_z, -(in.floor_z + in.height)};
 
   auto range = [&](std::int64_t first_group, std::int64_t last_group) {
-    // A local copy: the compiler then knows the stores below leave these pointers alone.
+    // Local copies of the inputs and constants: the compiler then knows that
+    // the stores below leave them alone, and keeps them in registers.
     const GroupArrays a = arrays;
+    const ContactParameters law = in.law;
+    const Real zero(0.0), one(1.0), half_dt(0.5 * in.dt), gravity(in.gravity);
+    const Real arm_fraction(in.arm_fraction), wall_arm_fraction(2.0 * in.arm_fraction), overlap_limit(in.overlap_limit);
+    const V wall_velocity{zero, zero, Real(in.floor_vz)};
+    const Real largest_radius(in.largest_radius);
+    // The six walls' inward normals (wall_distances order).
+    const double plane_normal[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    const Real length_x(in.length_x), length_y(in.length_y), floor_z(in.floor_z), top(in.floor_z + in.height);
     const bool kick = in.kick;
     Real energy = zero, wall_force_z = zero, wall_collision_z = zero, wall_friction_z = zero;
     Real wall_force[6][3];
     for (auto& wall : wall_force) wall[0] = wall[1] = wall[2] = zero;
     Real channel[3][4];
     for (auto& kind : channel) kind[0] = kind[1] = kind[2] = kind[3] = zero;
-    Real deepest = zero, deepest_slot(-1.0);
+    Real worst = zero, worst_slot(-1.0);
     for (std::int64_t g = first_group; g < last_group; ++g) {
       for (int part = 0; part < a.group_width; part += width) {
         const std::int64_t base = g * a.group_width + part;
@@ -96,7 +100,8 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
         const Real reach_squared = reach * reach;
         V force{zero, zero, zero}, grain_torque{zero, zero, zero}, collision{zero, zero, zero},
             friction{zero, zero, zero};
-        Real fraction = zero;
+        Real excess = zero;
+        bool in_contact = false;  // any lane, with a grain or a wall
 
         const std::int32_t* row = a.entries + a.group_offsets[g] + part;
         const std::int32_t rows = a.group_rows[g];
@@ -112,6 +117,7 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
           const Real contact_distance = radius_i + radius_j;
           const auto touching = near & (distance_squared < contact_distance * contact_distance);
           if (none(touching)) continue;
+          in_contact = true;
           // Lanes without contact get a harmless unit distance and zero overlap.
           const Real inverse_distance = inverse_sqrt(select(touching, distance_squared, one));
           const Real distance = select(touching, distance_squared, one) * inverse_distance;
@@ -143,15 +149,21 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
             collision = collision + (normal_force - select(touching, c.elastic_force, zero)) * normal;
           // Each pair is visited from both sides: each visit books half its energy.
           energy = energy + Real(0.5) * select(touching, c.elastic_energy, zero);
-          fraction = fmax(fraction, select(touching, overlap / fmin(radius_i, radius_j), zero));
+          excess = fmax(excess, select(touching, overlap - overlap_limit * fmin(radius_i, radius_j), zero));
         }
 
         V torque = grain_torque, wall_collision{zero, zero, zero}, wall_friction{zero, zero, zero};
-        for (int w = 0; w < 6; ++w) {
+        const Real wall_distance[6] = {ri.x, length_x - ri.x, ri.y, length_y - ri.y, ri.z - floor_z, top - ri.z};
+        // Most grains touch no wall: one test rules out all six for the vector.
+        const Real nearest = fmin(fmin(fmin(wall_distance[0], wall_distance[1]), fmin(wall_distance[2], wall_distance[3])),
+                                  fmin(wall_distance[4], wall_distance[5]));
+        const bool near_wall = any(valid & (nearest < radius_i));
+        for (int w = 0; near_wall && w < 6; ++w) {
           const V n{Real(plane_normal[w][0]), Real(plane_normal[w][1]), Real(plane_normal[w][2])};
-          const Real overlap_raw = radius_i - (dot(ri, n) - Real(plane_offset[w]));
+          const Real overlap_raw = radius_i - wall_distance[w];
           const auto touching = valid & (overlap_raw > zero);
           if (none(touching)) continue;
+          in_contact = true;
           const Real overlap = select(touching, overlap_raw, zero);
           const Real arm = radius_i - wall_arm_fraction * overlap;
           const V contact_velocity = (vi - wall_velocity) - arm * cross(wi, n);
@@ -175,7 +187,7 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
           wall_collision_z = wall_collision_z + collision_part.z;
           wall_friction_z = wall_friction_z + tangential.z;
           energy = energy + select(touching, c.elastic_energy, zero);
-          fraction = fmax(fraction, select(touching, overlap / radius_i, zero));
+          excess = fmax(excess, select(touching, overlap - overlap_limit * radius_i, zero));
         }
 
         // The second half-kick: v(t+dt) = v_predicted + dt/2 (a(t+dt) - a(t)).
@@ -199,7 +211,8 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
           torque.x.store(a.tx + base), torque.y.store(a.ty + base), torque.z.store(a.tz + base);
         }
 
-        if constexpr (Ledger) {
+        // Without a contact every channel's force is zero, and so are its sums.
+        if (Ledger && in_contact) {
           const V g{zero, zero, gravity};
           const V acceleration = inv_mass * force - g;
           const V step_velocity = vi - half_dt * (inv_mass * force_before - g);  // dx/dt
@@ -222,10 +235,12 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
             }
           }
         }
-        // Per lane, the deepest overlap so far and its slot (the first on ties).
-        const auto deeper = fraction > deepest;
-        deepest = select(deeper, fraction, deepest);
-        deepest_slot = select(deeper, Real::lane_index() + Real(static_cast<double>(base)), deepest_slot);
+        // Per lane, the largest excess so far and its slot (the first on ties).
+        if (in_contact) {
+          const auto deeper = excess > worst;
+          worst = select(deeper, excess, worst);
+          worst_slot = select(deeper, Real::lane_index() + Real(static_cast<double>(base)), worst_slot);
+        }
       }
     }
 
@@ -238,16 +253,15 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
     totals.wall_friction_force_z = sum(wall_friction_z);
     for (int kind = 0; kind < 3; ++kind)
       for (int c = 0; c < 4; ++c) totals.channel[kind][c] = sum(channel[kind][c]);
-    double fractions[width], slots[width];
-    deepest.store(fractions), deepest_slot.store(slots);
-    totals.deepest_overlap_fraction = 0.0;
-    totals.deepest_slot = -1;
+    double excesses[width], slots[width];
+    worst.store(excesses), worst_slot.store(slots);
+    totals.largest_excess = 0.0;
+    totals.excess_slot = -1;
     for (int lane = 0; lane < width; ++lane) {
-      const bool better = fractions[lane] > totals.deepest_overlap_fraction ||
-                          (fractions[lane] == totals.deepest_overlap_fraction && fractions[lane] > 0.0 &&
-                           static_cast<std::int64_t>(slots[lane]) < totals.deepest_slot);
-      if (better)
-        totals.deepest_overlap_fraction = fractions[lane], totals.deepest_slot = static_cast<std::int64_t>(slots[lane]);
+      const bool better = excesses[lane] > totals.largest_excess ||
+                          (excesses[lane] == totals.largest_excess && excesses[lane] > 0.0 &&
+                           static_cast<std::int64_t>(slots[lane]) < totals.excess_slot);
+      if (better) totals.largest_excess = excesses[lane], totals.excess_slot = static_cast<std::int64_t>(slots[lane]);
     }
     return totals;
   };
@@ -261,9 +275,9 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
                                            total.wall_friction_force_z += part.wall_friction_force_z;
                                            for (int kind = 0; kind < 3; ++kind)
                                              for (int c = 0; c < 4; ++c) total.channel[kind][c] += part.channel[kind][c];
-                                           if (part.deepest_overlap_fraction > total.deepest_overlap_fraction)
-                                             total.deepest_overlap_fraction = part.deepest_overlap_fraction,
-                                             total.deepest_slot = part.deepest_slot;
+                                           if (part.largest_excess > total.largest_excess)
+                                             total.largest_excess = part.largest_excess,
+                                             total.excess_slot = part.excess_slot;
                                            return total;
                                          });
 }
@@ -273,10 +287,10 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
 template <class Real, bool Rotation>
 DriftTotals drift_simd(const VectorInput& in, const GroupArrays& arrays) {
   constexpr int width = Real::width;
-  const Real dt(in.dt), half_dt(0.5 * in.dt), gravity(in.gravity), zero(0.0);
-  const Real length_x(in.length_x), length_y(in.length_y), height(in.height), floor_z(in.floor_z);
   auto range = [&](std::int64_t first_group, std::int64_t last_group) {
-    const GroupArrays a = arrays;  // a local copy, as above
+    const GroupArrays a = arrays;  // local copies, as above
+    const Real dt(in.dt), half_dt(0.5 * in.dt), gravity(in.gravity), zero(0.0);
+    const Real length_x(in.length_x), length_y(in.length_y), height(in.height), floor_z(in.floor_z);
     Real farthest = zero;
     std::int64_t outside = 0;
     const std::int64_t end = last_group * a.group_width < a.count ? last_group * a.group_width : a.count;

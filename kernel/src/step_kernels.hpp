@@ -32,6 +32,7 @@ namespace pdem {
 struct KernelInput {
   ContactParameters law;
   double largest_radius;  // of any grain
+  double overlap_limit;   // SystemConfig::max_overlap_fraction
   BoxGeometry box;
   double floor_z, floor_vz;  // the floor now
   double gravity;

@@ -149,8 +149,8 @@ void System::refresh_forces() {
   if (failed_) throw Error(ErrorKind::unstable, failure_);
   check_inside_box();
   if (!neighbors_current_ || neighbors_.needs_rebuild(particles_, floor_z_)) rebuild_neighbors();
-  const KernelInput input{config_.contact, max_radius_, config_.box, floor_z_, floor_vz_, config_.gravity, 0.0, false,
-                          config_.threads};
+  const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, config_.box, floor_z_, floor_vz_,
+                          config_.gravity, 0.0, false, config_.threads};
   ChannelSums sums;
   kernels_.force_and_kick(input, neighbors_, particles_, latest_, sums);
   pending_ = {sums.velocity, sums.acceleration};
@@ -227,31 +227,29 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   // Rebuild once some grain has moved more than half the skin (a NaN
   // displacement is caught above as a grain outside the box).
   if (moved.largest_displacement_squared > 0.25 * skin_ * skin_) rebuild_neighbors();
-  const KernelInput input{config_.contact, max_radius_, config_.box, floor_z_, floor_vz_, config_.gravity, dt, true,
-                          config_.threads};
+  const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, config_.box, floor_z_, floor_vz_,
+                          config_.gravity, dt, true, config_.threads};
   ChannelSums sums;
   kernels_.force_and_kick(input, neighbors_, particles_, latest_, sums);
   if (config_.ledger) book_transfers(dt, sums, start, wall_height_start);
 
-  if (latest_.deepest_overlap_fraction > config_.max_overlap_fraction) {
+  if (latest_.overlap_limit_slot >= 0) {
     std::ostringstream s;
     s.precision(6);
-    const std::int32_t slot = latest_.deepest_slot;
+    const std::int32_t slot = latest_.overlap_limit_slot;
     s << "overlap of grain " << particles_.id[slot] << " with ";
-    const std::int32_t other = deepest_partner(slot);
-    if (other >= 0)
-      s << "grain " << particles_.id[other];
+    const DeepestOverlap deepest = deepest_overlap(slot);
+    if (deepest.partner >= 0)
+      s << "grain " << particles_.id[deepest.partner];
     else
-      s << "the " << wall_name(static_cast<Wall>(-1 - other)) << " wall";
-    s << " is " << latest_.deepest_overlap_fraction << " of the radius (limit max_overlap_fraction = "
+      s << "the " << wall_name(static_cast<Wall>(-1 - deepest.partner)) << " wall";
+    s << " is " << deepest.fraction << " of the radius (limit max_overlap_fraction = "
       << config_.max_overlap_fraction << "); the time step is too large or the impact too fast";
     fail(s.str());
   }
 }
 
-std::int32_t System::deepest_partner(std::int32_t i) const {
-  // The neighbour (its slot) or wall (-1 - wall index) of grain slot i's
-  // deepest overlap, as a fraction of the smaller radius.
+System::DeepestOverlap System::deepest_overlap(std::int32_t i) const {
   const ParticleArrays& p = particles_;
   double best = -std::numeric_limits<double>::infinity();
   std::int32_t partner = -1;
@@ -267,7 +265,7 @@ std::int32_t System::deepest_partner(std::int32_t i) const {
     const double fraction = (p.radius[i] - distance[w]) / p.radius[i];
     if (fraction > best) best = fraction, partner = -1 - w;
   }
-  return partner;
+  return {partner, best};
 }
 
 EnergyLedger System::ledger() {

@@ -47,6 +47,8 @@ using std::fmax;
 using std::fabs;
 using std::fmin;
 using std::sqrt;
+// The vector types' counterpart (on AVX-512 an estimate refined by Newton steps).
+inline double inverse_sqrt(double x) { return 1.0 / std::sqrt(x); }
 
 // overlap a > 0, unit normal n pointing towards grain i, contact-point velocity
 // v_c of i relative to the other body (PHYSICS.md section 2). The flags let a
@@ -76,11 +78,12 @@ inline ContactResponse<Real> contact_response(const ContactParameters& law, cons
     const Real speed_squared = dot(tangential_velocity, tangential_velocity);
     const Real coulomb = Real(law.mu) * fabs(normal);
     // The cap binds where (gamma_t sqrt(a) |v_t|)^2 > (mu |F_n|)^2, and then |v_t| > 0.
-    // Compared squared, so that the square root and division are taken only
-    // where (for a vector, in any lane where) the cap binds.
+    // Compared squared, so that 1/|v_t| is taken only where (for a vector, in
+    // any lane where) the cap binds.
     const auto capped = viscous_coefficient * viscous_coefficient * speed_squared > coulomb * coulomb;
     Real coefficient = viscous_coefficient;
-    if (any(capped)) coefficient = select(capped, coulomb / sqrt(speed_squared), viscous_coefficient);
+    if (any(capped)) coefficient = select(capped, coulomb * inverse_sqrt(select(capped, speed_squared, Real(1.0))),
+                                          viscous_coefficient);
     response.tangential_force = -(coefficient * tangential_velocity);
   } else {
     response.tangential_force = {Real(0.0), Real(0.0), Real(0.0)};

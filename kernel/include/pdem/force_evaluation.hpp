@@ -1,7 +1,7 @@
 #pragma once
 // What one evaluation of all contact forces yields besides the forces and
 // torques themselves: the contact energy and wall forces the ledger needs, the
-// wall loads, and the deepest overlap for the stability guard.
+// wall loads, and the overlap guard's finding.
 
 #include <cstdint>
 
@@ -17,10 +17,10 @@ struct ForceEvaluation {
   double wall_collision_force_z = 0.0;
   double wall_friction_force_z = 0.0;
   WallLoads wall_loads{};
-  // Deepest overlap as a fraction of the smaller radius, and the slot of a
-  // grain in it (its partner is looked up only when the guard reports it).
-  double deepest_overlap_fraction = 0.0;
-  std::int32_t deepest_slot = -1;
+  // The slot of the grain whose overlap exceeds max_overlap_fraction of the
+  // smaller radius by most (a - limit min(R_i, R_j), the first slot on ties),
+  // or -1 when none does. The guard looks up the overlap itself only then.
+  std::int32_t overlap_limit_slot = -1;
 };
 
 }  // namespace pdem

@@ -150,7 +150,13 @@ class System {
   void rebuild_neighbors();
   void book_transfers(double dt, const ChannelSums& sums, const ForceEvaluation& start, double wall_height_start);
   void check_inside_box();
-  std::int32_t deepest_partner(std::int32_t slot) const;  // for the overlap guard's message
+  // Grain slot i's deepest overlap, as a fraction of the smaller radius, and
+  // its partner: a neighbour's slot, or -1 - wall index (for the overlap guard's message).
+  struct DeepestOverlap {
+    std::int32_t partner;
+    double fraction;
+  };
+  DeepestOverlap deepest_overlap(std::int32_t slot) const;
   [[noreturn]] void report_outside(std::int64_t slot);
   void check_time_step(double dt);
   [[noreturn]] void fail(const std::string& message);
