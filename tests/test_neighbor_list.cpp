@@ -124,6 +124,47 @@ TEST(NeighborList, GroupLayoutHoldsEveryPairWithinReach) {
   }
 }
 
+// A cluster flying as a block (zero gravity, a common velocity of 2 m/s on
+// top of random motion of 0.01 m/s rms, some grains touching) keeps its
+// list: the criterion measures each grain's displacement from the cluster's
+// mean. Measured from rest, the block would need a rebuild every half skin,
+// 32 times over its 8 mm of flight. The contacts still match an all-pairs
+// search throughout.
+TEST(NeighborList, ABlockInFlightKeepsItsList) {
+  pdem::SystemConfig config;
+  config.box = {0.06, 0.03, 0.04};
+  config.gravity = 0.0;
+  pdem::System system(config);
+  const double radius = 0.0025, pitch = 2.0 * radius * 1.0005;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> gauss(0.0, 0.01);
+  for (int k = 0; k < 120; ++k) {  // 5 x 4 x 6 grains, 0.5 mm from the low-x wall
+    pdem::ParticleState p;
+    p.radius = radius;
+    p.mass = 6e-4;
+    p.position = {0.0005 + radius + pitch * (k % 5), 0.002 + radius + pitch * ((k / 5) % 4),
+                  0.001 + radius + pitch * (k / 20)};
+    p.velocity = {2.0 + gauss(rng), gauss(rng), gauss(rng)};
+    system.add_particle(p);
+  }
+  const double dt = 2e-7;
+  system.step(dt);
+  const std::size_t builds = system.neighbor_list_builds();
+  std::size_t contacts = 0;
+  for (int k = 1; k <= 20000; ++k) {
+    system.step(dt);
+    if (k % 500 == 0) {
+      const auto expected = brute_force_contacts(system);
+      ASSERT_EQ(listed_contacts(system), expected) << "at step " << k;
+      contacts += expected.size();
+    }
+  }
+  EXPECT_GT(system.particle(0).position.x, 0.0105);  // the block did fly 8 mm
+  EXPECT_GT(contacts, 0u);
+  // Half a skin (0.25 mm) at 0.04 m/s, a fast grain's random speed, takes 6 ms, longer than the flight.
+  EXPECT_LE(system.neighbor_list_builds() - builds, 2u);
+}
+
 TEST(NeighborList, MatchesBruteForceAcrossRebuilds) { check_against_brute_force(0.1, 5); }
 TEST(NeighborList, MatchesBruteForceWithAThinSkin) { check_against_brute_force(0.01, 6); }
 

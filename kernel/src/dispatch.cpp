@@ -34,7 +34,7 @@ void force_and_kick_vector(const KernelInput& in, const NeighborList& list, Part
                                                : select_avx2_kernels(NormalDamping, Tangential, Ledger))
                                               .force_and_kick;
   const VectorInput input{in.law, in.law.arm_overlap_fraction(), in.overlap_limit, in.largest_radius, in.box.length_x, in.box.length_y, in.box.height, in.floor_z, in.floor_vz,
-                          in.gravity, in.dt, in.kick, in.threads};
+                          in.gravity, in.dt, 0.0, 0.0, 0.0, in.kick, in.threads};
   const VectorTotals t = kernel(input, group_arrays(list, p));
   result = ForceEvaluation{};
   result.contact_energy = t.contact_energy;
@@ -59,9 +59,11 @@ DriftReport drift_vector(const DriftInput& in, const NeighborList& list, Particl
                                      : select_avx2_kernels(true, Rotation, false))
           .drift;
   const VectorInput input{ContactParameters{}, 0.0, 0.0, 0.0, in.box.length_x, in.box.length_y, in.box.height, in.floor_z_end, 0.0,
-                          in.gravity, in.dt, false, in.threads};
+                          in.gravity, in.dt, in.shift.x, in.shift.y, in.shift.z, false, in.threads};
   const DriftTotals t = kernel(input, group_arrays(list, p));
-  DriftReport report{t.largest_displacement_squared, -1};
+  const double n = static_cast<double>(p.size());
+  DriftReport report{t.largest_displacement_squared,
+                     {t.displacement_sum[0] / n, t.displacement_sum[1] / n, t.displacement_sum[2] / n}, -1};
   if (t.outside > 0) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double zb = p.z[i] - in.floor_z_end;

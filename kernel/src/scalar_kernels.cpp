@@ -160,7 +160,8 @@ template <bool Rotation>
 DriftReport drift(const DriftInput& in, const NeighborList& neighbors, ParticleArrays& p) {
   const double dt = in.dt, half_dt = 0.5 * dt;
   const BoxGeometry& box = in.box;
-  DriftReport report{0.0, -1};
+  DriftReport report{0.0, {0.0, 0.0, 0.0}, -1};
+  Vec3<double> displacement_sum{0.0, 0.0, 0.0};
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double ax = p.fx[i] * p.inv_mass[i], ay = p.fy[i] * p.inv_mass[i];
     const double az = p.fz[i] * p.inv_mass[i] - in.gravity;
@@ -176,12 +177,15 @@ DriftReport drift(const DriftInput& in, const NeighborList& neighbors, ParticleA
     const double zb = p.z[i] - in.floor_z_end;
     const double dx = p.x[i] - neighbors.reference_x()[i], dy = p.y[i] - neighbors.reference_y()[i];
     const double dz = zb - neighbors.reference_z()[i];
-    report.largest_displacement_squared = std::max(report.largest_displacement_squared, dx * dx + dy * dy + dz * dz);
+    displacement_sum = displacement_sum + Vec3<double>{dx, dy, dz};
+    const double ex = dx - in.shift.x, ey = dy - in.shift.y, ez = dz - in.shift.z;
+    report.largest_displacement_squared = std::max(report.largest_displacement_squared, ex * ex + ey * ey + ez * ez);
     // Written so that a NaN coordinate counts as outside.
     const bool inside = p.x[i] >= 0.0 && p.x[i] <= box.length_x && p.y[i] >= 0.0 && p.y[i] <= box.length_y &&
                         zb >= 0.0 && zb <= box.height;
     if (!inside && report.first_outside < 0) report.first_outside = static_cast<std::int64_t>(i);
   }
+  if (p.size() > 0) report.mean_displacement = (1.0 / static_cast<double>(p.size())) * displacement_sum;
   return report;
 }
 

@@ -39,6 +39,7 @@ struct VectorInput {
   double overlap_limit;   // the guard's largest overlap, as a fraction of the smaller radius
   double largest_radius;
   double length_x, length_y, height, floor_z, floor_vz, gravity, dt;
+  double shift_x, shift_y, shift_z;  // drift: the common translation the displacements are measured from
   bool kick;
   int threads;
 };
@@ -57,8 +58,9 @@ struct VectorTotals {
 };
 
 struct DriftTotals {
-  double largest_displacement_squared;
-  std::int64_t outside;  // grains outside the box (or not finite)
+  double largest_displacement_squared;  // from the reference positions plus the shift
+  double displacement_sum[3];           // of the displacements from the reference positions
+  std::int64_t outside;                 // grains outside the box (or not finite)
 };
 
 template <class Real, bool NormalDamping, bool Tangential, bool Ledger>
@@ -291,7 +293,8 @@ DriftTotals drift_simd(const VectorInput& in, const GroupArrays& arrays) {
     const GroupArrays a = arrays;  // local copies, as above
     const Real dt(in.dt), half_dt(0.5 * in.dt), gravity(in.gravity), zero(0.0);
     const Real length_x(in.length_x), length_y(in.length_y), height(in.height), floor_z(in.floor_z);
-    Real farthest = zero;
+    const Real shift_x(in.shift_x), shift_y(in.shift_y), shift_z(in.shift_z);
+    Real farthest = zero, sum_x = zero, sum_y = zero, sum_z = zero;
     std::int64_t outside = 0;
     const std::int64_t end = last_group * a.group_width < a.count ? last_group * a.group_width : a.count;
     for (std::int64_t i = first_group * a.group_width; i < end; i += width) {
@@ -314,20 +317,25 @@ DriftTotals drift_simd(const VectorInput& in, const GroupArrays& arrays) {
         (Real::load(a.wz + i) + dt * Real::load(a.tz + i) * inv_inertia).store(a.wz + i);
       }
       const Real zb = z - floor_z;
-      const Real dx = x - Real::load(a.reference_x + i), dy = y - Real::load(a.reference_y + i);
-      const Real dz = zb - Real::load(a.reference_z + i);
-      farthest = fmax(farthest, select(valid, dx * dx + dy * dy + dz * dz, zero));
+      const Real dx = select(valid, x - Real::load(a.reference_x + i), zero);
+      const Real dy = select(valid, y - Real::load(a.reference_y + i), zero);
+      const Real dz = select(valid, zb - Real::load(a.reference_z + i), zero);
+      sum_x = sum_x + dx, sum_y = sum_y + dy, sum_z = sum_z + dz;
+      const Real ex = dx - shift_x, ey = dy - shift_y, ez = dz - shift_z;
+      farthest = fmax(farthest, select(valid, ex * ex + ey * ey + ez * ez, zero));
       // Ordered comparisons: a NaN coordinate counts as outside.
       const auto inside = (x >= zero) & (x <= length_x) & (y >= zero) & (y <= length_y) & (zb >= zero) &
                           (zb <= height);
       outside += count(and_not(valid, inside));
     }
-    return DriftTotals{largest(farthest), outside};
+    return DriftTotals{largest(farthest), {sum(sum_x), sum(sum_y), sum(sum_z)}, outside};
   };
   return over_group_ranges<DriftTotals>(arrays.groups, arrays.count, in.threads, range, [](DriftTotals t, DriftTotals part) {
     return DriftTotals{t.largest_displacement_squared > part.largest_displacement_squared
                            ? t.largest_displacement_squared
                            : part.largest_displacement_squared,
+                       {t.displacement_sum[0] + part.displacement_sum[0], t.displacement_sum[1] + part.displacement_sum[1],
+                        t.displacement_sum[2] + part.displacement_sum[2]},
                        t.outside + part.outside};
   });
 }

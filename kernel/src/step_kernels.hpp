@@ -50,11 +50,18 @@ struct DriftInput {
   double floor_z_end;  // the floor at the end of the step
   double gravity;
   double dt;
+  Vec3<double> shift;  // the common translation displacements are measured from (below)
   int threads;
 };
 
+// Displacements are box-frame moves since the last neighbour-list build. A
+// pair's separation changes by at most |d_i - c| + |d_j - c| for any common
+// vector c, so the list's criterion takes c = `shift`, the mean displacement
+// at the previous step: a bed that moves as a block, as a damper's does, then
+// keeps its list.
 struct DriftReport {
-  double largest_displacement_squared;  // box frame, since the last neighbour-list build
+  double largest_displacement_squared;  // max |d_i - shift|^2
+  Vec3<double> mean_displacement;       // the mean d_i, the next step's shift
   std::int64_t first_outside;           // a grain outside the box (or not finite), or -1
 };
 

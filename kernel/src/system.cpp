@@ -140,6 +140,7 @@ void System::fail(const std::string& message) {
 
 void System::rebuild_neighbors() {
   neighbors_.build(particles_, config_.box, floor_z_, skin_);
+  drift_shift_ = {0.0, 0.0, 0.0};
   for (std::size_t s = 0; s < particles_.size(); ++s) slot_of_id_[particles_.id[s]] = static_cast<std::int32_t>(s);
   neighbors_current_ = true;
 }
@@ -217,15 +218,18 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   const ForceEvaluation start = latest_;
   const double wall_height_start = floor_z_;
 
-  const DriftReport moved = kernels_.drift({config_.box, floor_height_end, config_.gravity, dt, config_.threads},
-                                           neighbors_, particles_);
+  const DriftReport moved =
+      kernels_.drift({config_.box, floor_height_end, config_.gravity, dt, drift_shift_, config_.threads}, neighbors_,
+                     particles_);
+  drift_shift_ = moved.mean_displacement;
   floor_z_ = floor_height_end;
   floor_vz_ = floor_velocity_end;
   time_ += dt;
   ++steps_;
   if (moved.first_outside >= 0) report_outside(moved.first_outside);
-  // Rebuild once some grain has moved more than half the skin (a NaN
-  // displacement is caught above as a grain outside the box).
+  // Rebuild once some grain has moved more than half the skin relative to the
+  // grains' common motion (step_kernels.hpp; a NaN displacement is caught
+  // above as a grain outside the box).
   if (moved.largest_displacement_squared > 0.25 * skin_ * skin_) rebuild_neighbors();
   const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, config_.box, floor_z_, floor_vz_,
                           config_.gravity, dt, true, config_.threads};

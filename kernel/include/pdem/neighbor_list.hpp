@@ -28,7 +28,8 @@ class NeighborList {
 
   // Bins the grains into cells (counting sort), reorders `particles` by cell,
   // and lists every pair closer than R_i + R_j + skin. Valid while no grain
-  // moves more than skin/2 (box frame) from where it was at the build.
+  // moves more than skin/2 (box frame) from where it was at the build, after
+  // subtracting any translation common to all grains.
   void build(ParticleArrays& particles, const BoxGeometry& box, double floor_z, double skin);
 
   // True when some grain has moved more than skin/2 since the last build.

@@ -170,6 +170,7 @@ class System {
   double max_radius_ = 0.0;
   double min_mass_ = 0.0;
   double skin_ = 0.0;
+  Vec3<double> drift_shift_{0.0, 0.0, 0.0};  // the grains' mean displacement since the list's build, a step ago
 
   double floor_z_ = 0.0;
   double floor_vz_ = 0.0;
