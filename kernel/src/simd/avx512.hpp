@@ -5,7 +5,6 @@
 
 #include <immintrin.h>
 
-#include <cfloat>
 #include <cstdint>
 
 namespace pdem::simd_avx512 {
@@ -48,6 +47,7 @@ inline Mask operator>(Real a, Real b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CM
 inline Mask operator<(Real a, Real b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LT_OQ)}; }
 inline Mask operator>=(Real a, Real b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_GE_OQ)}; }
 inline Mask operator<=(Real a, Real b) { return {_mm512_cmp_pd_mask(a.v, b.v, _CMP_LE_OQ)}; }
+inline Real sqrt(Real a) { return _mm512_sqrt_pd(a.v); }
 inline Real fmax(Real a, Real b) { return _mm512_max_pd(a.v, b.v); }
 inline Real fmin(Real a, Real b) { return _mm512_min_pd(a.v, b.v); }
 inline Real fabs(Real a) { return _mm512_abs_pd(a.v); }
@@ -63,11 +63,6 @@ inline Real inverse_sqrt(Real x) {
   for (int step = 0; step < 2; ++step)
     y = _mm512_mul_pd(_mm512_mul_pd(half, y), _mm512_fnmadd_pd(_mm512_mul_pd(x.v, y), y, three));
   return y;
-}
-// sqrt(x), x >= 0, as x (1/sqrt(x)) with the estimate above (x = 0 gives 0):
-// the same few ulp, and no use of the slow unit.
-inline Real sqrt(Real x) {
-  return _mm512_mul_pd(x.v, inverse_sqrt(_mm512_max_pd(x.v, _mm512_set1_pd(DBL_MIN))).v);
 }
 inline double sum(Real a) { return _mm512_reduce_add_pd(a.v); }
 inline double largest(Real a) { return _mm512_reduce_max_pd(a.v); }
