@@ -28,27 +28,6 @@ struct CellGrid {
   int index(int ix, int iy, int iz) const { return (iz * ny + iy) * nx + ix; }
 };
 
-// Sorts grain i's neighbours [first, last) by distance, nearest first, so
-// that the contacts of a group's grains fall in its first rows and share them
-// (a row holding any contact costs the contact law for all its lanes).
-// Insertion sort: a grain has a handful of neighbours; past 32 the order
-// is left as found.
-void order_nearest_first(const ParticleArrays& p, std::size_t i, std::int32_t* first, std::int32_t* last) {
-  constexpr std::ptrdiff_t most = 32;
-  const std::ptrdiff_t count = last - first;
-  if (count < 2 || count > most) return;
-  double distance_squared[most];
-  for (std::ptrdiff_t k = 0; k < count; ++k) {
-    const std::int32_t j = first[k];
-    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    std::ptrdiff_t m = k;
-    for (; m > 0 && distance_squared[m - 1] > d2; --m) distance_squared[m] = distance_squared[m - 1], first[m] = first[m - 1];
-    distance_squared[m] = d2;
-    first[m] = j;
-  }
-}
-
 }  // namespace
 
 void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor_z, double skin) {
@@ -93,7 +72,6 @@ void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor
         }
       }
     }
-    order_nearest_first(p, i, found_.data() + found_offsets_[i], found_.data() + found_.size());
     found_offsets_[i + 1] = static_cast<std::int32_t>(found_.size());
   }
   pair_count_ = found_.size();
