@@ -3,7 +3,8 @@
 // small random displacements and velocities; no gravity, walls around. One
 // time step with the paper's contact law and the ledger, N from 1e3 to 1e6;
 // for each kernel, and for 1 and 2 threads. About six contacts per grain,
-// like a settled bed (5.4). Also the neighbour-list build alone.
+// like a settled bed (5.4). Also the neighbour-list build alone, and grains
+// in free flight (no contacts) for the step's cost beyond its contacts.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -77,6 +78,44 @@ BENCHMARK(bed_step)
     ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2, 3}, {1}})
     ->ArgsProduct({{100000}, {1, 3}, {2}})
     ->Unit(benchmark::kMillisecond);
+
+// N grains that touch nothing (three diameters apart, zero gravity, no list
+// entries): what a step costs beyond its contacts, for the widest vector
+// kernel with every feature and the ledger. At N = 250 this is the floor
+// under the damper step's cost.
+void free_flight_step(benchmark::State& state) {
+  const std::int64_t count = state.range(0);
+  pdem::SystemConfig config;
+  const std::int64_t side = lattice_side(count);
+  const double spacing = 3.0 * diameter;
+  config.box = {static_cast<double>(side) * spacing, static_cast<double>(side) * spacing,
+                static_cast<double>(side) * spacing};
+  config.gravity = 0.0;
+  pdem::System gas(config);
+  gas.reserve(static_cast<std::size_t>(count));
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> speed(-1e-3, 1e-3);
+  for (std::int64_t k = 0; k < count; ++k) {
+    pdem::ParticleState p;
+    p.radius = 0.5 * diameter;
+    p.position = {(static_cast<double>(k % side) + 0.5) * spacing,
+                  (static_cast<double>((k / side) % side) + 0.5) * spacing,
+                  (static_cast<double>(k / (side * side)) + 0.5) * spacing};
+    p.velocity = {speed(rng), speed(rng), speed(rng)};
+    p.angular_velocity = {1e3 * speed(rng), 0.0, 0.0};
+    gas.add_particle(p);
+  }
+  const double dt = 1e-6;
+  for (int warm = 0; warm < 20; ++warm) gas.step(dt);
+  for (auto _ : state) gas.step(dt);
+  state.counters["list_entries_per_grain"] =
+      static_cast<double>(gas.neighbor_list_entries()) / static_cast<double>(count);
+  state.counters["time_per_particle_step"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * static_cast<double>(count),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel(std::string(pdem::instruction_set_name(gas.instruction_set())));
+}
+BENCHMARK(free_flight_step)->ArgName("N")->Arg(250)->Arg(100000)->Unit(benchmark::kMicrosecond);
 
 void neighbor_list_build(benchmark::State& state) {
   const std::int64_t count = state.range(0);

@@ -2,12 +2,12 @@
 # Measures two commits of pdem against each other on the same benchmarks, in
 # alternating rounds of one run (the machine is shared: only ratios measured
 # together mean anything), and writes a table of medians to
-# perf/results/LABEL-STAMP.md. Made to compare the neighbour-list layouts:
-# BEFORE defaults to the last commit with the list per grain (a grain's
+# perf/results/LABEL-STAMP.md. The defaults compare the neighbour-list
+# layouts: bdbeff0, the last commit with the list per grain (a grain's
 # neighbours contiguous, one register of them at a time: a j-vectorised loop
-# with sums across lanes), AFTER to the checkout's commit with the
+# with sums across lanes), against the checkout's commit with the
 # neighbour-slot-major list (one grain per lane).
-#   perf/compare_list_layouts.sh [BEFORE] [AFTER] [ROUNDS] [LABEL]
+#   perf/compare_commits.sh [BEFORE] [AFTER] [ROUNDS] [LABEL]
 #   (defaults: bdbeff0 HEAD 3 list-layouts)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -42,7 +42,7 @@ mkdir -p "$root/perf/results"
 out="$root/perf/results/$label-$stamp.md"
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
 /usr/bin/python3 - "$work" "$rounds" "$before" "$(git -C "$root" rev-parse --short "$after")" "$machine" \
-  "perf/compare_list_layouts.sh $before $after $rounds $label" "$label" >"$out.tmp" <<'PY'
+  "perf/compare_commits.sh $before $after $rounds $label" "$label" >"$out.tmp" <<'PY'
 import glob, json, statistics, sys
 work, rounds, before, after, machine, command, label = sys.argv[1:]
 times = {}
