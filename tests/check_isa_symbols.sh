@@ -19,7 +19,7 @@ for isa in avx2 avx512; do
     failures=$((failures + 1))
     continue
   fi
-  foreign=$(grep -v -e "simd_$isa::" -e "select_${isa}_kernels" -e "DW.ref.__gxx_personality_v0" \
+  foreign=$(grep -v -e "simd_$isa::" -e "select_${isa}_kernel(" -e "DW.ref.__gxx_personality_v0" \
     -e " __clang_call_terminate$" <<<"$symbols")
   if [ -n "$foreign" ]; then
     echo "FAIL: simd_kernels_$isa.cpp.o defines shared symbols:"

@@ -1,6 +1,8 @@
 // OpenMP over grains: two threads give the trajectory of one, bit for bit
 // (each grain's force is computed by one thread, from the same data), and the
-// ledger's sums differ only by the order of additions.
+// ledger's sums differ only by the order of additions. This also compares the
+// two ways the vector pass drifts: one thread drifts each group just ahead of
+// its forces, two threads drift every grain first.
 #include <gtest/gtest.h>
 
 #include <cmath>

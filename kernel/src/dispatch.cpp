@@ -10,8 +10,8 @@
 
 namespace pdem {
 
-VectorKernels select_avx512_kernels(bool damping, bool tangential, bool ledger);
-VectorKernels select_avx2_kernels(bool damping, bool tangential, bool ledger);
+VectorKernel select_avx512_kernel(bool damping, bool tangential, bool ledger);
+VectorKernel select_avx2_kernel(bool damping, bool tangential, bool ledger);
 
 namespace {
 
@@ -27,14 +27,14 @@ GroupArrays group_arrays(const NeighborList& list, ParticleArrays& p) {
 }
 
 template <InstructionSet Set, bool NormalDamping, bool Tangential, bool Ledger>
-void force_and_kick_vector(const KernelInput& in, const NeighborList& list, ParticleArrays& p,
-                           ForceEvaluation& result, ChannelSums& sums) {
-  static const VectorForceKernel kernel = (Set == InstructionSet::avx512
-                                               ? select_avx512_kernels(NormalDamping, Tangential, Ledger)
-                                               : select_avx2_kernels(NormalDamping, Tangential, Ledger))
-                                              .force_and_kick;
-  const VectorInput input{in.law, in.law.arm_overlap_fraction(), in.overlap_limit, in.largest_radius, in.box.length_x, in.box.length_y, in.box.height, in.floor_z, in.floor_vz,
-                          in.gravity, in.dt, 0.0, 0.0, 0.0, in.kick, in.threads};
+void pass_vector(const KernelInput& in, const NeighborList& list, ParticleArrays& p, ForceEvaluation& result,
+                 PassReport& report) {
+  static const VectorKernel kernel = Set == InstructionSet::avx512
+                                         ? select_avx512_kernel(NormalDamping, Tangential, Ledger)
+                                         : select_avx2_kernel(NormalDamping, Tangential, Ledger);
+  const VectorInput input{in.law, in.law.arm_overlap_fraction(), in.overlap_limit, in.largest_radius,
+                          in.box.length_x, in.box.length_y, in.box.height, in.floor_z, in.floor_vz, in.gravity, in.dt,
+                          in.shift.x, in.shift.y, in.shift.z, list.lookahead_groups(), in.drift, in.kick, in.threads};
   const VectorTotals t = kernel(input, group_arrays(list, p));
   result = ForceEvaluation{};
   result.contact_energy = t.contact_energy;
@@ -48,44 +48,23 @@ void force_and_kick_vector(const KernelInput& in, const NeighborList& list, Part
   }
   result.overlap_limit_slot = static_cast<std::int32_t>(t.excess_slot);
   auto channels = [](const double (&c)[4]) { return ChannelWork{c[0], c[1], c[2], c[3]}; };
-  sums = {channels(t.channel[0]), channels(t.channel[1]), channels(t.channel[2])};
+  report.sums = {channels(t.channel[0]), channels(t.channel[1]), channels(t.channel[2])};
+  const double n = static_cast<double>(p.size());
+  report.next_displacement_squared = t.next_displacement_squared;
+  report.next_mean_displacement = {t.next_displacement_sum[0] / n, t.next_displacement_sum[1] / n,
+                                   t.next_displacement_sum[2] / n};
+  report.first_outside = t.outside > 0 ? first_outside(in.box, in.floor_z, p) : -1;
   if (in.kick) p.swap_in_kicked(Tangential);
 }
 
-template <InstructionSet Set, bool Rotation>
-DriftReport drift_vector(const DriftInput& in, const NeighborList& list, ParticleArrays& p) {
-  static const VectorDriftKernel kernel =
-      (Set == InstructionSet::avx512 ? select_avx512_kernels(true, Rotation, false)
-                                     : select_avx2_kernels(true, Rotation, false))
-          .drift;
-  const VectorInput input{ContactParameters{}, 0.0, 0.0, 0.0, in.box.length_x, in.box.length_y, in.box.height, in.floor_z_end, 0.0,
-                          in.gravity, in.dt, in.shift.x, in.shift.y, in.shift.z, false, in.threads};
-  const DriftTotals t = kernel(input, group_arrays(list, p));
-  const double n = static_cast<double>(p.size());
-  DriftReport report{t.largest_displacement_squared,
-                     {t.displacement_sum[0] / n, t.displacement_sum[1] / n, t.displacement_sum[2] / n}, -1};
-  if (t.outside > 0) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const double zb = p.z[i] - in.floor_z_end;
-      if (!(p.x[i] >= 0.0 && p.x[i] <= in.box.length_x && p.y[i] >= 0.0 && p.y[i] <= in.box.length_y && zb >= 0.0 &&
-            zb <= in.box.height)) {
-        report.first_outside = static_cast<std::int64_t>(i);
-        break;
-      }
-    }
-  }
-  return report;
-}
-
 template <InstructionSet Set>
-StepKernels select_vector_step_kernels(bool damping, bool tangential, bool ledger) {
-  using ForceAndKick = decltype(StepKernels::force_and_kick);
-  const ForceAndKick table[2][2][2] = {
-      {{force_and_kick_vector<Set, false, false, false>, force_and_kick_vector<Set, false, false, true>},
-       {force_and_kick_vector<Set, false, true, false>, force_and_kick_vector<Set, false, true, true>}},
-      {{force_and_kick_vector<Set, true, false, false>, force_and_kick_vector<Set, true, false, true>},
-       {force_and_kick_vector<Set, true, true, false>, force_and_kick_vector<Set, true, true, true>}}};
-  return {table[damping][tangential][ledger], tangential ? drift_vector<Set, true> : drift_vector<Set, false>};
+StepPass select_vector_pass(bool damping, bool tangential, bool ledger) {
+  const StepPass table[2][2][2] = {
+      {{pass_vector<Set, false, false, false>, pass_vector<Set, false, false, true>},
+       {pass_vector<Set, false, true, false>, pass_vector<Set, false, true, true>}},
+      {{pass_vector<Set, true, false, false>, pass_vector<Set, true, false, true>},
+       {pass_vector<Set, true, true, false>, pass_vector<Set, true, true, true>}}};
+  return table[damping][tangential][ledger];
 }
 
 }  // namespace
@@ -116,7 +95,7 @@ const char* instruction_set_name(InstructionSet set) {
   return "unknown";
 }
 
-StepKernels select_step_kernels(const ContactParameters& law, bool ledger, bool specialize, InstructionSet set) {
+StepPass select_step_pass(const ContactParameters& law, bool ledger, bool specialize, InstructionSet set) {
   if (!instruction_set_supported(set))
     throw Error(ErrorKind::invalid_argument, std::string("instruction set ") + instruction_set_name(set) +
                                                  " is not supported by this processor (it supports up to " +
@@ -124,9 +103,9 @@ StepKernels select_step_kernels(const ContactParameters& law, bool ledger, bool 
   const bool damping = !specialize || law.gamma_n > 0.0;
   const bool tangential = !specialize || law.has_tangential_force();
   switch (set == InstructionSet::automatic ? detect_instruction_set() : set) {
-    case InstructionSet::avx512: return select_vector_step_kernels<InstructionSet::avx512>(damping, tangential, ledger);
-    case InstructionSet::avx2: return select_vector_step_kernels<InstructionSet::avx2>(damping, tangential, ledger);
-    default: return select_scalar_kernels(damping, tangential, ledger);
+    case InstructionSet::avx512: return select_vector_pass<InstructionSet::avx512>(damping, tangential, ledger);
+    case InstructionSet::avx2: return select_vector_pass<InstructionSet::avx2>(damping, tangential, ledger);
+    default: return select_scalar_pass(damping, tangential, ledger);
   }
 }
 

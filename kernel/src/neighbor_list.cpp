@@ -83,6 +83,7 @@ void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor
   group_offsets_.resize(groups);
   group_rows_.resize(groups);
   entries_.clear();
+  lookahead_groups_ = 0;
   for (std::size_t g = 0; g < groups; ++g) {
     std::int32_t rows = 0;
     for (std::size_t i = g * group_width; i < std::min(n, (g + 1) * group_width); ++i) {
@@ -95,16 +96,19 @@ void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor
       for (std::size_t lane = 0; lane < static_cast<std::size_t>(group_width); ++lane) {
         const std::size_t i = g * group_width + lane;
         const bool listed = i < n && s < counts_[i];
-        entries_.push_back(listed ? found_[found_offsets_[i] + s] : static_cast<std::int32_t>(i));
+        const std::int32_t j = listed ? found_[found_offsets_[i] + s] : static_cast<std::int32_t>(i);
+        entries_.push_back(j);
+        lookahead_groups_ = std::max(lookahead_groups_, static_cast<std::int64_t>(j / group_width) -
+                                                            static_cast<std::int64_t>(g));
       }
     }
   }
 
   reference_x_.resize(n), reference_y_.resize(n), reference_z_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) reference_x_[i] = p.x[i], reference_y_[i] = p.y[i], reference_z_[i] = p.z[i] - floor_z;
+  for (std::size_t i = 0; i < n; ++i) reference_x_[i] = p.x[i], reference_y_[i] = p.y[i], reference_z_[i] = p.z[i];
 }
 
-bool NeighborList::needs_rebuild(const ParticleArrays& p, double floor_z) const {
+bool NeighborList::needs_rebuild(const ParticleArrays& p) const {
   const std::size_t n = p.size();
   if (reference_x_.size() != n) return true;
   const double limit = 0.25 * skin_ * skin_;  // (skin/2)^2
@@ -112,7 +116,7 @@ bool NeighborList::needs_rebuild(const ParticleArrays& p, double floor_z) const 
   for (std::size_t i = 0; i < n; ++i) {
     const double dx = p.x[i] - reference_x_[i];
     const double dy = p.y[i] - reference_y_[i];
-    const double dz = (p.z[i] - floor_z) - reference_z_[i];
+    const double dz = p.z[i] - reference_z_[i];
     largest = std::max(largest, dx * dx + dy * dy + dz * dz);
   }
   return !(largest <= limit);  // a non-finite displacement also asks for a rebuild

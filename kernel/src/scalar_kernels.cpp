@@ -1,8 +1,9 @@
-// The scalar reference: the contact forces written plainly, grain by grain
-// (its neighbours, then the six walls), followed for each grain by the
-// half-kick and the ledger's sums; and the drift. One template over the
-// features a scene may not need; the instance with every feature on is the
-// general kernel, which the specialised and vector kernels are tested against.
+// The scalar reference: the drift of every grain, then the contact forces
+// written plainly, grain by grain (its neighbours, then the six walls),
+// followed for each grain by the half-kick, the ledger's sums and the list
+// criterion. One template over the features a scene may not need; the
+// instance with every feature on is the general kernel, which the
+// specialised and vector kernels are tested against.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -33,11 +34,32 @@ void add(ChannelWork& sum, const ChannelWork& terms) {
   sum.collision_wall += terms.collision_wall, sum.friction_wall += terms.friction_wall;
 }
 
+// x += dt (v + dt/2 a), v += dt a, spin likewise.
+template <bool Rotation>
+void drift(double dt, double gravity, ParticleArrays& p) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double ax = p.fx[i] * p.inv_mass[i], ay = p.fy[i] * p.inv_mass[i];
+    const double az = p.fz[i] * p.inv_mass[i] - gravity;
+    p.x[i] = drifted(p.x[i], p.vx[i], ax, dt);
+    p.y[i] = drifted(p.y[i], p.vy[i], ay, dt);
+    p.z[i] = drifted(p.z[i], p.vz[i], az, dt);
+    p.vx[i] += dt * ax, p.vy[i] += dt * ay, p.vz[i] += dt * az;
+    if constexpr (Rotation) {
+      p.wx[i] += dt * p.tx[i] * p.inv_inertia[i];
+      p.wy[i] += dt * p.ty[i] * p.inv_inertia[i];
+      p.wz[i] += dt * p.tz[i] * p.inv_inertia[i];
+    }
+  }
+}
+
 template <bool NormalDamping, bool Tangential, bool Ledger>
-void force_and_kick(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& p, ForceEvaluation& result,
-                    ChannelSums& sums) {
+void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& p, ForceEvaluation& result,
+          PassReport& report) {
+  if (in.drift) drift<Tangential>(in.dt, in.gravity, p);
   result = ForceEvaluation{};
-  sums = ChannelSums{};
+  report = PassReport{ChannelSums{}, 0.0, {0.0, 0.0, 0.0}, in.drift ? first_outside(in.box, in.floor_z, p) : -1};
+  ChannelSums& sums = report.sums;
+  Vec3<double> displacement_sum{0.0, 0.0, 0.0};
   const ContactParameters& law = in.law;
   const double arm_fraction = law.arm_overlap_fraction();
   const Vec3<double> wall_velocity{0.0, 0.0, in.floor_vz};
@@ -151,54 +173,43 @@ void force_and_kick(const KernelInput& in, const NeighborList& neighbors, Partic
         add(sums.acceleration, spin_terms(b));
       }
     }
+
+    // The list criterion after the next drift, by the same expressions as drift().
+    {
+      const double ax = force.x * inv_mass, ay = force.y * inv_mass, az = force.z * inv_mass - in.gravity;
+      const double dx = drifted(p.x[i], v.x, ax, in.dt) - neighbors.reference_x()[i];
+      const double dy = drifted(p.y[i], v.y, ay, in.dt) - neighbors.reference_y()[i];
+      const double dz = drifted(p.z[i], v.z, az, in.dt) - neighbors.reference_z()[i];
+      displacement_sum = displacement_sum + Vec3<double>{dx, dy, dz};
+      const double ex = dx - in.shift.x, ey = dy - in.shift.y, ez = dz - in.shift.z;
+      report.next_displacement_squared = std::max(report.next_displacement_squared, ex * ex + ey * ey + ez * ez);
+    }
   }
+  if (p.size() > 0) report.next_mean_displacement = (1.0 / static_cast<double>(p.size())) * displacement_sum;
   for (int w = 0; w < wall_count; ++w) result.wall_loads[w].power = dot(result.wall_loads[w].force, wall_velocity);
   if (in.kick) p.swap_in_kicked(Tangential);
 }
 
-template <bool Rotation>
-DriftReport drift(const DriftInput& in, const NeighborList& neighbors, ParticleArrays& p) {
-  const double dt = in.dt, half_dt = 0.5 * dt;
-  const BoxGeometry& box = in.box;
-  DriftReport report{0.0, {0.0, 0.0, 0.0}, -1};
-  Vec3<double> displacement_sum{0.0, 0.0, 0.0};
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double ax = p.fx[i] * p.inv_mass[i], ay = p.fy[i] * p.inv_mass[i];
-    const double az = p.fz[i] * p.inv_mass[i] - in.gravity;
-    p.x[i] += dt * (p.vx[i] + half_dt * ax);
-    p.y[i] += dt * (p.vy[i] + half_dt * ay);
-    p.z[i] += dt * (p.vz[i] + half_dt * az);
-    p.vx[i] += dt * ax, p.vy[i] += dt * ay, p.vz[i] += dt * az;
-    if constexpr (Rotation) {
-      p.wx[i] += dt * p.tx[i] * p.inv_inertia[i];
-      p.wy[i] += dt * p.ty[i] * p.inv_inertia[i];
-      p.wz[i] += dt * p.tz[i] * p.inv_inertia[i];
-    }
-    const double zb = p.z[i] - in.floor_z_end;
-    const double dx = p.x[i] - neighbors.reference_x()[i], dy = p.y[i] - neighbors.reference_y()[i];
-    const double dz = zb - neighbors.reference_z()[i];
-    displacement_sum = displacement_sum + Vec3<double>{dx, dy, dz};
-    const double ex = dx - in.shift.x, ey = dy - in.shift.y, ez = dz - in.shift.z;
-    report.largest_displacement_squared = std::max(report.largest_displacement_squared, ex * ex + ey * ey + ez * ez);
-    // Written so that a NaN coordinate counts as outside.
-    const bool inside = p.x[i] >= 0.0 && p.x[i] <= box.length_x && p.y[i] >= 0.0 && p.y[i] <= box.length_y &&
-                        zb >= 0.0 && zb <= box.height;
-    if (!inside && report.first_outside < 0) report.first_outside = static_cast<std::int64_t>(i);
-  }
-  if (p.size() > 0) report.mean_displacement = (1.0 / static_cast<double>(p.size())) * displacement_sum;
-  return report;
-}
-
 }  // namespace
 
-StepKernels select_scalar_kernels(bool damping, bool tangential, bool ledger) {
-  using ForceAndKick = decltype(StepKernels::force_and_kick);
-  const ForceAndKick table[2][2][2] = {
-      {{force_and_kick<false, false, false>, force_and_kick<false, false, true>},
-       {force_and_kick<false, true, false>, force_and_kick<false, true, true>}},
-      {{force_and_kick<true, false, false>, force_and_kick<true, false, true>},
-       {force_and_kick<true, true, false>, force_and_kick<true, true, true>}}};
-  return {table[damping][tangential][ledger], tangential ? drift<true> : drift<false>};
+std::int64_t first_outside(const BoxGeometry& box, double floor_z, const ParticleArrays& p) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double zb = p.z[i] - floor_z;
+    // Written so that a NaN coordinate counts as outside.
+    if (!(p.x[i] >= 0.0 && p.x[i] <= box.length_x && p.y[i] >= 0.0 && p.y[i] <= box.length_y && zb >= 0.0 &&
+          zb <= box.height))
+      return static_cast<std::int64_t>(i);
+  }
+  return -1;
+}
+
+void drift_all(double dt, double gravity, ParticleArrays& p) { drift<true>(dt, gravity, p); }
+
+StepPass select_scalar_pass(bool damping, bool tangential, bool ledger) {
+  const StepPass table[2][2][2] = {
+      {{pass<false, false, false>, pass<false, false, true>}, {pass<false, true, false>, pass<false, true, true>}},
+      {{pass<true, false, false>, pass<true, false, true>}, {pass<true, true, false>, pass<true, true, true>}}};
+  return table[damping][tangential][ledger];
 }
 
 }  // namespace pdem

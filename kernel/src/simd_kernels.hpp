@@ -1,12 +1,17 @@
 #pragma once
-// The vector passes of a step, one lane per grain. The force-and-kick pass
-// walks the neighbour list's groups (neighbor_list.hpp): the grains of a
-// group are loaded contiguously, and row s of the group gives each lane its
-// s-th neighbour, whose data is gathered from the structure-of-arrays; lanes
-// past their grain's neighbour count, and non-contacts, are masked off. The
-// contact law is contact_law.hpp, the same expressions as the scalar kernel.
-// Then, still in registers, the six walls, the half-kick, and the ledger's
-// sums: no sum across lanes until the end of a thread's range.
+// The vector pass of a step, one lane per grain. It walks the neighbour
+// list's groups (neighbor_list.hpp): the grains of a group are loaded
+// contiguously, and row s of the group gives each lane its s-th neighbour,
+// whose data is gathered from the structure-of-arrays; lanes past their
+// grain's neighbour count, and non-contacts, are masked off. The contact law
+// is contact_law.hpp, the same expressions as the scalar kernel. Then, still
+// in registers, the six walls, the half-kick, the ledger's sums and the list
+// criterion for the next drift: no sum across lanes until the end of a
+// thread's range.
+//
+// With the drift, one thread's pass drifts the groups just ahead of the
+// forces (up to the list's lookahead), so that each grain's state passes
+// through the cache once a step; several threads drift everything first.
 //
 // Included by one translation unit per instruction set, compiled for it. So
 // that no function compiled for a wider instruction set can stand in for a
@@ -39,8 +44,9 @@ struct VectorInput {
   double overlap_limit;   // the guard's largest overlap, as a fraction of the smaller radius
   double largest_radius;
   double length_x, length_y, height, floor_z, floor_vz, gravity, dt;
-  double shift_x, shift_y, shift_z;  // drift: the common translation the displacements are measured from
-  bool kick;
+  double shift_x, shift_y, shift_z;  // the common translation of the list criterion (step_kernels.hpp)
+  std::int64_t lookahead_groups;     // NeighborList::lookahead_groups()
+  bool drift, kick;
   int threads;
 };
 
@@ -55,23 +61,84 @@ struct VectorTotals {
   // the first slot on ties, and that excess; -1 when no overlap exceeds it.
   double largest_excess;
   std::int64_t excess_slot;
+  // The list criterion after the next drift: max |d_i - shift|^2 and sum d_i.
+  double next_displacement_squared;
+  double next_displacement_sum[3];
+  std::int64_t outside;  // with the drift: grains outside the box after it (or not finite)
 };
 
-struct DriftTotals {
-  double largest_displacement_squared;  // from the reference positions plus the shift
-  double displacement_sum[3];           // of the displacements from the reference positions
-  std::int64_t outside;                 // grains outside the box (or not finite)
+// x += dt (v + dt/2 a), v += dt a, spin likewise, for the grains of group g;
+// lanes past the last grain stay zero. Returns how many grains end outside
+// the box (or not finite).
+template <class Real, bool Rotation>
+struct Drift {
+  Real dt, half_dt, gravity, zero, length_x, length_y, height, floor_z;
+  explicit Drift(const VectorInput& in)
+      : dt(in.dt), half_dt(0.5 * in.dt), gravity(in.gravity), zero(0.0), length_x(in.length_x),
+        length_y(in.length_y), height(in.height), floor_z(in.floor_z) {}
+
+  std::int64_t group(const GroupArrays& a, std::int64_t g) const {
+    std::int64_t outside = 0;
+    for (int part = 0; part < a.group_width; part += Real::width) {
+      const std::int64_t i = g * a.group_width + part;
+      if (i >= a.count) break;
+      const auto valid = Real::first(a.count - i < Real::width ? static_cast<int>(a.count - i) : Real::width);
+      const Real inv_mass = Real::load(a.inv_mass + i);
+      const Real ax = Real::load(a.fx + i) * inv_mass, ay = Real::load(a.fy + i) * inv_mass;
+      const Real az = Real::load(a.fz + i) * inv_mass - gravity;
+      const Real vx = Real::load(a.vx + i), vy = Real::load(a.vy + i), vz = Real::load(a.vz + i);
+      const Real x = select(valid, Real::load(a.x + i) + dt * (vx + half_dt * ax), zero);
+      const Real y = select(valid, Real::load(a.y + i) + dt * (vy + half_dt * ay), zero);
+      const Real z = select(valid, Real::load(a.z + i) + dt * (vz + half_dt * az), zero);
+      x.store(a.x + i), y.store(a.y + i), z.store(a.z + i);
+      select(valid, vx + dt * ax, zero).store(a.vx + i);
+      select(valid, vy + dt * ay, zero).store(a.vy + i);
+      select(valid, vz + dt * az, zero).store(a.vz + i);
+      if constexpr (Rotation) {
+        const Real inv_inertia = Real::load(a.inv_inertia + i);  // zero past the last grain
+        (Real::load(a.wx + i) + dt * Real::load(a.tx + i) * inv_inertia).store(a.wx + i);
+        (Real::load(a.wy + i) + dt * Real::load(a.ty + i) * inv_inertia).store(a.wy + i);
+        (Real::load(a.wz + i) + dt * Real::load(a.tz + i) * inv_inertia).store(a.wz + i);
+      }
+      // Ordered comparisons: a NaN coordinate counts as outside.
+      const Real zb = z - floor_z;
+      const auto inside = (x >= zero) & (x <= length_x) & (y >= zero) & (y <= length_y) & (zb >= zero) &
+                          (zb <= height);
+      outside += count(and_not(valid, inside));
+    }
+    return outside;
+  }
 };
 
 template <class Real, bool NormalDamping, bool Tangential, bool Ledger>
-VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& arrays) {
+VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
   using V = Vec3<Real>;
   constexpr int width = Real::width;
+
+  // Several threads read each other's grains: all must have drifted first.
+  const bool threaded = uses_threads<Real>(arrays.count, in.threads);
+  std::int64_t outside_before = 0;
+  if (in.drift && threaded)
+    outside_before = over_group_ranges<std::int64_t>(
+        arrays.groups, arrays.count, in.threads,
+        [&](std::int64_t first_group, std::int64_t last_group) {
+          const GroupArrays a = arrays;  // a local copy, as below
+          const Drift<Real, Tangential> drift(in);
+          std::int64_t outside = 0;
+          for (std::int64_t g = first_group; g < last_group; ++g) outside += drift.group(a, g);
+          return outside;
+        },
+        [](std::int64_t total, std::int64_t part) { return total + part; });
 
   auto range = [&](std::int64_t first_group, std::int64_t last_group) {
     // Local copies of the inputs and constants: the compiler then knows that
     // the stores below leave them alone, and keeps them in registers.
     const GroupArrays a = arrays;
+    const Drift<Real, Tangential> drift(in);
+    const bool drift_ahead = in.drift && !threaded;
+    std::int64_t drifted = first_group, outside = 0;  // groups [first_group, drifted) have moved
+    const Real dt(in.dt), shift_x(in.shift_x), shift_y(in.shift_y), shift_z(in.shift_z);
+    Real farthest(0.0), sum_x(0.0), sum_y(0.0), sum_z(0.0);
     const ContactParameters law = in.law;
     const Real zero(0.0), one(1.0), half_dt(0.5 * in.dt), gravity(in.gravity);
     const Real arm_fraction(in.arm_fraction), wall_arm_fraction(2.0 * in.arm_fraction), overlap_limit(in.overlap_limit);
@@ -88,6 +155,10 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
     for (auto& kind : channel) kind[0] = kind[1] = kind[2] = kind[3] = zero;
     Real worst = zero, worst_slot(-1.0);
     for (std::int64_t g = first_group; g < last_group; ++g) {
+      if (drift_ahead) {
+        const std::int64_t needed = g + in.lookahead_groups + 1 < last_group ? g + in.lookahead_groups + 1 : last_group;
+        for (; drifted < needed; ++drifted) outside += drift.group(a, drifted);
+      }
       for (int part = 0; part < a.group_width; part += width) {
         const std::int64_t base = g * a.group_width + part;
         if (base >= a.count) break;
@@ -237,6 +308,17 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
             }
           }
         }
+        // The list criterion after the next drift, by the same expressions as
+        // Drift::group, from v(t + dt) and a(t + dt).
+        {
+          const Real ax = force.x * inv_mass, ay = force.y * inv_mass, az = force.z * inv_mass - gravity;
+          const Real dx = select(valid, ri.x + dt * (v.x + half_dt * ax) - Real::load(a.reference_x + base), zero);
+          const Real dy = select(valid, ri.y + dt * (v.y + half_dt * ay) - Real::load(a.reference_y + base), zero);
+          const Real dz = select(valid, ri.z + dt * (v.z + half_dt * az) - Real::load(a.reference_z + base), zero);
+          sum_x = sum_x + dx, sum_y = sum_y + dy, sum_z = sum_z + dz;
+          const Real ex = dx - shift_x, ey = dy - shift_y, ez = dz - shift_z;
+          farthest = fmax(farthest, select(valid, ex * ex + ey * ey + ez * ez, zero));
+        }
         // Per lane, the largest excess so far and its slot (the first on ties).
         if (in_contact) {
           const auto deeper = excess > worst;
@@ -265,9 +347,13 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
                            static_cast<std::int64_t>(slots[lane]) < totals.excess_slot);
       if (better) totals.largest_excess = excesses[lane], totals.excess_slot = static_cast<std::int64_t>(slots[lane]);
     }
+    totals.next_displacement_squared = largest(farthest);
+    totals.next_displacement_sum[0] = sum(sum_x), totals.next_displacement_sum[1] = sum(sum_y);
+    totals.next_displacement_sum[2] = sum(sum_z);
+    totals.outside = outside;
     return totals;
   };
-  return over_group_ranges<VectorTotals>(arrays.groups, arrays.count, in.threads, range,
+  VectorTotals result = over_group_ranges<VectorTotals>(arrays.groups, arrays.count, in.threads, range,
                                          [](VectorTotals total, const VectorTotals& part) {
                                            total.contact_energy += part.contact_energy;
                                            for (int w = 0; w < 6; ++w)
@@ -280,82 +366,28 @@ VectorTotals force_and_kick_simd(const VectorInput& in, const GroupArrays& array
                                            if (part.largest_excess > total.largest_excess)
                                              total.largest_excess = part.largest_excess,
                                              total.excess_slot = part.excess_slot;
+                                           if (part.next_displacement_squared > total.next_displacement_squared)
+                                             total.next_displacement_squared = part.next_displacement_squared;
+                                           for (int k = 0; k < 3; ++k)
+                                             total.next_displacement_sum[k] += part.next_displacement_sum[k];
+                                           total.outside += part.outside;
                                            return total;
                                          });
+  result.outside += outside_before;
+  return result;
 }
 
-// x += dt (v + dt/2 a), v += dt a, spin likewise; lanes past the last grain
-// are left as they are (zero).
-template <class Real, bool Rotation>
-DriftTotals drift_simd(const VectorInput& in, const GroupArrays& arrays) {
-  constexpr int width = Real::width;
-  auto range = [&](std::int64_t first_group, std::int64_t last_group) {
-    const GroupArrays a = arrays;  // local copies, as above
-    const Real dt(in.dt), half_dt(0.5 * in.dt), gravity(in.gravity), zero(0.0);
-    const Real length_x(in.length_x), length_y(in.length_y), height(in.height), floor_z(in.floor_z);
-    const Real shift_x(in.shift_x), shift_y(in.shift_y), shift_z(in.shift_z);
-    Real farthest = zero, sum_x = zero, sum_y = zero, sum_z = zero;
-    std::int64_t outside = 0;
-    const std::int64_t end = last_group * a.group_width < a.count ? last_group * a.group_width : a.count;
-    for (std::int64_t i = first_group * a.group_width; i < end; i += width) {
-      const auto valid = Real::first(end - i < width ? static_cast<int>(end - i) : width);
-      const Real inv_mass = Real::load(a.inv_mass + i);
-      const Real ax = Real::load(a.fx + i) * inv_mass, ay = Real::load(a.fy + i) * inv_mass;
-      const Real az = Real::load(a.fz + i) * inv_mass - gravity;
-      const Real vx = Real::load(a.vx + i), vy = Real::load(a.vy + i), vz = Real::load(a.vz + i);
-      const Real x = select(valid, Real::load(a.x + i) + dt * (vx + half_dt * ax), zero);
-      const Real y = select(valid, Real::load(a.y + i) + dt * (vy + half_dt * ay), zero);
-      const Real z = select(valid, Real::load(a.z + i) + dt * (vz + half_dt * az), zero);
-      x.store(a.x + i), y.store(a.y + i), z.store(a.z + i);
-      select(valid, vx + dt * ax, zero).store(a.vx + i);
-      select(valid, vy + dt * ay, zero).store(a.vy + i);
-      select(valid, vz + dt * az, zero).store(a.vz + i);
-      if constexpr (Rotation) {
-        const Real inv_inertia = Real::load(a.inv_inertia + i);  // zero past the last grain
-        (Real::load(a.wx + i) + dt * Real::load(a.tx + i) * inv_inertia).store(a.wx + i);
-        (Real::load(a.wy + i) + dt * Real::load(a.ty + i) * inv_inertia).store(a.wy + i);
-        (Real::load(a.wz + i) + dt * Real::load(a.tz + i) * inv_inertia).store(a.wz + i);
-      }
-      const Real zb = z - floor_z;
-      const Real dx = select(valid, x - Real::load(a.reference_x + i), zero);
-      const Real dy = select(valid, y - Real::load(a.reference_y + i), zero);
-      const Real dz = select(valid, zb - Real::load(a.reference_z + i), zero);
-      sum_x = sum_x + dx, sum_y = sum_y + dy, sum_z = sum_z + dz;
-      const Real ex = dx - shift_x, ey = dy - shift_y, ez = dz - shift_z;
-      farthest = fmax(farthest, select(valid, ex * ex + ey * ey + ez * ez, zero));
-      // Ordered comparisons: a NaN coordinate counts as outside.
-      const auto inside = (x >= zero) & (x <= length_x) & (y >= zero) & (y <= length_y) & (zb >= zero) &
-                          (zb <= height);
-      outside += count(and_not(valid, inside));
-    }
-    return DriftTotals{largest(farthest), {sum(sum_x), sum(sum_y), sum(sum_z)}, outside};
-  };
-  return over_group_ranges<DriftTotals>(arrays.groups, arrays.count, in.threads, range, [](DriftTotals t, DriftTotals part) {
-    return DriftTotals{t.largest_displacement_squared > part.largest_displacement_squared
-                           ? t.largest_displacement_squared
-                           : part.largest_displacement_squared,
-                       {t.displacement_sum[0] + part.displacement_sum[0], t.displacement_sum[1] + part.displacement_sum[1],
-                        t.displacement_sum[2] + part.displacement_sum[2]},
-                       t.outside + part.outside};
-  });
-}
+using VectorKernel = VectorTotals (*)(const VectorInput&, const GroupArrays&);
 
-using VectorForceKernel = VectorTotals (*)(const VectorInput&, const GroupArrays&);
-using VectorDriftKernel = DriftTotals (*)(const VectorInput&, const GroupArrays&);
-struct VectorKernels {
-  VectorForceKernel force_and_kick;
-  VectorDriftKernel drift;
-};
-
-// The instances for the features in use.
+// The instance for the features in use.
 template <class Real>
-VectorKernels select_vector_kernels(bool damping, bool tangential, bool ledger) {
-  const VectorForceKernel table[2][2][2] = {
-      {{force_and_kick_simd<Real, false, false, false>, force_and_kick_simd<Real, false, false, true>},
-       {force_and_kick_simd<Real, false, true, false>, force_and_kick_simd<Real, false, true, true>}},
-      {{force_and_kick_simd<Real, true, false, false>, force_and_kick_simd<Real, true, false, true>},
-       {force_and_kick_simd<Real, true, true, false>, force_and_kick_simd<Real, true, true, true>}}};
-  return {table[damping][tangential][ledger], tangential ? drift_simd<Real, true> : drift_simd<Real, false>};
+VectorKernel select_vector_kernel(bool damping, bool tangential, bool ledger) {
+  const VectorKernel table[2][2][2] = {
+      {{step_pass_simd<Real, false, false, false>, step_pass_simd<Real, false, false, true>},
+       {step_pass_simd<Real, false, true, false>, step_pass_simd<Real, false, true, true>}},
+      {{step_pass_simd<Real, true, false, false>, step_pass_simd<Real, true, false, true>},
+       {step_pass_simd<Real, true, true, false>, step_pass_simd<Real, true, true, true>}}};
+  return table[damping][tangential][ledger];
 }
 
 }  // namespace pdem

@@ -16,7 +16,7 @@ System::System(const SystemConfig& config) : config_(config) {
   validate_config(config_);
   instruction_set_ = config_.instruction_set == InstructionSet::automatic ? detect_instruction_set()
                                                                           : config_.instruction_set;
-  kernels_ = select_step_kernels(config_.contact, config_.ledger, config_.specialize, instruction_set_);
+  pass_ = select_step_pass(config_.contact, config_.ledger, config_.specialize, instruction_set_);
 }
 
 std::int32_t System::add_particle(const ParticleState& state) {
@@ -149,26 +149,57 @@ void System::refresh_forces() {
   if (forces_current_) return;
   if (failed_) throw Error(ErrorKind::unstable, failure_);
   check_inside_box();
-  if (!neighbors_current_ || neighbors_.needs_rebuild(particles_, floor_z_)) rebuild_neighbors();
-  const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, config_.box, floor_z_, floor_vz_,
-                          config_.gravity, 0.0, false, config_.threads};
-  ChannelSums sums;
-  kernels_.force_and_kick(input, neighbors_, particles_, latest_, sums);
-  pending_ = {sums.velocity, sums.acceleration};
+  if (!neighbors_current_ || neighbors_.needs_rebuild(particles_)) rebuild_neighbors();
+  PassReport report;
+  run_pass(std::isfinite(accepted_dt_) ? accepted_dt_ : 0.0, false, false, report);
+  pending_ = {report.sums.velocity, report.sums.acceleration};
   forces_current_ = true;
   if (baseline_pending_) reset_ledger();
 }
 
-void System::check_inside_box() {
+void System::run_pass(double dt, bool drift, bool kick, PassReport& report) {
+  const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, config_.box, floor_z_, floor_vz_,
+                          config_.gravity, dt, drift, kick, drift_shift_, config_.threads};
+  pass_(input, neighbors_, particles_, latest_, report);
+  next_displacement_squared_ = report.next_displacement_squared;
+  drift_shift_ = report.next_mean_displacement;
+  predicted_dt_ = dt;
+}
+
+void System::predict_drift(double dt) {
+  // The list criterion (step_kernels.hpp) for a drift by dt from the current
+  // state, with the mean displacement as the common translation.
   const ParticleArrays& p = particles_;
-  const BoxGeometry& box = config_.box;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double zb = p.z[i] - floor_z_;
-    // Written so that a NaN coordinate also fails.
-    if (!(p.x[i] >= 0.0 && p.x[i] <= box.length_x && p.y[i] >= 0.0 && p.y[i] <= box.length_y && zb >= 0.0 &&
-          zb <= box.height))
-      report_outside(static_cast<std::int64_t>(i));
+  const std::size_t n = p.size();
+  auto displacement = [&](std::size_t i) {
+    const double ax = p.fx[i] * p.inv_mass[i], ay = p.fy[i] * p.inv_mass[i];
+    const double az = p.fz[i] * p.inv_mass[i] - config_.gravity;
+    return Vec3<double>{drifted(p.x[i], p.vx[i], ax, dt) - neighbors_.reference_x()[i],
+                        drifted(p.y[i], p.vy[i], ay, dt) - neighbors_.reference_y()[i],
+                        drifted(p.z[i], p.vz[i], az, dt) - neighbors_.reference_z()[i]};
+  };
+  Vec3<double> sum{0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < n; ++i) sum = sum + displacement(i);
+  const Vec3<double> mean = n > 0 ? (1.0 / static_cast<double>(n)) * sum : sum;
+  double largest = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3<double> e = displacement(i) - mean;
+    largest = std::max(largest, dot(e, e));
   }
+  next_displacement_squared_ = largest;
+  drift_shift_ = mean;
+  predicted_dt_ = dt;
+}
+
+bool System::list_holds_after_drift(double dt) {
+  if (predicted_dt_ != dt) predict_drift(dt);
+  // The margin covers any difference in rounding between prediction and drift.
+  return next_displacement_squared_ <= (1.0 - 1e-9) * 0.25 * skin_ * skin_;
+}
+
+void System::check_inside_box() {
+  const std::int64_t slot = first_outside(config_.box, floor_z_, particles_);
+  if (slot >= 0) report_outside(slot);
 }
 
 void System::report_outside(std::int64_t slot) {
@@ -217,25 +248,30 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   refresh_forces();
   const ForceEvaluation start = latest_;
   const double wall_height_start = floor_z_;
-
-  const DriftReport moved =
-      kernels_.drift({config_.box, floor_height_end, config_.gravity, dt, drift_shift_, config_.threads}, neighbors_,
-                     particles_);
-  drift_shift_ = moved.mean_displacement;
+  // Rebuild the list before a drift that would break it (step_kernels.hpp);
+  // if even a list built now would not hold, some grain moves more than half
+  // the skin in this one step: drift first, then build the list where the
+  // forces are evaluated.
+  bool drifted_here = false;
+  if (!list_holds_after_drift(dt)) {
+    rebuild_neighbors();
+    if (!list_holds_after_drift(dt)) {
+      drift_all(dt, config_.gravity, particles_);
+      drifted_here = true;
+    }
+  }
   floor_z_ = floor_height_end;
   floor_vz_ = floor_velocity_end;
   time_ += dt;
   ++steps_;
-  if (moved.first_outside >= 0) report_outside(moved.first_outside);
-  // Rebuild once some grain has moved more than half the skin relative to the
-  // grains' common motion (step_kernels.hpp; a NaN displacement is caught
-  // above as a grain outside the box).
-  if (moved.largest_displacement_squared > 0.25 * skin_ * skin_) rebuild_neighbors();
-  const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, config_.box, floor_z_, floor_vz_,
-                          config_.gravity, dt, true, config_.threads};
-  ChannelSums sums;
-  kernels_.force_and_kick(input, neighbors_, particles_, latest_, sums);
-  if (config_.ledger) book_transfers(dt, sums, start, wall_height_start);
+  if (drifted_here) {
+    check_inside_box();  // a non-finite state ends outside the box
+    rebuild_neighbors();
+  }
+  PassReport report;
+  run_pass(dt, !drifted_here, true, report);
+  if (report.first_outside >= 0) report_outside(report.first_outside);
+  if (config_.ledger) book_transfers(dt, report.sums, start, wall_height_start);
 
   if (latest_.overlap_limit_slot >= 0) {
     std::ostringstream s;

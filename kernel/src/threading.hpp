@@ -17,12 +17,19 @@ namespace pdem {
 inline constexpr std::int64_t grains_per_thread_minimum = 2048;
 inline constexpr int max_threads = 256;
 
+// Whether over_group_ranges splits a system of `grains` grains between
+// threads. A template on a type of the caller's, like everything here.
+template <class Caller>
+constexpr bool uses_threads(std::int64_t grains, int threads) {
+  return threads > 1 && grains >= 2 * grains_per_thread_minimum;
+}
+
 // body(first, last) -> Partial for the groups [first, last) of a system of
 // `grains` grains; the partials are combined in thread order by
 // combine(total, partial).
 template <class Partial, class Body, class Combine>
 Partial over_group_ranges(std::int64_t groups, std::int64_t grains, int threads, Body body, Combine combine) {
-  if (!(threads > 1 && grains >= 2 * grains_per_thread_minimum)) return body(0, groups);
+  if (!uses_threads<Body>(grains, threads)) return body(0, groups);
   Partial partial[max_threads];
   int team = 1;
 #pragma omp parallel num_threads(threads < max_threads ? threads : max_threads)

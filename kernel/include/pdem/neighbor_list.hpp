@@ -1,7 +1,8 @@
 #pragma once
 // Cell list feeding a Verlet neighbour list with a skin (DESIGN.md, Kernel).
-// Positions are taken in the box frame (z measured from the floor), where the
-// walls are fixed, so one displacement criterion serves every contact.
+// The cells are in the box frame (z measured from the floor); the list holds
+// grain pairs only (the walls are tested for every grain), so displacements
+// are measured in the world frame, where the criterion needs no floor.
 //
 // The list is full (each pair is stored for both grains, so a force loop over
 // grain i writes grain i only: no write conflicts in SIMD or threaded loops)
@@ -28,12 +29,12 @@ class NeighborList {
 
   // Bins the grains into cells (counting sort), reorders `particles` by cell,
   // and lists every pair closer than R_i + R_j + skin. Valid while no grain
-  // moves more than skin/2 (box frame) from where it was at the build, after
-  // subtracting any translation common to all grains.
+  // moves more than skin/2 from where it was at the build, after subtracting
+  // any translation common to all grains.
   void build(ParticleArrays& particles, const BoxGeometry& box, double floor_z, double skin);
 
   // True when some grain has moved more than skin/2 since the last build.
-  bool needs_rebuild(const ParticleArrays& particles, double floor_z) const;
+  bool needs_rebuild(const ParticleArrays& particles) const;
 
   // Neighbours of the grain in slot i: neighbor(i, s) for s < neighbor_count(i).
   std::int32_t neighbor_count(std::size_t i) const { return counts_[i]; }
@@ -52,10 +53,15 @@ class NeighborList {
   const std::int32_t* group_rows() const { return group_rows_.data(); }
   const std::int32_t* entries() const { return entries_.data(); }
 
+  // The most groups by which a group's neighbours lie ahead of it: a pass
+  // that has moved the grains of groups up to g + lookahead_groups() can
+  // evaluate group g's forces.
+  std::int64_t lookahead_groups() const { return lookahead_groups_; }
+
   std::size_t pair_count() const { return pair_count_; }  // entries (twice the pairs)
   std::size_t stored_entries() const { return entries_.size(); }  // with the padding of each group's rows
   double skin() const { return skin_; }
-  // Box-frame positions at the last build, by slot.
+  // Positions at the last build, by slot.
   const double* reference_x() const { return reference_x_.data(); }
   const double* reference_y() const { return reference_y_.data(); }
   const double* reference_z() const { return reference_z_.data(); }
@@ -65,11 +71,12 @@ class NeighborList {
  private:
   AlignedArray<std::int32_t> counts_;
   std::vector<std::int32_t> group_offsets_, group_rows_, entries_;
-  AlignedArray<double> reference_x_, reference_y_, reference_z_;  // box-frame positions at the build
+  AlignedArray<double> reference_x_, reference_y_, reference_z_;  // positions at the build
   // Build scratch, kept to avoid allocation at each build: the binning, and
   // the list per grain (CSR) that the groups are transposed from.
   std::vector<std::int32_t> cell_of_, cell_start_, cell_fill_, order_, found_offsets_, found_;
   std::size_t pair_count_ = 0;
+  std::int64_t lookahead_groups_ = 0;
   double skin_ = 0.0;
   std::size_t builds_ = 0;
 };

@@ -31,17 +31,12 @@ struct PendingWork {  // each channel's F . v and F . a at the latest evaluation
   ChannelWork velocity, acceleration;
 };
 
-// The particle passes of a step, chosen for the instruction set and the
-// scene's features (defined in kernel/src/step_kernels.hpp).
+// The pass of a step, chosen for the instruction set and the scene's
+// features (defined in kernel/src/step_kernels.hpp).
 struct KernelInput;
+struct PassReport;
 struct ChannelSums;
-struct DriftInput;
-struct DriftReport;
-struct StepKernels {
-  // Forces at the current state and the ledger's sums; with KernelInput::kick, also the second half-kick.
-  void (*force_and_kick)(const KernelInput&, const NeighborList&, ParticleArrays&, ForceEvaluation&, ChannelSums&);
-  DriftReport (*drift)(const DriftInput&, const NeighborList&, ParticleArrays&);
-};
+using StepPass = void (*)(const KernelInput&, const NeighborList&, ParticleArrays&, ForceEvaluation&, PassReport&);
 
 struct SystemConfig {
   BoxGeometry box;
@@ -148,6 +143,10 @@ class System {
   void update_limits();  // after a grain changed: skin, time-step check, lists and forces
   void refresh_forces();  // evaluates forces at the current state if anything changed since
   void rebuild_neighbors();
+  // The pass at the current floor: drift by dt (or not), forces, kick (or not).
+  void run_pass(double dt, bool drift, bool kick, PassReport& report);
+  void predict_drift(double dt);
+  bool list_holds_after_drift(double dt);
   void book_transfers(double dt, const ChannelSums& sums, const ForceEvaluation& start, double wall_height_start);
   void check_inside_box();
   // Grain slot i's deepest overlap, as a fraction of the smaller radius, and
@@ -163,14 +162,18 @@ class System {
 
   SystemConfig config_;
   InstructionSet instruction_set_;
-  StepKernels kernels_;
+  StepPass pass_;
   ParticleArrays particles_;
   NeighborList neighbors_;
   std::vector<std::int32_t> slot_of_id_;
   double max_radius_ = 0.0;
   double min_mass_ = 0.0;
   double skin_ = 0.0;
-  Vec3<double> drift_shift_{0.0, 0.0, 0.0};  // the grains' mean displacement since the list's build, a step ago
+  // The list criterion for the next drift (step_kernels.hpp): its common
+  // translation, max |d_i - shift|^2, and the step it was computed for.
+  Vec3<double> drift_shift_{0.0, 0.0, 0.0};
+  double next_displacement_squared_ = std::numeric_limits<double>::infinity();
+  double predicted_dt_ = std::numeric_limits<double>::quiet_NaN();
 
   double floor_z_ = 0.0;
   double floor_vz_ = 0.0;
