@@ -141,6 +141,7 @@ void System::fail(const std::string& message) {
 void System::rebuild_neighbors() {
   neighbors_.build(particles_, config_.box, floor_z_, skin_);
   drift_shift_ = {0.0, 0.0, 0.0};
+  predicted_dt_ = std::numeric_limits<double>::quiet_NaN();  // the criterion is measured from the new build
   for (std::size_t s = 0; s < particles_.size(); ++s) slot_of_id_[particles_.id[s]] = static_cast<std::int32_t>(s);
   neighbors_current_ = true;
 }
