@@ -9,9 +9,10 @@
 // criterion for the next drift: no sum across lanes until the end of a
 // thread's range.
 //
-// With the drift, one thread's pass drifts the groups just ahead of the
+// With the drift, a large system's pass drifts the groups just ahead of the
 // forces (up to the list's lookahead), so that each grain's state passes
-// through the cache once a step; several threads drift everything first.
+// through the cache once a step; a small one, or several threads, drift
+// everything first.
 //
 // Included by one translation unit per instruction set, compiled for it. So
 // that no function compiled for a wider instruction set can stand in for a
@@ -67,6 +68,11 @@ struct VectorTotals {
   std::int64_t outside;  // with the drift: grains outside the box after it (or not finite)
 };
 
+// Below this many grains the state stays in the cache between the drift and
+// the forces, and drifting just ahead of them costs more than it saves
+// (perf/results/fused-pass-*.md).
+inline constexpr std::int64_t drift_ahead_from_grains = 8192;
+
 // x += dt (v + dt/2 a), v += dt a, spin likewise, for the grains of group g;
 // lanes past the last grain stay zero. Returns how many grains end outside
 // the box (or not finite).
@@ -115,10 +121,11 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
   using V = Vec3<Real>;
   constexpr int width = Real::width;
 
-  // Several threads read each other's grains: all must have drifted first.
-  const bool threaded = uses_threads<Real>(arrays.count, in.threads);
+  // Drift just ahead of the forces only where it pays (above); and several
+  // threads read each other's grains, so all must have drifted first.
+  const bool drift_ahead = in.drift && arrays.count >= drift_ahead_from_grains && !uses_threads<Real>(arrays.count, in.threads);
   std::int64_t outside_before = 0;
-  if (in.drift && threaded)
+  if (in.drift && !drift_ahead)
     outside_before = over_group_ranges<std::int64_t>(
         arrays.groups, arrays.count, in.threads,
         [&](std::int64_t first_group, std::int64_t last_group) {
@@ -135,7 +142,6 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     // the stores below leave them alone, and keeps them in registers.
     const GroupArrays a = arrays;
     const Drift<Real, Tangential> drift(in);
-    const bool drift_ahead = in.drift && !threaded;
     std::int64_t drifted = first_group, outside = 0;  // groups [first_group, drifted) have moved
     const Real dt(in.dt), shift_x(in.shift_x), shift_y(in.shift_y), shift_z(in.shift_z);
     Real farthest(0.0), sum_x(0.0), sum_y(0.0), sum_z(0.0);
