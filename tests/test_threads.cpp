@@ -2,7 +2,8 @@
 // (each grain's force is computed by one thread, from the same data), and the
 // ledger's sums differ only by the order of additions. This also compares the
 // two ways the vector pass drifts: one thread drifts each group just ahead of
-// its forces, two threads drift every grain first.
+// its forces (9000 grains: above drift_ahead_from_grains), two threads drift
+// every grain first.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,17 +20,17 @@ struct Result {
 
 Result shaken_bed(int threads) {
   pdem::SystemConfig config;
-  config.box = {0.08, 0.08, 0.12};
+  config.box = {0.1, 0.1, 0.12};
   config.threads = threads;
   pdem::System system(config);
-  pdem::testing::add_random_grains(system, 5000, 0.0025, 6e-4, 1.0, 0.3, 30.0, 4, 0.0, 0.1);
+  pdem::testing::add_random_grains(system, 9000, 0.0025, 6e-4, 1.0, 0.3, 30.0, 4, 0.0, 0.1);
   pdem::testing::shake(system, 300, 2e-7, 0.001, 50);
   return Result{pdem::testing::grain_states(system), system.ledger()};
 }
 
 TEST(Threads, TwoThreadsReproduceOneThreadExactly) {
   const Result one = shaken_bed(1), two = shaken_bed(2), again = shaken_bed(2);
-  ASSERT_EQ(one.grains.size(), 5000u);
+  ASSERT_EQ(one.grains.size(), 9000u);
   std::size_t differing = 0;
   for (std::size_t i = 0; i < one.grains.size(); ++i) {
     const auto& a = one.grains[i];
