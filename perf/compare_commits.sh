@@ -7,8 +7,10 @@
 # neighbours contiguous, one register of them at a time: a j-vectorised loop
 # with sums across lanes), against the checkout's commit with the
 # neighbour-slot-major list (one grain per lane).
-#   perf/compare_commits.sh [BEFORE] [AFTER] [ROUNDS] [LABEL]
-#   (defaults: bdbeff0 HEAD 3 list-layouts)
+#   [BED_FILTER=REGEX] [DAMPER_FILTER=REGEX] perf/compare_commits.sh [BEFORE] [AFTER] [ROUNDS] [LABEL]
+#   (defaults: bdbeff0 HEAD 3 list-layouts; the filters pick Google Benchmark
+#   names, by default the bed at N = 1e4 and 1e5 and the damper's
+#   all-features step, scalar and widest vector kernel)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 before=${1:-bdbeff0}
@@ -27,8 +29,8 @@ for name in before after; do
   cmake -S "$work/$name" -B "$work/$name/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build "$work/$name/build" -j "$(nproc)" --target bench_bed bench_damper >/dev/null
 done
-bed_filter='bed_step/N:(10000|100000)/isa:(1|3)/threads:1$'
-damper_filter='damper_step/prescribed:[01]/variant:0/vector:[01]$'
+bed_filter=${BED_FILTER:-'bed_step/N:(10000|100000)/isa:(1|3)/threads:1$'}
+damper_filter=${DAMPER_FILTER:-'damper_step/prescribed:[01]/variant:0/vector:[01]$'}
 for round in $(seq "$rounds"); do
   for name in before after; do
     "$work/$name/build/bench/bench_bed" --benchmark_filter="$bed_filter" \
@@ -42,7 +44,7 @@ mkdir -p "$root/perf/results"
 out="$root/perf/results/$label-$stamp.md"
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
 /usr/bin/python3 - "$work" "$rounds" "$before" "$(git -C "$root" rev-parse --short "$after")" "$machine" \
-  "perf/compare_commits.sh $before $after $rounds $label" "$label" >"$out.tmp" <<'PY'
+  "BED_FILTER='$bed_filter' DAMPER_FILTER='$damper_filter' perf/compare_commits.sh $before $after $rounds $label" "$label" >"$out.tmp" <<'PY'
 import glob, json, statistics, sys
 work, rounds, before, after, machine, command, label = sys.argv[1:]
 times = {}
