@@ -2,7 +2,7 @@
 // new and counts its calls while the paper's damper steps (spring and
 // prescribed modes, ledger on). A neighbour-list rebuild may grow the list's
 // storage when it holds more pairs than any earlier build did, so steps that
-// rebuild are counted apart. (The structure-of-arrays state uses
+// rebuild are left out. (The structure-of-arrays state uses
 // aligned_alloc, which only grows in add_particle and reserve.)
 #include <gtest/gtest.h>
 

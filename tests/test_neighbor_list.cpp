@@ -55,7 +55,9 @@ void check_against_brute_force(double skin_fraction, unsigned seed) {
   std::size_t compared = 0, contacts = 0;
   for (int k = 1; k <= 40000; ++k) {
     const double t = k * dt;
+    const std::size_t before = system.neighbor_list_builds();
     system.step(dt, amplitude * (std::cos(omega * t) - 1.0), -amplitude * omega * std::sin(omega * t));
+    ASSERT_LE(system.neighbor_list_builds() - before, 1u) << "the list was built twice at step " << k;
     if (k % 100 == 0) {
       const auto listed = listed_contacts(system);
       const auto expected = brute_force_contacts(system);
@@ -126,10 +128,10 @@ TEST(NeighborList, GroupLayoutHoldsEveryPairWithinReach) {
 
 // A cluster flying as a block (zero gravity, a common velocity of 2 m/s on
 // top of random motion of 0.01 m/s rms, some grains touching) keeps its
-// list: the criterion measures each grain's displacement from the cluster's
-// mean. Measured from rest, the block would need a rebuild every half skin,
-// 32 times over its 8 mm of flight. The contacts still match an all-pairs
-// search throughout.
+// list: the criterion takes the cluster's common motion off each grain's
+// displacement. Measured from rest, the block would need a rebuild every half
+// skin, 32 times over its 8 mm of flight. The contacts still match an
+// all-pairs search throughout, and no step builds the list twice.
 TEST(NeighborList, ABlockInFlightKeepsItsList) {
   pdem::SystemConfig config;
   config.box = {0.06, 0.03, 0.04};
@@ -152,7 +154,9 @@ TEST(NeighborList, ABlockInFlightKeepsItsList) {
   const std::size_t builds = system.neighbor_list_builds();
   std::size_t contacts = 0;
   for (int k = 1; k <= 20000; ++k) {
+    const std::size_t before = system.neighbor_list_builds();
     system.step(dt);
+    ASSERT_LE(system.neighbor_list_builds() - before, 1u) << "at step " << k;
     if (k % 500 == 0) {
       const auto expected = brute_force_contacts(system);
       ASSERT_EQ(listed_contacts(system), expected) << "at step " << k;
@@ -163,6 +167,44 @@ TEST(NeighborList, ABlockInFlightKeepsItsList) {
   EXPECT_GT(contacts, 0u);
   // Half a skin (0.25 mm) at 0.04 m/s, a fast grain's random speed, takes 6 ms, longer than the flight.
   EXPECT_LE(system.neighbor_list_builds() - builds, 2u);
+}
+
+// A grain that moves more than half the skin in one step (400 m/s for 1 us:
+// 0.4 mm against 0.3 mm) outruns any list built before the drift: such a step
+// drifts first and builds the list where the forces are evaluated. The run
+// matches one whose skin is wide enough for the usual order, while a slow
+// pair collides and the fast grain flies over it.
+TEST(NeighborList, AGrainFasterThanHalfTheSkinPerStep) {
+  struct Run {
+    std::vector<pdem::ParticleState> grains;
+    std::size_t builds;
+  };
+  auto run = [](double skin_fraction) {
+    pdem::SystemConfig config;
+    config.box = {1.0, 0.05, 0.05};
+    config.gravity = 0.0;
+    config.skin_fraction = skin_fraction;
+    pdem::System system(config);
+    pdem::ParticleState fast, a, b;
+    fast.position = {0.01, 0.025, 0.04};
+    fast.velocity = {400.0, 0.0, 0.0};
+    a.position = {0.5, 0.025, 0.01};
+    a.velocity = {0.5, 0.0, 0.0};
+    b.position = {0.5062, 0.025, 0.01};
+    b.velocity = {-0.5, 0.0, 0.0};
+    for (const auto& p : {fast, a, b}) system.add_particle(p);
+    for (int k = 0; k < 2000; ++k) system.step(1e-6);
+    return Run{pdem::testing::grain_states(system), system.neighbor_list_builds()};
+  };
+  const Run thin = run(0.1), wide = run(0.5);
+  EXPECT_GE(thin.builds, 2000u);  // every step
+  EXPECT_LT(wide.builds, 1000u);
+  EXPECT_NEAR(thin.grains[0].position.x, 0.81, 1e-9);
+  EXPECT_LT(thin.grains[1].velocity.x, 0.0);  // the pair collided and rebounded
+  for (std::size_t i = 0; i < thin.grains.size(); ++i) {
+    EXPECT_NEAR(thin.grains[i].position.x, wide.grains[i].position.x, 1e-12) << "grain " << i;
+    EXPECT_NEAR(thin.grains[i].velocity.x, wide.grains[i].velocity.x, 1e-9) << "grain " << i;
+  }
 }
 
 TEST(NeighborList, MatchesBruteForceAcrossRebuilds) { check_against_brute_force(0.1, 5); }

@@ -29,6 +29,8 @@ Result shaken_bed(int threads) {
 }
 
 TEST(Threads, TwoThreadsReproduceOneThreadExactly) {
+  if (pdem::detect_instruction_set() == pdem::InstructionSet::scalar)
+    GTEST_SKIP() << "the scalar kernel is serial: nothing to compare";
   const Result one = shaken_bed(1), two = shaken_bed(2), again = shaken_bed(2);
   ASSERT_EQ(one.grains.size(), 9000u);
   std::size_t differing = 0;

@@ -49,10 +49,8 @@ void pass_vector(const KernelInput& in, const NeighborList& list, ParticleArrays
   result.overlap_limit_slot = static_cast<std::int32_t>(t.excess_slot);
   auto channels = [](const double (&c)[4]) { return ChannelWork{c[0], c[1], c[2], c[3]}; };
   report.sums = {channels(t.channel[0]), channels(t.channel[1]), channels(t.channel[2])};
-  const double n = static_cast<double>(p.size());
   report.next_displacement_squared = t.next_displacement_squared;
-  report.next_mean_displacement = {t.next_displacement_sum[0] / n, t.next_displacement_sum[1] / n,
-                                   t.next_displacement_sum[2] / n};
+  report.next_shift = midrange(t.next_displacement_low, t.next_displacement_high);
   report.first_outside = t.outside > 0 ? first_outside(in.box, in.floor_z, p) : -1;
   if (in.kick) p.swap_in_kicked(Tangential);
 }

@@ -108,20 +108,6 @@ void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor
   for (std::size_t i = 0; i < n; ++i) reference_x_[i] = p.x[i], reference_y_[i] = p.y[i], reference_z_[i] = p.z[i];
 }
 
-bool NeighborList::needs_rebuild(const ParticleArrays& p) const {
-  const std::size_t n = p.size();
-  if (reference_x_.size() != n) return true;
-  const double limit = 0.25 * skin_ * skin_;  // (skin/2)^2
-  double largest = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = p.x[i] - reference_x_[i];
-    const double dy = p.y[i] - reference_y_[i];
-    const double dz = p.z[i] - reference_z_[i];
-    largest = std::max(largest, dx * dx + dy * dy + dz * dz);
-  }
-  return !(largest <= limit);  // a non-finite displacement also asks for a rebuild
-}
-
 std::size_t NeighborList::memory_bytes() const {
   std::size_t bytes = counts_.padded_size() * sizeof(std::int32_t) + 3 * reference_x_.padded_size() * sizeof(double);
   for (const auto* v : {&group_offsets_, &group_rows_, &entries_, &cell_of_, &cell_start_, &cell_fill_, &order_,

@@ -59,7 +59,7 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
   result = ForceEvaluation{};
   report = PassReport{ChannelSums{}, 0.0, {0.0, 0.0, 0.0}, in.drift ? first_outside(in.box, in.floor_z, p) : -1};
   ChannelSums& sums = report.sums;
-  Vec3<double> displacement_sum{0.0, 0.0, 0.0};
+  double low[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, high[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   const ContactParameters& law = in.law;
   const double arm_fraction = law.arm_overlap_fraction();
   const Vec3<double> wall_velocity{0.0, 0.0, in.floor_vz};
@@ -180,12 +180,13 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
       const double dx = drifted(p.x[i], v.x, ax, in.dt) - neighbors.reference_x()[i];
       const double dy = drifted(p.y[i], v.y, ay, in.dt) - neighbors.reference_y()[i];
       const double dz = drifted(p.z[i], v.z, az, in.dt) - neighbors.reference_z()[i];
-      displacement_sum = displacement_sum + Vec3<double>{dx, dy, dz};
+      const double d[3] = {dx, dy, dz};
+      for (int k = 0; k < 3; ++k) low[k] = std::fmin(low[k], d[k]), high[k] = std::fmax(high[k], d[k]);
       const double ex = dx - in.shift.x, ey = dy - in.shift.y, ez = dz - in.shift.z;
       report.next_displacement_squared = std::max(report.next_displacement_squared, ex * ex + ey * ey + ez * ez);
     }
   }
-  if (p.size() > 0) report.next_mean_displacement = (1.0 / static_cast<double>(p.size())) * displacement_sum;
+  report.next_shift = midrange(low, high);
   for (int w = 0; w < wall_count; ++w) result.wall_loads[w].power = dot(result.wall_loads[w].force, wall_velocity);
   if (in.kick) p.swap_in_kicked(Tangential);
 }

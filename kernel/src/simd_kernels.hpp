@@ -21,6 +21,7 @@
 // own vector type, that type's inline functions, and the OpenMP runtime.
 
 #include <cstdint>
+#include <limits>
 
 #include "pdem/contact_law.hpp"
 #include "threading.hpp"
@@ -62,15 +63,16 @@ struct VectorTotals {
   // the first slot on ties, and that excess; -1 when no overlap exceeds it.
   double largest_excess;
   std::int64_t excess_slot;
-  // The list criterion after the next drift: max |d_i - shift|^2 and sum d_i.
+  // The list criterion after the next drift: max |d_i - shift|^2 and the range of d_i per axis.
   double next_displacement_squared;
-  double next_displacement_sum[3];
+  double next_displacement_low[3], next_displacement_high[3];
   std::int64_t outside;  // with the drift: grains outside the box after it (or not finite)
 };
 
 // Below this many grains the state stays in the cache between the drift and
 // the forces, and drifting just ahead of them costs more than it saves
-// (perf/results/fused-pass-*.md).
+// (perf/results/fused-pass-*.md). tests/test_threads.cpp runs 9000 grains to
+// cover drifting ahead: keep this below that.
 inline constexpr std::int64_t drift_ahead_from_grains = 8192;
 
 // x += dt (v + dt/2 a), v += dt a, spin likewise, for the grains of group g;
@@ -144,7 +146,9 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     const Drift<Real, Tangential> drift(in);
     std::int64_t drifted = first_group, outside = 0;  // groups [first_group, drifted) have moved
     const Real dt(in.dt), shift_x(in.shift_x), shift_y(in.shift_y), shift_z(in.shift_z);
-    Real farthest(0.0), sum_x(0.0), sum_y(0.0), sum_z(0.0);
+    const Real infinity(std::numeric_limits<double>::infinity());
+    Real farthest(0.0), low_x = infinity, low_y = infinity, low_z = infinity;
+    Real high_x = -infinity, high_y = -infinity, high_z = -infinity;
     const ContactParameters law = in.law;
     const Real zero(0.0), one(1.0), half_dt(0.5 * in.dt), gravity(in.gravity);
     const Real arm_fraction(in.arm_fraction), wall_arm_fraction(2.0 * in.arm_fraction), overlap_limit(in.overlap_limit);
@@ -318,10 +322,12 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         // Drift::group, from v(t + dt) and a(t + dt).
         {
           const Real ax = force.x * inv_mass, ay = force.y * inv_mass, az = force.z * inv_mass - gravity;
-          const Real dx = select(valid, ri.x + dt * (v.x + half_dt * ax) - Real::load(a.reference_x + base), zero);
-          const Real dy = select(valid, ri.y + dt * (v.y + half_dt * ay) - Real::load(a.reference_y + base), zero);
-          const Real dz = select(valid, ri.z + dt * (v.z + half_dt * az) - Real::load(a.reference_z + base), zero);
-          sum_x = sum_x + dx, sum_y = sum_y + dy, sum_z = sum_z + dz;
+          const Real dx = ri.x + dt * (v.x + half_dt * ax) - Real::load(a.reference_x + base);
+          const Real dy = ri.y + dt * (v.y + half_dt * ay) - Real::load(a.reference_y + base);
+          const Real dz = ri.z + dt * (v.z + half_dt * az) - Real::load(a.reference_z + base);
+          low_x = fmin(low_x, select(valid, dx, infinity)), high_x = fmax(high_x, select(valid, dx, -infinity));
+          low_y = fmin(low_y, select(valid, dy, infinity)), high_y = fmax(high_y, select(valid, dy, -infinity));
+          low_z = fmin(low_z, select(valid, dz, infinity)), high_z = fmax(high_z, select(valid, dz, -infinity));
           const Real ex = dx - shift_x, ey = dy - shift_y, ez = dz - shift_z;
           farthest = fmax(farthest, select(valid, ex * ex + ey * ey + ez * ez, zero));
         }
@@ -354,8 +360,9 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
       if (better) totals.largest_excess = excesses[lane], totals.excess_slot = static_cast<std::int64_t>(slots[lane]);
     }
     totals.next_displacement_squared = largest(farthest);
-    totals.next_displacement_sum[0] = sum(sum_x), totals.next_displacement_sum[1] = sum(sum_y);
-    totals.next_displacement_sum[2] = sum(sum_z);
+    totals.next_displacement_low[0] = smallest(low_x), totals.next_displacement_high[0] = largest(high_x);
+    totals.next_displacement_low[1] = smallest(low_y), totals.next_displacement_high[1] = largest(high_y);
+    totals.next_displacement_low[2] = smallest(low_z), totals.next_displacement_high[2] = largest(high_z);
     totals.outside = outside;
     return totals;
   };
@@ -374,8 +381,12 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
                                              total.excess_slot = part.excess_slot;
                                            if (part.next_displacement_squared > total.next_displacement_squared)
                                              total.next_displacement_squared = part.next_displacement_squared;
-                                           for (int k = 0; k < 3; ++k)
-                                             total.next_displacement_sum[k] += part.next_displacement_sum[k];
+                                           for (int k = 0; k < 3; ++k) {
+                                             if (part.next_displacement_low[k] < total.next_displacement_low[k])
+                                               total.next_displacement_low[k] = part.next_displacement_low[k];
+                                             if (part.next_displacement_high[k] > total.next_displacement_high[k])
+                                               total.next_displacement_high[k] = part.next_displacement_high[k];
+                                           }
                                            total.outside += part.outside;
                                            return total;
                                          });

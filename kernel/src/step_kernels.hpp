@@ -21,10 +21,12 @@
 // The neighbour list holds while every grain stays within skin/2 of where it
 // was at the build, once a translation c common to all grains is taken off:
 // a pair's separation changes by at most |d_i - c| + |d_j - c| for any c. The
-// pass computes, for the drift that will follow it, max |d_i - c|^2 with c the
-// previous mean displacement (`shift`), and the new mean: a bed that moves as
-// a block, as a damper's does, keeps its list. The System rebuilds the list
-// before a drift that would break it.
+// pass computes, for the drift that will follow it, max |d_i - c|^2 with c
+// the midpoint of the previous displacements' range per axis (`shift`; unlike
+// a mean it does not depend on the order of a sum, hence not on the thread
+// count), and the new midpoint: a bed that moves as a block, as a damper's
+// does, keeps its list. The System rebuilds the list before a drift that
+// would break it.
 
 #include <cstdint>
 
@@ -57,15 +59,22 @@ struct ChannelSums {
 
 struct PassReport {
   ChannelSums sums;
-  double next_displacement_squared;   // max |d_i - shift|^2 after the next drift by dt
-  Vec3<double> next_mean_displacement;  // mean d_i then
+  double next_displacement_squared;  // max |d_i - shift|^2 after the next drift by dt
+  Vec3<double> next_shift;           // the midpoint of the d_i's range then, per axis
   std::int64_t first_outside;           // with the drift: a grain outside the box after it (or not finite), or -1
 };
 
 // One coordinate after the drift, x + dt (v + dt/2 a): the expressions of
-// every pass (the vector ones spell it out), so that the list criterion's
-// prediction and the drift agree to the last bit.
+// every pass (the vector ones spell them out), so that the list criterion's
+// prediction and the drift agree (to the last bit where the compiler
+// contracts neither into FMAs, within the System's margin where it does).
 inline double drifted(double x, double v, double a, double dt) { return x + dt * (v + 0.5 * dt * a); }
+
+// Per axis, the midpoint of [low, high]; zero for an empty range (no grains).
+inline Vec3<double> midrange(const double (&low)[3], const double (&high)[3]) {
+  if (!(low[0] <= high[0])) return {0.0, 0.0, 0.0};
+  return {0.5 * (low[0] + high[0]), 0.5 * (low[1] + high[1]), 0.5 * (low[2] + high[2])};
+}
 
 // The scalar instance for the features in use; with all of them on, the
 // general (reference) kernel.

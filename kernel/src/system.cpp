@@ -105,8 +105,7 @@ void System::set_floor(double height, double velocity) {
                    std::numeric_limits<double>::max());
   floor_z_ = height;
   floor_vz_ = velocity;
-  forces_current_ = false;
-  neighbors_current_ = false;
+  forces_current_ = false;  // the walls moved; the list holds pairs only and stays
 }
 
 double System::max_time_step() const {
@@ -150,7 +149,7 @@ void System::refresh_forces() {
   if (forces_current_) return;
   if (failed_) throw Error(ErrorKind::unstable, failure_);
   check_inside_box();
-  if (!neighbors_current_ || neighbors_.needs_rebuild(particles_)) rebuild_neighbors();
+  if (!neighbors_current_) rebuild_neighbors();
   PassReport report;
   run_pass(std::isfinite(accepted_dt_) ? accepted_dt_ : 0.0, false, false, report);
   pending_ = {report.sums.velocity, report.sums.acceleration};
@@ -163,39 +162,51 @@ void System::run_pass(double dt, bool drift, bool kick, PassReport& report) {
                           config_.gravity, dt, drift, kick, drift_shift_, config_.threads};
   pass_(input, neighbors_, particles_, latest_, report);
   next_displacement_squared_ = report.next_displacement_squared;
-  drift_shift_ = report.next_mean_displacement;
+  drift_shift_ = report.next_shift;
   predicted_dt_ = dt;
 }
 
-void System::predict_drift(double dt) {
+System::DriftBound System::drift_bound(double dt, bool from_build) const {
   // The list criterion (step_kernels.hpp) for a drift by dt from the current
-  // state, with the mean displacement as the common translation.
+  // state, measured from the list's build or from where the grains are now,
+  // with the midpoint of the displacements' range as the common translation.
   const ParticleArrays& p = particles_;
   const std::size_t n = p.size();
   auto displacement = [&](std::size_t i) {
     const double ax = p.fx[i] * p.inv_mass[i], ay = p.fy[i] * p.inv_mass[i];
     const double az = p.fz[i] * p.inv_mass[i] - config_.gravity;
-    return Vec3<double>{drifted(p.x[i], p.vx[i], ax, dt) - neighbors_.reference_x()[i],
-                        drifted(p.y[i], p.vy[i], ay, dt) - neighbors_.reference_y()[i],
-                        drifted(p.z[i], p.vz[i], az, dt) - neighbors_.reference_z()[i]};
+    return Vec3<double>{drifted(p.x[i], p.vx[i], ax, dt) - (from_build ? neighbors_.reference_x()[i] : p.x[i]),
+                        drifted(p.y[i], p.vy[i], ay, dt) - (from_build ? neighbors_.reference_y()[i] : p.y[i]),
+                        drifted(p.z[i], p.vz[i], az, dt) - (from_build ? neighbors_.reference_z()[i] : p.z[i])};
   };
-  Vec3<double> sum{0.0, 0.0, 0.0};
-  for (std::size_t i = 0; i < n; ++i) sum = sum + displacement(i);
-  const Vec3<double> mean = n > 0 ? (1.0 / static_cast<double>(n)) * sum : sum;
-  double largest = 0.0;
+  double low[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, high[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3<double> e = displacement(i) - mean;
-    largest = std::max(largest, dot(e, e));
+    const Vec3<double> d = displacement(i);
+    const double axes[3] = {d.x, d.y, d.z};
+    for (int k = 0; k < 3; ++k) low[k] = std::fmin(low[k], axes[k]), high[k] = std::fmax(high[k], axes[k]);
   }
-  next_displacement_squared_ = largest;
-  drift_shift_ = mean;
-  predicted_dt_ = dt;
+  DriftBound bound{0.0, midrange(low, high)};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3<double> e = displacement(i) - bound.shift;
+    const double e2 = dot(e, e);
+    if (!(e2 <= bound.largest_squared)) bound.largest_squared = e2;  // a NaN stays: the list does not hold
+  }
+  return bound;
+}
+
+bool System::holds_for_skin(double displacement_squared) const {
+  // The margin covers any difference in rounding between prediction and drift.
+  return displacement_squared <= (1.0 - 1e-9) * 0.25 * skin_ * skin_;
 }
 
 bool System::list_holds_after_drift(double dt) {
-  if (predicted_dt_ != dt) predict_drift(dt);
-  // The margin covers any difference in rounding between prediction and drift.
-  return next_displacement_squared_ <= (1.0 - 1e-9) * 0.25 * skin_ * skin_;
+  if (predicted_dt_ != dt) {
+    const DriftBound bound = drift_bound(dt, true);
+    next_displacement_squared_ = bound.largest_squared;
+    drift_shift_ = bound.shift;
+    predicted_dt_ = dt;
+  }
+  return holds_for_skin(next_displacement_squared_);
 }
 
 void System::check_inside_box() {
@@ -255,8 +266,9 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   // forces are evaluated.
   bool drifted_here = false;
   if (!list_holds_after_drift(dt)) {
-    rebuild_neighbors();
-    if (!list_holds_after_drift(dt)) {
+    if (holds_for_skin(drift_bound(dt, false).largest_squared)) {
+      rebuild_neighbors();
+    } else {
       drift_all(dt, config_.gravity, particles_);
       drifted_here = true;
     }

@@ -33,9 +33,6 @@ class NeighborList {
   // any translation common to all grains.
   void build(ParticleArrays& particles, const BoxGeometry& box, double floor_z, double skin);
 
-  // True when some grain has moved more than skin/2 since the last build.
-  bool needs_rebuild(const ParticleArrays& particles) const;
-
   // Neighbours of the grain in slot i: neighbor(i, s) for s < neighbor_count(i).
   std::int32_t neighbor_count(std::size_t i) const { return counts_[i]; }
   std::int32_t neighbor(std::size_t i, std::int32_t s) const {

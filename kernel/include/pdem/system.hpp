@@ -145,7 +145,12 @@ class System {
   void rebuild_neighbors();
   // The pass at the current floor: drift by dt (or not), forces, kick (or not).
   void run_pass(double dt, bool drift, bool kick, PassReport& report);
-  void predict_drift(double dt);
+  struct DriftBound {
+    double largest_squared;  // max |d_i - shift|^2 (NaN for a non-finite state)
+    Vec3<double> shift;
+  };
+  DriftBound drift_bound(double dt, bool from_build) const;
+  bool holds_for_skin(double displacement_squared) const;
   bool list_holds_after_drift(double dt);
   void book_transfers(double dt, const ChannelSums& sums, const ForceEvaluation& start, double wall_height_start);
   void check_inside_box();

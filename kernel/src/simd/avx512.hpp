@@ -65,6 +65,7 @@ inline Real inverse_sqrt(Real x) {
   return y;
 }
 inline double sum(Real a) { return _mm512_reduce_add_pd(a.v); }
+inline double smallest(Real a) { return _mm512_reduce_min_pd(a.v); }
 inline double largest(Real a) { return _mm512_reduce_max_pd(a.v); }
 
 }  // namespace pdem::simd_avx512
