@@ -69,11 +69,17 @@ struct VectorTotals {
   std::int64_t outside;  // with the drift: grains outside the box after it (or not finite)
 };
 
-// Below this many grains the state stays in the cache between the drift and
-// the forces, and drifting just ahead of them costs more than it saves
-// (perf/results/fused-pass-*.md). tests/test_threads.cpp runs 9000 grains to
-// cover drifting ahead: keep this below that.
+// Drifting just ahead of the forces pays from drift_ahead_from_grains grains
+// on: below, the state stays in the cache between a drift-first loop and the
+// forces, and drifting ahead cost more than it saved (damper 0.93x,
+// perf/results/fused-pass-*.md); tests/test_threads.cpp runs 9000 grains to
+// cover drifting ahead, so keep this below that. And it pays while the
+// lookahead spans at most drift_ahead_window_grains grains (about 1 MB of
+// state): beyond, the drifted grains leave the cache before their forces are
+// evaluated, and the two interleaved streams measured slower (dense bed at
+// N = 1e6, a lookahead of 1e4 grains: 83 against 55 ns per particle-step).
 inline constexpr std::int64_t drift_ahead_from_grains = 8192;
+inline constexpr std::int64_t drift_ahead_window_grains = 4096;
 
 // x += dt (v + dt/2 a), v += dt a, spin likewise, for the grains of group g;
 // lanes past the last grain stay zero. Returns how many grains end outside
@@ -125,7 +131,9 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
 
   // Drift just ahead of the forces only where it pays (above); and several
   // threads read each other's grains, so all must have drifted first.
-  const bool drift_ahead = in.drift && arrays.count >= drift_ahead_from_grains && !uses_threads<Real>(arrays.count, in.threads);
+  const bool drift_ahead = in.drift && arrays.count >= drift_ahead_from_grains &&
+                           in.lookahead_groups * arrays.group_width <= drift_ahead_window_grains &&
+                           !uses_threads<Real>(arrays.count, in.threads);
   std::int64_t outside_before = 0;
   if (in.drift && !drift_ahead)
     outside_before = over_group_ranges<std::int64_t>(
