@@ -181,7 +181,7 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
       const double dy = drifted(p.y[i], v.y, ay, in.dt) - neighbors.reference_y()[i];
       const double dz = drifted(p.z[i], v.z, az, in.dt) - neighbors.reference_z()[i];
       const double d[3] = {dx, dy, dz};
-      for (int k = 0; k < 3; ++k) low[k] = std::fmin(low[k], d[k]), high[k] = std::fmax(high[k], d[k]);
+      for (int k = 0; k < 3; ++k) low[k] = std::min(low[k], d[k]), high[k] = std::max(high[k], d[k]);
       const double ex = dx - in.shift.x, ey = dy - in.shift.y, ez = dz - in.shift.z;
       report.next_displacement_squared = std::max(report.next_displacement_squared, ex * ex + ey * ey + ez * ez);
     }

@@ -183,7 +183,7 @@ System::DriftBound System::drift_bound(double dt, bool from_build) const {
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3<double> d = displacement(i);
     const double axes[3] = {d.x, d.y, d.z};
-    for (int k = 0; k < 3; ++k) low[k] = std::fmin(low[k], axes[k]), high[k] = std::fmax(high[k], axes[k]);
+    for (int k = 0; k < 3; ++k) low[k] = std::min(low[k], axes[k]), high[k] = std::max(high[k], axes[k]);
   }
   DriftBound bound{0.0, midrange(low, high)};
   for (std::size_t i = 0; i < n; ++i) {
