@@ -61,7 +61,7 @@ struct PassReport {
   ChannelSums sums;
   double next_displacement_squared;  // max |d_i - shift|^2 after the next drift by dt
   Vec3<double> next_shift;           // the midpoint of the d_i's range then, per axis
-  std::int64_t first_outside;           // with the drift: a grain outside the box after it (or not finite), or -1
+  std::int64_t first_outside;        // with the drift: a grain outside the box after it (or not finite), or -1
 };
 
 // One coordinate after the drift, x + dt (v + dt/2 a): the expressions of
