@@ -23,15 +23,18 @@ std::int64_t lattice_side(std::int64_t count) {
   return static_cast<std::int64_t>(std::ceil(std::cbrt(static_cast<double>(count))));
 }
 
-pdem::Vec3<double> lattice_site(std::int64_t k, std::int64_t side, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> jitter(-1e-6, 1e-6);
-  return {(static_cast<double>(k % side) + 0.5) * pitch + jitter(rng),
-          (static_cast<double>((k / side) % side) + 0.5) * pitch + jitter(rng),
-          (static_cast<double>(k / (side * side)) + 0.5) * pitch + jitter(rng)};
+// Site k of a simple cubic lattice of `side` sites a side and the given
+// spacing, displaced by up to `jitter` along each axis.
+pdem::Vec3<double> lattice_site(std::int64_t k, std::int64_t side, double spacing, double jitter,
+                                std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> offset(-jitter, jitter);
+  return {(static_cast<double>(k % side) + 0.5) * spacing + offset(rng),
+          (static_cast<double>((k / side) % side) + 0.5) * spacing + offset(rng),
+          (static_cast<double>(k / (side * side)) + 0.5) * spacing + offset(rng)};
 }
 
-pdem::BoxGeometry lattice_box(std::int64_t side) {
-  const double length = static_cast<double>(side) * pitch + 0.001 * diameter;
+pdem::BoxGeometry lattice_box(std::int64_t side, double spacing) {
+  const double length = static_cast<double>(side) * spacing + 0.001 * diameter;
   return {length, length, length};
 }
 
@@ -43,7 +46,7 @@ void bed_step(benchmark::State& state) {
   }
   pdem::SystemConfig config;
   const std::int64_t side = lattice_side(count);
-  config.box = lattice_box(side);
+  config.box = lattice_box(side, pitch);
   config.gravity = 0.0;
   config.instruction_set = static_cast<pdem::InstructionSet>(state.range(1));
   config.threads = static_cast<int>(state.range(2));
@@ -54,7 +57,7 @@ void bed_step(benchmark::State& state) {
   for (std::int64_t k = 0; k < count; ++k) {
     pdem::ParticleState p;
     p.radius = 0.5 * diameter;
-    p.position = lattice_site(k, side, rng);
+    p.position = lattice_site(k, side, pitch, 1e-6, rng);
     p.velocity = {speed(rng), speed(rng), speed(rng)};
     bed.add_particle(p);
   }
@@ -88,8 +91,7 @@ void free_flight_step(benchmark::State& state) {
   pdem::SystemConfig config;
   const std::int64_t side = lattice_side(count);
   const double spacing = 3.0 * diameter;
-  config.box = {static_cast<double>(side) * spacing, static_cast<double>(side) * spacing,
-                static_cast<double>(side) * spacing};
+  config.box = lattice_box(side, spacing);
   config.gravity = 0.0;
   pdem::System gas(config);
   gas.reserve(static_cast<std::size_t>(count));
@@ -98,9 +100,7 @@ void free_flight_step(benchmark::State& state) {
   for (std::int64_t k = 0; k < count; ++k) {
     pdem::ParticleState p;
     p.radius = 0.5 * diameter;
-    p.position = {(static_cast<double>(k % side) + 0.5) * spacing,
-                  (static_cast<double>((k / side) % side) + 0.5) * spacing,
-                  (static_cast<double>(k / (side * side)) + 0.5) * spacing};
+    p.position = lattice_site(k, side, spacing, 0.0, rng);
     p.velocity = {speed(rng), speed(rng), speed(rng)};
     p.angular_velocity = {1e3 * speed(rng), 0.0, 0.0};
     gas.add_particle(p);
@@ -120,12 +120,12 @@ BENCHMARK(free_flight_step)->ArgName("N")->Arg(250)->Arg(100000)->Unit(benchmark
 void neighbor_list_build(benchmark::State& state) {
   const std::int64_t count = state.range(0);
   const std::int64_t side = lattice_side(count);
-  const pdem::BoxGeometry box = lattice_box(side);
+  const pdem::BoxGeometry box = lattice_box(side, pitch);
   pdem::ParticleArrays particles;
   particles.resize(static_cast<std::size_t>(count));
   std::mt19937_64 rng(2);
   for (std::int64_t k = 0; k < count; ++k) {
-    const pdem::Vec3<double> r = lattice_site(k, side, rng);
+    const pdem::Vec3<double> r = lattice_site(k, side, pitch, 1e-6, rng);
     particles.x[k] = r.x, particles.y[k] = r.y, particles.z[k] = r.z;
     particles.radius[k] = 0.5 * diameter;
     particles.id[k] = static_cast<std::int32_t>(k);
