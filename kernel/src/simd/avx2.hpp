@@ -18,6 +18,10 @@ inline int count(Mask m) { return __builtin_popcount(static_cast<unsigned>(_mm25
 
 struct Real {
   static constexpr int width = 4;
+  // The vector pass takes contact rows one by one (simd_kernels.hpp), and a
+  // gather reads a row's slots where they are.
+  static constexpr bool merges_contact_rows = false;
+  using Index = const std::int32_t*;
   __m256d v;
   Real() = default;
   Real(__m256d x) : v(x) {}

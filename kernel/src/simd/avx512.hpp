@@ -12,22 +12,37 @@ namespace pdem::simd_avx512 {
 struct Mask {
   __mmask8 bits;
   friend Mask operator&(Mask a, Mask b) { return {static_cast<__mmask8>(a.bits & b.bits)}; }
+  friend Mask operator|(Mask a, Mask b) { return {static_cast<__mmask8>(a.bits | b.bits)}; }
 };
+
+// Eight slots, one per lane (merging contact rows blends them).
+struct Index {
+  __m256i v;
+  static Index load(const std::int32_t* p) { return {_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p))}; }
+};
+inline Index select(Mask m, Index if_true, Index if_false) {
+  return {_mm512_castsi512_si256(_mm512_mask_blend_epi32(static_cast<__mmask16>(m.bits),
+                                                         _mm512_castsi256_si512(if_false.v),
+                                                         _mm512_castsi256_si512(if_true.v)))};
+}
 inline Mask and_not(Mask a, Mask b) { return {static_cast<__mmask8>(a.bits & ~b.bits)}; }  // a and not b
 inline int count(Mask m) { return __builtin_popcount(m.bits); }
 
 struct Real {
   static constexpr int width = 8;
+  // The vector pass merges contact rows (simd_kernels.hpp), their slots held in an Index.
+  static constexpr bool merges_contact_rows = true;
+  using Index = simd_avx512::Index;
   __m512d v;
   Real() = default;
   Real(__m512d x) : v(x) {}
   explicit Real(double x) : v(_mm512_set1_pd(x)) {}
-  static Real gather(const double* base, const std::int32_t* index) {
+  static Real gather(const double* base, Index index) {
     // The masked form with a defined source (the plain one trips GCC 12's
     // maybe-uninitialized warning).
-    return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xff,
-                                    _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index)), base, 8);
+    return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xff, index.v, base, 8);
   }
+  static Real gather(const double* base, const std::int32_t* index) { return gather(base, Index::load(index)); }
   static Real load(const double* p) { return _mm512_loadu_pd(p); }
   static Real load_int32(const std::int32_t* p) {
     return _mm512_cvtepi32_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
