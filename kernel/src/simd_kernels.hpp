@@ -3,7 +3,8 @@
 // list's groups (neighbor_list.hpp): the grains of a group are loaded
 // contiguously, and row s of the group gives each lane its s-th neighbour,
 // whose data is gathered from the structure-of-arrays; lanes past their
-// grain's neighbour count, and non-contacts, are masked off. The contact law
+// grain's neighbour count, and non-contacts, are masked off (with AVX-512,
+// contact rows that touch in disjoint lanes are merged first). The contact law
 // is contact_law.hpp, the same expressions as the scalar kernel. Then, still
 // in registers, the six walls, the half-kick, the ledger's sums and the list
 // criterion for the next drift: no sum across lanes until the end of a
@@ -197,12 +198,14 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
 
         // With AVX-512, contact rows whose touching lanes are disjoint are
         // merged in registers into one row for the law, which then runs once
-        // for several of them (dense bed: 1.13x to 1.21x). A lane never holds
+        // for several of them (dense bed: 1.18x to 1.22x, perf/results/
+        // merged-contact-rows-*.md; the damper unchanged). A lane never holds
         // two contacts at once, so each lane still adds its forces in the
         // list's order, and the result is the same as row by row. The merged
         // row waits until a row collides with it; a pass past the last row
         // flushes it, so that the law is written, and compiled, once.
-        // (With AVX2's sixteen registers the merged row cost more than it saved.)
+        // (With AVX2's sixteen registers the merged row cost more than it saved:
+        // dense bed 0.91x.)
         constexpr bool merge = Real::merges_contact_rows;
         const std::int32_t* row = a.entries + a.group_offsets[g] + part;
         const std::int32_t rows = a.group_rows[g];
@@ -250,38 +253,38 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
             index = row;
           }
           in_contact = true;
-            // Lanes without a contact get a harmless unit distance and zero overlap.
-              const Real inverse_distance = inverse_sqrt(select(touching, distance_squared, one));
-              const Real distance = select(touching, distance_squared, one) * inverse_distance;
-              const V normal = inverse_distance * separation;
-              const Real overlap = select(touching, radius_i + radius_j - distance, zero);
-              V contact_velocity{zero, zero, zero};
-              if constexpr (NormalDamping || Tangential)
-                contact_velocity = vi - V{Real::gather(a.vx, index), Real::gather(a.vy, index), Real::gather(a.vz, index)};
-              Real arm_i = radius_i;
-              if constexpr (Tangential) {
-                // The spin term is normal to n: it matters only to the tangential force.
-                arm_i = radius_i - arm_fraction * overlap;
-                const Real arm_j = radius_j - arm_fraction * overlap;
-                const V wj{Real::gather(a.wx, index), Real::gather(a.wy, index), Real::gather(a.wz, index)};
-                contact_velocity = contact_velocity - cross(arm_i * wi + arm_j * wj, normal);
-              }
-              const auto c = contact_response<Real, NormalDamping, Tangential>(law, overlap, normal, contact_velocity);
-              const Real normal_force = select(touching, c.normal_force, zero);
-              force = force + normal_force * normal;
-              if constexpr (Tangential) {
-                const V tangential{select(touching, c.tangential_force.x, zero),
-                                   select(touching, c.tangential_force.y, zero),
-                                   select(touching, c.tangential_force.z, zero)};
-                force = force + tangential;
-                grain_torque = grain_torque - arm_i * cross(normal, tangential);
-                friction = friction + tangential;
-              }
-              if constexpr (NormalDamping && Ledger)
-                collision = collision + (normal_force - select(touching, c.elastic_force, zero)) * normal;
-              // Each pair is visited from both sides: each visit books half its energy.
-              energy = energy + Real(0.5) * select(touching, c.elastic_energy, zero);
-              excess = fmax(excess, select(touching, overlap - overlap_limit * fmin(radius_i, radius_j), zero));
+          // Lanes without a contact get a harmless unit distance and zero overlap.
+          const Real inverse_distance = inverse_sqrt(select(touching, distance_squared, one));
+          const Real distance = select(touching, distance_squared, one) * inverse_distance;
+          const V normal = inverse_distance * separation;
+          const Real overlap = select(touching, radius_i + radius_j - distance, zero);
+          V contact_velocity{zero, zero, zero};
+          if constexpr (NormalDamping || Tangential)
+            contact_velocity = vi - V{Real::gather(a.vx, index), Real::gather(a.vy, index), Real::gather(a.vz, index)};
+          Real arm_i = radius_i;
+          if constexpr (Tangential) {
+            // The spin term is normal to n: it matters only to the tangential force.
+            arm_i = radius_i - arm_fraction * overlap;
+            const Real arm_j = radius_j - arm_fraction * overlap;
+            const V wj{Real::gather(a.wx, index), Real::gather(a.wy, index), Real::gather(a.wz, index)};
+            contact_velocity = contact_velocity - cross(arm_i * wi + arm_j * wj, normal);
+          }
+          const auto c = contact_response<Real, NormalDamping, Tangential>(law, overlap, normal, contact_velocity);
+          const Real normal_force = select(touching, c.normal_force, zero);
+          force = force + normal_force * normal;
+          if constexpr (Tangential) {
+            const V tangential{select(touching, c.tangential_force.x, zero),
+                               select(touching, c.tangential_force.y, zero),
+                               select(touching, c.tangential_force.z, zero)};
+            force = force + tangential;
+            grain_torque = grain_torque - arm_i * cross(normal, tangential);
+            friction = friction + tangential;
+          }
+          if constexpr (NormalDamping && Ledger)
+            collision = collision + (normal_force - select(touching, c.elastic_force, zero)) * normal;
+          // Each pair is visited from both sides: each visit books half its energy.
+          energy = energy + Real(0.5) * select(touching, c.elastic_energy, zero);
+          excess = fmax(excess, select(touching, overlap - overlap_limit * fmin(radius_i, radius_j), zero));
         }
 
         V torque = grain_torque, wall_collision{zero, zero, zero}, wall_friction{zero, zero, zero};
