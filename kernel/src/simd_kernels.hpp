@@ -248,7 +248,6 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
             std::swap(distance_squared, merged_distance_squared), std::swap(radius_j, merged_radius_j);
             index = merged_index;
             if (!last) merged_index = Real::Index::load(row);
-            if (none(touching)) continue;
           } else {
             index = row;
           }
