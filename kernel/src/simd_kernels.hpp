@@ -199,13 +199,13 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         // With AVX-512, contact rows whose touching lanes are disjoint are
         // merged in registers into one row for the law, which then runs once
         // for several of them (dense bed: 1.18x to 1.22x, perf/results/
-        // merged-contact-rows-*.md; the damper unchanged). A lane never holds
-        // two contacts at once, so each lane still adds its forces in the
-        // list's order, and the result is the same as row by row. The merged
+        // merged-contact-rows-*.md; the damper unchanged). The merged row
+        // never holds two contacts in one lane, so each lane still adds its
+        // forces in the list's order, and the result is the same as row by row. The merged
         // row waits until a row collides with it; a pass past the last row
         // flushes it, so that the law is written, and compiled, once.
         // (With AVX2's sixteen registers the merged row cost more than it saved:
-        // dense bed 0.91x.)
+        // dense bed 0.91x in a probe of 3 alternating rounds.)
         constexpr bool merge = Real::merges_contact_rows;
         const std::int32_t* row = a.entries + a.group_offsets[g] + part;
         const std::int32_t rows = a.group_rows[g];
