@@ -97,6 +97,35 @@ void check_all_instances(InstructionSet set) {
 TEST(VectorKernels, Avx512AgreesWithScalarKernel) { check_all_instances(InstructionSet::avx512); }
 TEST(VectorKernels, Avx2AgreesWithScalarKernel) { check_all_instances(InstructionSet::avx2); }
 
+// Two grains touching in mid-air and a third resting on the floor, far from
+// them: three contacts (the pair from both sides, and the floor). The scalar
+// kernel runs the law once per contact; a vector kernel once for the pair's
+// row, where both grains sit in lanes of one register, and once for the floor.
+TEST(VectorKernels, ContactLawCountsItsEvaluationsAndContacts) {
+  for (const InstructionSet set : {InstructionSet::scalar, InstructionSet::avx2, InstructionSet::avx512}) {
+    if (!pdem::instruction_set_supported(set)) continue;
+    pdem::SystemConfig config;
+    config.box = {0.1, 0.1, 0.1};
+    config.gravity = 0.0;
+    config.instruction_set = set;
+    pdem::System system(config);
+    pdem::ParticleState p;  // radius 3 mm
+    p.position = {0.05, 0.05, 0.05};
+    system.add_particle(p);
+    p.position = {0.05, 0.05, 0.05 + 0.00599};
+    system.add_particle(p);
+    p.position = {0.01, 0.01, 0.00299};
+    system.add_particle(p);
+    system.step(1e-7);  // the first step also evaluates the forces at the start
+    const pdem::ContactLawCounts before = system.contact_law_counts();
+    system.step(1e-7);
+    const pdem::ContactLawCounts& after = system.contact_law_counts();
+    EXPECT_EQ(after.contacts - before.contacts, 3) << pdem::instruction_set_name(set);
+    EXPECT_EQ(after.evaluations - before.evaluations, set == InstructionSet::scalar ? 3 : 2)
+        << pdem::instruction_set_name(set);
+  }
+}
+
 TEST(VectorKernels, AutomaticPicksTheWidestSupportedSet) {
   const pdem::System system{pdem::SystemConfig{}};
   EXPECT_EQ(system.instruction_set(), pdem::detect_instruction_set());

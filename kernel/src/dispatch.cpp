@@ -47,6 +47,7 @@ void pass_vector(const KernelInput& in, const NeighborList& list, ParticleArrays
     load.power = load.force.z * in.floor_vz;  // the walls move along z
   }
   result.overlap_limit_slot = static_cast<std::int32_t>(t.excess_slot);
+  result.law = {t.law_evaluations, t.law_contacts};
   auto channels = [](const double (&c)[4]) { return ChannelWork{c[0], c[1], c[2], c[3]}; };
   report.sums = {channels(t.channel[0]), channels(t.channel[1]), channels(t.channel[2])};
   report.next_displacement_squared = t.next_displacement_squared;
@@ -91,6 +92,14 @@ const char* instruction_set_name(InstructionSet set) {
     case InstructionSet::avx512: return "avx512";
   }
   return "unknown";
+}
+
+int instruction_set_lanes(InstructionSet set) {
+  switch (set) {
+    case InstructionSet::avx512: return 8;
+    case InstructionSet::avx2: return 4;
+    default: return 1;
+  }
 }
 
 StepPass select_step_pass(const ContactParameters& law, bool ledger, bool specialize, InstructionSet set) {

@@ -98,6 +98,7 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
         contact_velocity = contact_velocity - cross(arm_i * wi + arm_j * Vec3<double>{p.wx[j], p.wy[j], p.wz[j]}, normal);
       }
       const auto c = contact_response<double, NormalDamping, Tangential>(law, overlap, normal, contact_velocity);
+      ++result.law.evaluations, ++result.law.contacts;
       force = force + c.normal_force * normal;
       if constexpr (Tangential) {
         force = force + c.tangential_force;
@@ -120,6 +121,7 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
       Vec3<double> contact_velocity = vi - wall_velocity;
       if constexpr (Tangential) contact_velocity = contact_velocity - arm * cross(wi, plane.normal);
       const auto c = contact_response<double, NormalDamping, Tangential>(law, overlap, plane.normal, contact_velocity);
+      ++result.law.evaluations, ++result.law.contacts;
       const Vec3<double> wall_force = c.normal_force * plane.normal + c.tangential_force;
       force = force + wall_force;
       if constexpr (Tangential) torque = torque - arm * cross(plane.normal, c.tangential_force);

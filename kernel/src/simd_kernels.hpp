@@ -69,6 +69,7 @@ struct VectorTotals {
   double next_displacement_squared;
   double next_displacement_low[3], next_displacement_high[3];
   std::int64_t outside;  // with the drift: grains outside the box after it (or not finite)
+  std::int64_t law_evaluations, law_contacts;  // ContactLawCounts
 };
 
 // Drifting just ahead of the forces pays from drift_ahead_from_grains grains
@@ -174,6 +175,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     Real channel[3][4];
     for (auto& kind : channel) kind[0] = kind[1] = kind[2] = kind[3] = zero;
     Real worst = zero, worst_slot(-1.0);
+    std::int64_t law_evaluations = 0, law_contacts = 0;
     for (std::int64_t g = first_group; g < last_group; ++g) {
       if (drift_ahead) {
         const std::int64_t needed = g + in.lookahead_groups + 1 < last_group ? g + in.lookahead_groups + 1 : last_group;
@@ -252,6 +254,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
             index = row;
           }
           in_contact = true;
+          ++law_evaluations, law_contacts += count(touching);
           // Lanes without a contact get a harmless unit distance and zero overlap.
           const Real inverse_distance = inverse_sqrt(select(touching, distance_squared, one));
           const Real distance = select(touching, distance_squared, one) * inverse_distance;
@@ -298,6 +301,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
           const auto touching = valid & (overlap_raw > zero);
           if (none(touching)) continue;
           in_contact = true;
+          ++law_evaluations, law_contacts += count(touching);
           const Real overlap = select(touching, overlap_raw, zero);
           const Real arm = radius_i - wall_arm_fraction * overlap;
           const V contact_velocity = (vi - wall_velocity) - arm * cross(wi, n);
@@ -415,6 +419,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     totals.next_displacement_low[1] = smallest(low_y), totals.next_displacement_high[1] = largest(high_y);
     totals.next_displacement_low[2] = smallest(low_z), totals.next_displacement_high[2] = largest(high_z);
     totals.outside = outside;
+    totals.law_evaluations = law_evaluations, totals.law_contacts = law_contacts;
     return totals;
   };
   VectorTotals result = over_group_ranges<VectorTotals>(arrays.groups, arrays.count, in.threads, range,
@@ -439,6 +444,8 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
                                                total.next_displacement_high[k] = part.next_displacement_high[k];
                                            }
                                            total.outside += part.outside;
+                                           total.law_evaluations += part.law_evaluations;
+                                           total.law_contacts += part.law_contacts;
                                            return total;
                                          });
   result.outside += outside_before;

@@ -161,6 +161,8 @@ void System::run_pass(double dt, bool drift, bool kick, PassReport& report) {
   const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, config_.box, floor_z_, floor_vz_,
                           config_.gravity, dt, drift, kick, drift_shift_, config_.threads};
   pass_(input, neighbors_, particles_, latest_, report);
+  law_counts_.evaluations += latest_.law.evaluations;
+  law_counts_.contacts += latest_.law.contacts;
   next_displacement_squared_ = report.next_displacement_squared;
   drift_shift_ = report.next_shift;
   predicted_dt_ = dt;
