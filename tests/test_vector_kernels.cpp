@@ -5,6 +5,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "pdem/instruction_set.hpp"
 #include "random_grains.hpp"
@@ -96,6 +99,110 @@ void check_all_instances(InstructionSet set) {
 
 TEST(VectorKernels, Avx512AgreesWithScalarKernel) { check_all_instances(InstructionSet::avx512); }
 TEST(VectorKernels, Avx2AgreesWithScalarKernel) { check_all_instances(InstructionSet::avx2); }
+
+// Strongly polydisperse grains (radii over up to a factor 4) dropped at random
+// with small overlaps into a small box, a few to 120 of them (part of a group of
+// 8, one group, several), spinning, against a moving floor: a few steps of
+// every kernel against the scalar one, for each law variant and 1 or 2
+// threads. Over a few steps the dynamics does not amplify round-off, so the
+// agreement is close to the rounding of one evaluation.
+TEST(VectorKernels, AgreeWithScalarKernelOnPolydisperseConfigurations) {
+  std::mt19937_64 draw(7);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const int counts[] = {1, 3, 7, 9, 17, 40, 120};
+  int with_contacts = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int count = counts[trial % 7];
+    const double largest = 0.0008 + 0.0012 * uniform(draw), ratio = 1.0 + 3.0 * uniform(draw);
+    pdem::ContactParameters law;
+    switch (trial % 5) {
+      case 1: law.gamma_t = 0.0; break;
+      case 2: law.gamma_n = 0.0; break;
+      case 3: law.torque_arm = pdem::TorqueArm::contact_point, law.clamp = false; break;
+      case 4: law.mu = 0.0; break;
+    }
+    pdem::SystemConfig config;
+    config.box = {0.012, 0.01, 0.015};
+    config.contact = law;
+    // Grains placed one by one where they overlap no other by more than 0.4 %
+    // of the smaller radius (walls by up to 0.5 % of the radius); most of them
+    // touching an earlier one.
+    std::vector<pdem::ParticleState> grains;
+    for (int tries = 0; static_cast<int>(grains.size()) < count && tries < 20000; ++tries) {
+      pdem::ParticleState p;
+      p.radius = largest / ratio + (largest - largest / ratio) * uniform(draw);
+      p.mass = 7800.0 * 4.0 / 3.0 * std::numbers::pi * p.radius * p.radius * p.radius;
+      const auto coordinate = [&](double length) { return 0.995 * p.radius + uniform(draw) * (length - 1.99 * p.radius); };
+      p.position = {coordinate(config.box.length_x), coordinate(config.box.length_y), coordinate(config.box.height)};
+      if (!grains.empty() && uniform(draw) < 0.8) {
+        // Most grains are placed touching an earlier one, in a random direction.
+        const auto& q = grains[static_cast<std::size_t>(uniform(draw) * static_cast<double>(grains.size()))];
+        pdem::Vec3<double> direction{gauss(draw), gauss(draw), gauss(draw)};
+        direction = (1.0 / std::sqrt(dot(direction, direction))) * direction;
+        const double overlap = 0.003 * std::min(p.radius, q.radius) * uniform(draw);
+        p.position = q.position + (p.radius + q.radius - overlap) * direction;
+        const auto inside = [&](double x, double length) { return x > 0.995 * p.radius && x < length - 0.995 * p.radius; };
+        if (!inside(p.position.x, config.box.length_x) || !inside(p.position.y, config.box.length_y) ||
+            !inside(p.position.z, config.box.height))
+          continue;
+      }
+      bool overlaps = false;
+      for (const auto& q : grains) {
+        const auto d = p.position - q.position;
+        overlaps = overlaps || p.radius + q.radius - std::sqrt(dot(d, d)) > 0.004 * std::min(p.radius, q.radius);
+      }
+      if (overlaps) continue;
+      p.velocity = {0.3 * gauss(draw), 0.3 * gauss(draw), 0.3 * gauss(draw)};
+      p.angular_velocity = {100.0 * gauss(draw), 100.0 * gauss(draw), 100.0 * gauss(draw)};
+      grains.push_back(p);
+    }
+    const int steps = 1 + trial % 6, threads = 1 + trial % 2;
+    const double floor_speed = trial % 3 == 0 ? 0.5 : 0.0;
+    auto run = [&](InstructionSet set) {
+      pdem::SystemConfig c = config;
+      c.instruction_set = set;
+      c.threads = set == InstructionSet::scalar ? 1 : threads;
+      pdem::System system(c);
+      for (const auto& p : grains) system.add_particle(p);
+      for (int k = 1; k <= steps; ++k) system.step(1e-7, -floor_speed * k * 1e-7, -floor_speed);
+      Snapshot out;
+      out.ledger = system.ledger();
+      out.grains = pdem::testing::grain_states(system);
+      out.walls = system.wall_loads();
+      for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) {
+        out.force.push_back(system.contact_force(id));
+        out.torque.push_back(system.contact_torque(id));
+      }
+      return out;
+    };
+    const Snapshot scalar = run(InstructionSet::scalar);
+    double force_scale = 0.0, torque_scale = 0.0;
+    for (std::size_t i = 0; i < scalar.force.size(); ++i)
+      force_scale = std::max(force_scale, norm(scalar.force[i])), torque_scale = std::max(torque_scale, norm(scalar.torque[i]));
+    with_contacts += force_scale > 0.0;
+    for (const InstructionSet set : {InstructionSet::avx2, InstructionSet::avx512}) {
+      if (!pdem::instruction_set_supported(set)) continue;
+      const Snapshot vector = run(set);
+      const std::string what = std::string(pdem::instruction_set_name(set)) + ", trial " + std::to_string(trial);
+      ASSERT_EQ(vector.force.size(), scalar.force.size()) << what;
+      for (std::size_t i = 0; i < scalar.force.size(); ++i) {
+        // A few roundings of the force's own size, over a few steps.
+        EXPECT_LE(norm(scalar.force[i] - vector.force[i]), 1e-11 * force_scale) << what << ", grain " << i;
+        EXPECT_LE(norm(scalar.torque[i] - vector.torque[i]), 1e-11 * torque_scale) << what << ", grain " << i;
+        EXPECT_LE(norm(scalar.grains[i].position - vector.grains[i].position), 1e-16) << what << ", grain " << i;
+      }
+      const double scale = 1e-10 * scalar.ledger.throughput();
+      EXPECT_NEAR(scalar.ledger.collision_grain, vector.ledger.collision_grain, scale) << what;
+      EXPECT_NEAR(scalar.ledger.collision_wall, vector.ledger.collision_wall, scale) << what;
+      EXPECT_NEAR(scalar.ledger.friction_grain, vector.ledger.friction_grain, scale) << what;
+      EXPECT_NEAR(scalar.ledger.friction_wall, vector.ledger.friction_wall, scale) << what;
+      EXPECT_NEAR(scalar.ledger.wall_work, vector.ledger.wall_work, scale) << what;
+    }
+  }
+  // The test means something only where grains touch.
+  EXPECT_GE(with_contacts, 20);
+}
 
 // Two grains touching in mid-air and a third resting on the floor, far from
 // them: three contacts (the pair from both sides, and the floor). The scalar
