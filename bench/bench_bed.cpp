@@ -65,11 +65,12 @@ void bed_step(benchmark::State& state) {
   for (int warm = 0; warm < 20; ++warm) bed.step(dt);
   const pdem::ContactLawCounts law_before = bed.contact_law_counts();
   for (auto _ : state) bed.step(dt);
-  const pdem::ContactLawCounts& law_after = bed.contact_law_counts();
+  const pdem::ContactLawCounts law_after = bed.contact_law_counts();
   // The share of the contact law's vector lanes that held a contact, over the timed steps.
-  state.counters["law_lane_fill"] = static_cast<double>(law_after.contacts - law_before.contacts) /
-                                    (static_cast<double>(law_after.evaluations - law_before.evaluations) *
-                                     pdem::instruction_set_lanes(bed.instruction_set()));
+  if (law_after.evaluations > law_before.evaluations)
+    state.counters["law_lane_fill"] = static_cast<double>(law_after.contacts - law_before.contacts) /
+                                      (static_cast<double>(law_after.evaluations - law_before.evaluations) *
+                                       pdem::instruction_set_lanes(bed.instruction_set()));
   const auto n = static_cast<double>(count);
   state.counters["contacts_per_grain"] = 2.0 * static_cast<double>(bed.contacts().size()) / n;
   state.counters["list_lane_fill"] = static_cast<double>(bed.neighbor_list_entries()) /

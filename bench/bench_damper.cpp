@@ -27,14 +27,18 @@ void damper_step(benchmark::State& state) {
   for (std::int64_t k = 0; k < 3 * damper.steps_per_cycle(); ++k) damper.step();
   const pdem::ContactLawCounts law_before = damper.grains().contact_law_counts();
   for (auto _ : state) damper.step();
-  const pdem::ContactLawCounts& law_after = damper.grains().contact_law_counts();
+  const pdem::ContactLawCounts law_after = damper.grains().contact_law_counts();
   const auto law_evaluations = static_cast<double>(law_after.evaluations - law_before.evaluations);
   const auto law_contacts = static_cast<double>(law_after.contacts - law_before.contacts);
-  // Per step, over the timed steps: the contact law's evaluations, and the share
-  // of their lanes that held a contact (grain-grain, both sides, and grain-wall).
+  // Per step, over the timed steps: the contact law's evaluations and the
+  // contacts they served (grain-grain, both sides, and grain-wall), and the
+  // share of their lanes that held a contact. The counts depend on the part of
+  // the drive cycle that the timed steps cover.
   state.counters["law_evaluations"] = law_evaluations / static_cast<double>(state.iterations());
-  state.counters["law_lane_fill"] =
-      law_contacts / (law_evaluations * pdem::instruction_set_lanes(damper.grains().instruction_set()));
+  state.counters["law_contacts"] = law_contacts / static_cast<double>(state.iterations());
+  if (law_evaluations > 0)
+    state.counters["law_lane_fill"] =
+        law_contacts / (law_evaluations * pdem::instruction_set_lanes(damper.grains().instruction_set()));
   const double grains = static_cast<double>(scene.grains.count);
   state.counters["time_per_particle_step"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * grains, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);

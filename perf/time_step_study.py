@@ -21,6 +21,7 @@ import subprocess
 import sys
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
+
 def machine():
     """The processor's model name and the core count, as perf/run_benchmarks.sh reports them."""
     try:
@@ -36,10 +37,16 @@ def run_point(pdem, scene, frequency, dt, seed):
     command = [str(pdem), "run", str(scene), "--f", str(frequency), "--json", "--set", f"grains.seed={seed}"]
     if dt is not None:
         command += ["--set", f"run.dt={dt!r}"]
-    done = subprocess.run(command, capture_output=True, text=True)
+    try:
+        done = subprocess.run(command, capture_output=True, text=True, timeout=3600)
+    except (OSError, subprocess.TimeoutExpired) as error:
+        return {"error": str(error)}
     if done.returncode != 0:
         return {"error": done.stderr.strip().splitlines()[-1] if done.stderr.strip() else f"exit {done.returncode}"}
-    return json.loads(done.stdout)["points"][0]
+    try:
+        return json.loads(done.stdout)["points"][0]
+    except (ValueError, KeyError, IndexError) as error:
+        return {"error": f"unreadable output ({error})"}
 
 
 def main():
@@ -74,12 +81,13 @@ def main():
     if not reference:
         sys.exit("time_step_study: every run at the smallest time step failed")
     z_ref = mean(reference, "z_amp")
-    # Collisional and frictional losses per cycle (each includes its wall part).
-    dissipated = lambda p: p["E_coll"] + p["E_fric"]
+    def dissipated(p):
+        """Collisional and frictional losses per cycle (each includes its wall part)."""
+        return p["E_coll"] + p["E_fric"]
     d_ref = statistics.mean(dissipated(p) for p in reference)
 
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-    commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"], capture_output=True,
+    commit = subprocess.run(["git", "-C", str(ROOT), "describe", "--always", "--dirty"], capture_output=True,
                             text=True).stdout.strip() or "unknown"
     lines = [
         f"# Time step against error: `pdem run` of {pathlib.Path(args.scene).name} at {args.f:g} Hz",
@@ -90,24 +98,27 @@ def main():
         f"Automatic time step: {dt_auto * 1e6:.4f} us. Each row: the mean over the seeds {args.seeds} "
         "(the grains' initial lattice jitter), and in brackets the spread (max - min) over them.",
         "Differences are against the smallest time step's mean; they mean something only where they exceed "
-        "the spread between seeds.",
+        "the spread between seeds. The wall time is `wall_s`, the drive phase's (not the setup and settling); "
+        "the residual is over the whole drive, W_base per cycle over the measured cycles.",
         "",
-        "| dt / automatic | dt (us) | wall time per run (s) | z_amp (mm) | z_amp vs smallest dt | "
-        "E_coll + E_fric per cycle (J) | vs smallest dt | abs(ledger residual) / (W_base x cycles) | failed runs |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| dt / automatic | dt (us) | drive cycles | wall time of the drive (s) | z_amp (mm) | z_amp vs smallest dt | "
+        "E_coll + E_fric per cycle (J) | vs smallest dt | abs(ledger residual) / (W_base x cycles) | "
+        "not converged | failed runs |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for factor, good, errors in rows:
+        failures = f"{len(errors)}: {errors[0].replace('|', '/')}" if errors else "0"
         if not good:
-            lines.append(f"| {factor:g} | {factor * dt_auto * 1e6:.3f} | | | | | | | {len(errors)}: {errors[0]} |")
+            lines.append(f"| {factor:g} | {factor * dt_auto * 1e6:.3f} | | | | | | | | | {failures} |")
             continue
         z = [p["z_amp"] * 1e3 for p in good]
         d = [dissipated(p) for p in good]
         residual = statistics.mean(abs(p["ledger_residual"]) / (p["W_base"] * p["cycles"]) for p in good)
         lines.append(
-            f"| {factor:g} | {good[0]['dt'] * 1e6:.3f} | {mean(good, 'wall_s'):.1f} | "
+            f"| {factor:g} | {good[0]['dt'] * 1e6:.3f} | {mean(good, 'cycles'):.1f} | {mean(good, 'wall_s'):.1f} | "
             f"{statistics.mean(z):.3f} ({max(z) - min(z):.3f}) | {statistics.mean(z) / (z_ref * 1e3) - 1:+.2%} | "
             f"{statistics.mean(d):.3f} ({max(d) - min(d):.3f}) | {statistics.mean(d) / d_ref - 1:+.2%} | "
-            f"{residual:.1e} | {len(errors)}{': ' + errors[0] if errors else ''} |")
+            f"{residual:.1e} | {sum(not p['converged'] for p in good)} | {failures} |")
     text = "\n".join(lines) + "\n"
     out = ROOT / "perf" / "results" / f"time-step-{stamp}.md"
     out.write_text(text)

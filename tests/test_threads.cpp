@@ -16,6 +16,7 @@ namespace {
 struct Result {
   std::vector<pdem::ParticleState> grains;
   pdem::EnergyLedger ledger;
+  pdem::ContactLawCounts law;
 };
 
 Result shaken_bed(int threads) {
@@ -25,7 +26,7 @@ Result shaken_bed(int threads) {
   pdem::System system(config);
   pdem::testing::add_random_grains(system, 9000, 0.0025, 6e-4, 1.0, 0.3, 30.0, 4, 0.0, 0.1);
   pdem::testing::shake(system, 300, 2e-7, 0.001, 50);
-  return Result{pdem::testing::grain_states(system), system.ledger()};
+  return Result{pdem::testing::grain_states(system), system.ledger(), system.contact_law_counts()};
 }
 
 TEST(Threads, TwoThreadsReproduceOneThreadExactly) {
@@ -41,6 +42,10 @@ TEST(Threads, TwoThreadsReproduceOneThreadExactly) {
                  a.velocity.x != b.velocity.x || a.angular_velocity.y != b.angular_velocity.y;
   }
   EXPECT_EQ(differing, 0u);
+  // Each thread counts the law's evaluations over its own groups: the same totals.
+  EXPECT_GT(one.law.contacts, 0);
+  EXPECT_EQ(one.law.evaluations, two.law.evaluations);
+  EXPECT_EQ(one.law.contacts, two.law.contacts);
   EXPECT_GT(one.ledger.collision_grain, 0.0);
   EXPECT_NEAR(one.ledger.collision_grain, two.ledger.collision_grain, 1e-12 * one.ledger.collision_grain);
   EXPECT_NEAR(one.ledger.friction_grain, two.ledger.friction_grain, 1e-12 * one.ledger.friction_grain);

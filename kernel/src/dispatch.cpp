@@ -95,7 +95,7 @@ const char* instruction_set_name(InstructionSet set) {
 }
 
 int instruction_set_lanes(InstructionSet set) {
-  switch (set) {
+  switch (set == InstructionSet::automatic ? detect_instruction_set() : set) {
     case InstructionSet::avx512: return 8;
     case InstructionSet::avx2: return 4;
     default: return 1;

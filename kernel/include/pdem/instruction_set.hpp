@@ -15,7 +15,7 @@ enum class InstructionSet {
 InstructionSet detect_instruction_set();
 bool instruction_set_supported(InstructionSet set);
 const char* instruction_set_name(InstructionSet set);
-// Doubles per register: 8, 4, or 1 for the scalar kernel (and automatic).
+// Doubles per register: 8, 4, or 1 for the scalar kernel (automatic: the widest available's).
 int instruction_set_lanes(InstructionSet set);
 
 }  // namespace pdem
