@@ -128,13 +128,13 @@ class System {
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   std::size_t neighbor_list_builds() const { return neighbors_.builds(); }
+  std::size_t neighbor_list_entries() const { return neighbors_.pair_count(); }
+  // Entries as stored for the vector kernel, with each group's padding (>= neighbor_list_entries()).
+  std::size_t neighbor_list_stored_entries() const { return neighbors_.stored_entries(); }
   // The contact law's evaluations and contacts over every force evaluation
   // since construction (force_evaluation.hpp); with instruction_set_lanes(),
   // the share of the vector kernel's lanes that held a contact.
   const ContactLawCounts& contact_law_counts() const { return law_counts_; }
-  std::size_t neighbor_list_entries() const { return neighbors_.pair_count(); }
-  // Entries as stored for the vector kernel, with each group's padding (>= neighbor_list_entries()).
-  std::size_t neighbor_list_stored_entries() const { return neighbors_.stored_entries(); }
   // Heap memory of the particle arrays and the neighbour list, bytes.
   std::size_t memory_bytes() const;
   const SystemConfig& config() const { return config_; }
