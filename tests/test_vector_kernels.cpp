@@ -24,6 +24,20 @@ struct Snapshot {
   pdem::ContactLawCounts law;
 };
 
+// The system's forces and torques at its latest evaluation, its state and its ledger.
+Snapshot snapshot(pdem::System& system) {
+  Snapshot s;
+  s.ledger = system.ledger();
+  s.grains = pdem::testing::grain_states(system);
+  s.walls = system.wall_loads();
+  s.law = system.contact_law_counts();
+  for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) {
+    s.force.push_back(system.contact_force(id));
+    s.torque.push_back(system.contact_torque(id));
+  }
+  return s;
+}
+
 // `count` grains packed so densely that the largest overlap slightly, shaken
 // for 2000 steps; the forces at the end and the ledger over the run.
 Snapshot run(InstructionSet set, const pdem::ContactParameters& law, bool ledger = true, int count = 150) {
@@ -35,15 +49,7 @@ Snapshot run(InstructionSet set, const pdem::ContactParameters& law, bool ledger
   pdem::System system(config);
   pdem::testing::add_random_grains(system, count, 0.0025, 6e-4, 0.998, 0.5, 80.0, 17, 0.0, 0.1);
   pdem::testing::shake(system, 2000, 2e-7, 0.002, 40);
-  Snapshot s;
-  s.ledger = system.ledger();
-  s.grains = pdem::testing::grain_states(system);
-  s.walls = system.wall_loads();
-  for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) {
-    s.force.push_back(system.contact_force(id));
-    s.torque.push_back(system.contact_torque(id));
-  }
-  return s;
+  return snapshot(system);
 }
 
 double norm(const pdem::Vec3<double>& v) { return std::sqrt(dot(v, v)); }
@@ -101,20 +107,59 @@ void check_all_instances(InstructionSet set) {
 TEST(VectorKernels, Avx512AgreesWithScalarKernel) { check_all_instances(InstructionSet::avx512); }
 TEST(VectorKernels, Avx2AgreesWithScalarKernel) { check_all_instances(InstructionSet::avx2); }
 
+// Up to `count` grains of radii uniform in [largest / ratio, largest], placed
+// one by one where they overlap no other by more than 0.4 % of the smaller
+// radius (walls by up to 0.5 % of the radius), most of them touching an
+// earlier one; random velocities and spins.
+std::vector<pdem::ParticleState> polydisperse_cluster(const pdem::BoxGeometry& box, int count, double largest,
+                                                      double ratio, std::mt19937_64& draw) {
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<pdem::ParticleState> grains;
+  for (int tries = 0; static_cast<int>(grains.size()) < count && tries < 20000; ++tries) {
+    pdem::ParticleState p;
+    p.radius = largest / ratio + (largest - largest / ratio) * uniform(draw);
+    p.mass = 7800.0 * 4.0 / 3.0 * std::numbers::pi * p.radius * p.radius * p.radius;
+    const auto coordinate = [&](double length) { return 0.995 * p.radius + uniform(draw) * (length - 1.99 * p.radius); };
+    p.position = {coordinate(box.length_x), coordinate(box.length_y), coordinate(box.height)};
+    if (!grains.empty() && uniform(draw) < 0.8) {
+      // Most grains are placed touching an earlier one, in a random direction.
+      const auto& q = grains[static_cast<std::size_t>(uniform(draw) * static_cast<double>(grains.size()))];
+      pdem::Vec3<double> direction{gauss(draw), gauss(draw), gauss(draw)};
+      direction = (1.0 / std::sqrt(dot(direction, direction))) * direction;
+      const double overlap = 0.003 * std::min(p.radius, q.radius) * uniform(draw);
+      p.position = q.position + (p.radius + q.radius - overlap) * direction;
+      const auto inside = [&](double x, double length) { return x > 0.995 * p.radius && x < length - 0.995 * p.radius; };
+      if (!inside(p.position.x, box.length_x) || !inside(p.position.y, box.length_y) ||
+          !inside(p.position.z, box.height))
+        continue;
+    }
+    bool overlaps = false;
+    for (const auto& q : grains) {
+      const auto d = p.position - q.position;
+      overlaps = overlaps || p.radius + q.radius - std::sqrt(dot(d, d)) > 0.004 * std::min(p.radius, q.radius);
+    }
+    if (overlaps) continue;
+    p.velocity = {0.3 * gauss(draw), 0.3 * gauss(draw), 0.3 * gauss(draw)};
+    p.angular_velocity = {100.0 * gauss(draw), 100.0 * gauss(draw), 100.0 * gauss(draw)};
+    grains.push_back(p);
+  }
+  return grains;
+}
+
 // Strongly polydisperse grains (radii over up to a factor 4) dropped at random
 // with small overlaps into a small box, a few to 120 of them (part of a group of
 // 8, one group, several), spinning, against a moving floor: a few steps of
 // every kernel against the scalar one, for each law variant. Over a few steps
 // the dynamics hardly amplifies round-off; what remains is the cancellation in
 // the overlap R_i + R_j - d of these shallow contacts (a few 1e-3 of R), which
-// leaves forces about 1e-12 apart relative to the largest (measured: 1.1e-12
-// for the force, 1.7e-12 for the torque; the tolerances are 1e-11).
+// leaves forces about 1e-12 apart relative to the largest (measured: 1.4e-12
+// for the force, 2.5e-12 for the torque; the tolerances are 1e-11).
 TEST(VectorKernels, AgreeWithScalarKernelOnPolydisperseConfigurations) {
+  if (!pdem::instruction_set_supported(InstructionSet::avx2)) GTEST_SKIP() << "no vector kernel here";
   std::mt19937_64 draw(7);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
-  std::normal_distribution<double> gauss(0.0, 1.0);
   const int counts[] = {1, 3, 7, 9, 17, 40, 120};
-  if (!pdem::instruction_set_supported(InstructionSet::avx2)) GTEST_SKIP() << "no vector kernel here";
   int with_contacts = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const int count = counts[trial % 7];
@@ -129,38 +174,7 @@ TEST(VectorKernels, AgreeWithScalarKernelOnPolydisperseConfigurations) {
     pdem::SystemConfig config;
     config.box = {0.012, 0.01, 0.015};
     config.contact = law;
-    // Grains placed one by one where they overlap no other by more than 0.4 %
-    // of the smaller radius (walls by up to 0.5 % of the radius); most of them
-    // touching an earlier one.
-    std::vector<pdem::ParticleState> grains;
-    for (int tries = 0; static_cast<int>(grains.size()) < count && tries < 20000; ++tries) {
-      pdem::ParticleState p;
-      p.radius = largest / ratio + (largest - largest / ratio) * uniform(draw);
-      p.mass = 7800.0 * 4.0 / 3.0 * std::numbers::pi * p.radius * p.radius * p.radius;
-      const auto coordinate = [&](double length) { return 0.995 * p.radius + uniform(draw) * (length - 1.99 * p.radius); };
-      p.position = {coordinate(config.box.length_x), coordinate(config.box.length_y), coordinate(config.box.height)};
-      if (!grains.empty() && uniform(draw) < 0.8) {
-        // Most grains are placed touching an earlier one, in a random direction.
-        const auto& q = grains[static_cast<std::size_t>(uniform(draw) * static_cast<double>(grains.size()))];
-        pdem::Vec3<double> direction{gauss(draw), gauss(draw), gauss(draw)};
-        direction = (1.0 / std::sqrt(dot(direction, direction))) * direction;
-        const double overlap = 0.003 * std::min(p.radius, q.radius) * uniform(draw);
-        p.position = q.position + (p.radius + q.radius - overlap) * direction;
-        const auto inside = [&](double x, double length) { return x > 0.995 * p.radius && x < length - 0.995 * p.radius; };
-        if (!inside(p.position.x, config.box.length_x) || !inside(p.position.y, config.box.length_y) ||
-            !inside(p.position.z, config.box.height))
-          continue;
-      }
-      bool overlaps = false;
-      for (const auto& q : grains) {
-        const auto d = p.position - q.position;
-        overlaps = overlaps || p.radius + q.radius - std::sqrt(dot(d, d)) > 0.004 * std::min(p.radius, q.radius);
-      }
-      if (overlaps) continue;
-      p.velocity = {0.3 * gauss(draw), 0.3 * gauss(draw), 0.3 * gauss(draw)};
-      p.angular_velocity = {100.0 * gauss(draw), 100.0 * gauss(draw), 100.0 * gauss(draw)};
-      grains.push_back(p);
-    }
+    const std::vector<pdem::ParticleState> grains = polydisperse_cluster(config.box, count, largest, ratio, draw);
     const int steps = 1 + trial % 6;
     const double floor_speed = trial % 3 == 0 ? 0.5 : 0.0;
     auto run = [&](InstructionSet set) {
@@ -169,16 +183,7 @@ TEST(VectorKernels, AgreeWithScalarKernelOnPolydisperseConfigurations) {
       pdem::System system(c);
       for (const auto& p : grains) system.add_particle(p);
       for (int k = 1; k <= steps; ++k) system.step(1e-7, -floor_speed * k * 1e-7, -floor_speed);
-      Snapshot out;
-      out.ledger = system.ledger();
-      out.grains = pdem::testing::grain_states(system);
-      out.walls = system.wall_loads();
-      out.law = system.contact_law_counts();
-      for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) {
-        out.force.push_back(system.contact_force(id));
-        out.torque.push_back(system.contact_torque(id));
-      }
-      return out;
+      return snapshot(system);
     };
     const Snapshot scalar = run(InstructionSet::scalar);
     double force_scale = 0.0, torque_scale = 0.0;
@@ -191,7 +196,6 @@ TEST(VectorKernels, AgreeWithScalarKernelOnPolydisperseConfigurations) {
       const std::string what = std::string(pdem::instruction_set_name(set)) + ", trial " + std::to_string(trial);
       ASSERT_EQ(vector.force.size(), scalar.force.size()) << what;
       for (std::size_t i = 0; i < scalar.force.size(); ++i) {
-        // A few roundings of the force's own size, over a few steps.
         EXPECT_LE(norm(scalar.force[i] - vector.force[i]), 1e-11 * force_scale) << what << ", grain " << i;
         EXPECT_LE(norm(scalar.torque[i] - vector.torque[i]), 1e-11 * torque_scale) << what << ", grain " << i;
         EXPECT_LE(norm(scalar.grains[i].position - vector.grains[i].position), 1e-16) << what << ", grain " << i;
