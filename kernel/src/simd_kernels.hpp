@@ -77,12 +77,15 @@ struct VectorTotals {
 // forces, and drifting ahead cost more than it saved (damper 0.93x,
 // perf/results/fused-pass-*.md); tests/test_threads.cpp runs 9000 grains to
 // cover drifting ahead, so keep this below that. And it pays while the
-// lookahead spans at most drift_ahead_window_grains grains (about 1 MB of
-// state): beyond, the drifted grains leave the cache before their forces are
-// evaluated, and the two interleaved streams measured slower (dense bed at
-// N = 1e6, a lookahead of 1e4 grains: 83 against 55 ns per particle-step).
+// lookahead spans at most drift_ahead_window_grains grains (about 1.8 MB of
+// state, within this machine's 2 MB second-level cache): the dense bed at
+// N = 1e5, whose list reaches 4424 grains ahead, went from 3.57 to 3.37 ms
+// (5 alternating rounds, perf/results/drift-ahead-window-*.md). Beyond, the
+// drifted grains leave the cache before their forces are evaluated, and the
+// two interleaved streams measured slower (the bed at N = 1e6, a lookahead of
+// 2e4 grains: 90 against 50 ns per particle-step).
 inline constexpr std::int64_t drift_ahead_from_grains = 8192;
-inline constexpr std::int64_t drift_ahead_window_grains = 4096;
+inline constexpr std::int64_t drift_ahead_window_grains = 8192;
 
 // x += dt (v + dt/2 a), v += dt a, spin likewise, for the grains of group g;
 // lanes past the last grain stay zero. Returns how many grains end outside
