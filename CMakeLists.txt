@@ -18,6 +18,12 @@ include(GNUInstallDirs)
 
 # Warnings are part of the code's quality bar; they are kept at zero.
 set(PDEM_WARNINGS -Wall -Wextra -Wpedantic)
+# For code compiled for an instruction set: GCC 12 warns falsely
+# ((maybe-)uninitialized) inside its own AVX-512 intrinsic headers.
+set(PDEM_INTRINSICS_WARNINGS "")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(PDEM_INTRINSICS_WARNINGS "-Wno-maybe-uninitialized;-Wno-uninitialized")
+endif()
 
 add_subdirectory(kernel)
 if(PDEM_BUILD_DRIVER)

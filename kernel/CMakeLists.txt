@@ -18,11 +18,6 @@ find_package(OpenMP REQUIRED)
 target_link_libraries(pdem_kernel PUBLIC OpenMP::OpenMP_CXX)
 target_compile_options(pdem_kernel PRIVATE ${PDEM_WARNINGS})
 # One translation unit per instruction set; dispatch.cpp picks at run time.
-# GCC 12 warns falsely ((maybe-)uninitialized) inside its own AVX-512 intrinsic headers.
-set(PDEM_INTRINSICS_WARNINGS "")
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set(PDEM_INTRINSICS_WARNINGS "-Wno-maybe-uninitialized;-Wno-uninitialized")
-endif()
 set_source_files_properties(src/simd_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;${PDEM_INTRINSICS_WARNINGS}")
 set_source_files_properties(src/simd_kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mfma;${PDEM_INTRINSICS_WARNINGS}")
 if(PDEM_NATIVE)

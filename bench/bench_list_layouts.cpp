@@ -1,0 +1,163 @@
+// Which list layout for the contact forces (the speed issue's first item):
+// the forces and torques alone (the paper's law with every feature; no
+// walls, ledger or integration) on the dense bed of bench_bed.cpp, N = 1e4
+// and 1e5, AVX-512 only (it skips itself elsewhere), with
+//
+//   full (half:0): the kernel's layout (neighbor_list.hpp): every pair stored
+//         for both grains, one grain per lane; a grain's force is complete
+//         when its group is done, and nothing is written to other grains;
+//   half (half:1): each pair once, for its lower slot, in rows that never
+//         name a partner twice (conflict-free), so the partners' forces and
+//         torques are updated by gather, add and masked scatter: half the
+//         law's evaluations and distance tests, and six gathers and six
+//         scatters more per contact row.
+//
+// Both give the same forces (checked before timing). This is a study of the
+// layout, not the kernel, whose step adds walls, kick, ledger and the list
+// criterion in the same pass (which a half list would split in two).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "list_layouts.hpp"
+#include "pdem/instruction_set.hpp"
+#include "pdem/neighbor_list.hpp"
+#include "pdem/particles.hpp"
+
+namespace {
+
+namespace study = pdem::layout_study;
+constexpr int width = pdem::NeighborList::group_width;
+constexpr double diameter = 0.006, pitch = 0.999 * diameter;
+
+struct Bed {
+  pdem::ParticleArrays p;
+  pdem::NeighborList full;
+  std::vector<std::int32_t> half_offsets, half_rows, half_entries;
+  std::vector<std::uint8_t> half_masks;
+  std::int64_t groups = 0;
+};
+
+// The lattice of bench_bed.cpp (each grain touching its six lattice
+// neighbours), with small random displacements, velocities and spins, and its
+// lists.
+void make_bed(std::int64_t count, Bed& bed) {
+  const auto side = static_cast<std::int64_t>(std::ceil(std::cbrt(static_cast<double>(count))));
+  const double length = static_cast<double>(side) * pitch + 0.001 * diameter;
+  bed.p.resize(static_cast<std::size_t>(count));
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> jitter(-1e-6, 1e-6), speed(-1e-3, 1e-3), spin(-1.0, 1.0);
+  const double radius = 0.5 * diameter, mass = 7800.0 * 4.0 / 3.0 * 3.141592653589793 * radius * radius * radius;
+  for (std::int64_t k = 0; k < count; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    bed.p.x[i] = (static_cast<double>(k % side) + 0.5) * pitch + jitter(rng);
+    bed.p.y[i] = (static_cast<double>((k / side) % side) + 0.5) * pitch + jitter(rng);
+    bed.p.z[i] = (static_cast<double>(k / (side * side)) + 0.5) * pitch + jitter(rng);
+    bed.p.vx[i] = speed(rng), bed.p.vy[i] = speed(rng), bed.p.vz[i] = speed(rng);
+    bed.p.wx[i] = spin(rng), bed.p.wy[i] = spin(rng), bed.p.wz[i] = spin(rng);
+    bed.p.radius[i] = radius, bed.p.mass[i] = mass, bed.p.inv_mass[i] = 1.0 / mass;
+    bed.p.inv_inertia[i] = 1.0 / (0.4 * mass * radius * radius);
+    bed.p.id[i] = static_cast<std::int32_t>(k);
+  }
+  bed.full.build(bed.p, {length, length, length}, 0.0, 0.1 * diameter);
+
+  // Each pair for its lower slot, greedily into the first row where the lane
+  // is free and the partner not yet named; a lane without a pair holds its
+  // own slot, masked off.
+  bed.groups = (count + width - 1) / width;
+  for (std::int64_t g = 0; g < bed.groups; ++g) {
+    std::vector<std::array<std::int32_t, width>> rows;
+    std::vector<std::uint8_t> masks;
+    for (int lane = 0; lane < width && g * width + lane < count; ++lane) {
+      const auto i = static_cast<std::size_t>(g * width + lane);
+      for (std::int32_t s = 0; s < bed.full.neighbor_count(i); ++s) {
+        const std::int32_t j = bed.full.neighbor(i, s);
+        if (static_cast<std::size_t>(j) < i) continue;
+        auto names = [&](std::size_t r) {  // does a listed lane of row r name j?
+          for (int l = 0; l < width; ++l)
+            if ((masks[r] >> l & 1u) && rows[r][l] == j) return true;
+          return false;
+        };
+        std::size_t r = 0;
+        while (r < rows.size() && ((masks[r] >> lane & 1u) || names(r))) ++r;
+        if (r == rows.size()) {
+          std::array<std::int32_t, width> own{};
+          for (int l = 0; l < width; ++l) own[l] = static_cast<std::int32_t>(std::min(g * width + l, count - 1));
+          rows.push_back(own), masks.push_back(0);
+        }
+        rows[r][lane] = j, masks[r] = static_cast<std::uint8_t>(masks[r] | 1u << lane);
+      }
+    }
+    bed.half_offsets.push_back(static_cast<std::int32_t>(bed.half_entries.size()));
+    bed.half_rows.push_back(static_cast<std::int32_t>(rows.size()));
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      bed.half_entries.insert(bed.half_entries.end(), rows[r].begin(), rows[r].end());
+      bed.half_masks.push_back(masks[r]);
+    }
+  }
+}
+
+void list_layout_forces(benchmark::State& state) {
+  if (!pdem::instruction_set_supported(pdem::InstructionSet::avx512)) {
+    state.SkipWithError("needs AVX-512");
+    return;
+  }
+  Bed bed;
+  make_bed(state.range(0), bed);
+  const bool half = state.range(1) == 1;
+  const pdem::ParticleArrays& p = bed.p;
+  const study::GrainArrays grains{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
+                                  p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data(), bed.groups};
+  const study::FullList full{bed.full.counts(), bed.full.group_offsets(), bed.full.group_rows(), bed.full.entries()};
+  const study::HalfList half_list{bed.half_offsets.data(), bed.half_rows.data(), bed.half_entries.data(),
+                                  bed.half_masks.data()};
+  const std::int64_t padded = bed.groups * width;
+  const pdem::ContactParameters law;
+  std::vector<double> storage[2][6];
+  study::Forces forces[2];
+  for (int k = 0; k < 2; ++k) {
+    for (auto& a : storage[k]) a.assign(static_cast<std::size_t>(padded), 0.0);
+    forces[k] = {storage[k][0].data(), storage[k][1].data(), storage[k][2].data(),
+                 storage[k][3].data(), storage[k][4].data(), storage[k][5].data()};
+  }
+  // Both layouts give the same forces, to round-off (their sums run in another order).
+  study::forces_full_list(grains, full, law, forces[0]);
+  study::forces_half_list(grains, half_list, law, forces[1], padded);
+  double largest[2] = {0.0, 0.0}, difference[2] = {0.0, 0.0};  // forces, torques
+  for (int c = 0; c < 6; ++c)
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      largest[c / 3] = std::max(largest[c / 3], std::fabs(storage[0][c][i]));
+      difference[c / 3] = std::max(difference[c / 3], std::fabs(storage[0][c][i] - storage[1][c][i]));
+    }
+  if (!(difference[0] <= 1e-10 * largest[0] && difference[1] <= 1e-10 * largest[1])) {
+    state.SkipWithError("the half list's forces differ from the full list's");
+    return;
+  }
+  for (auto _ : state) {
+    if (half)
+      study::forces_half_list(grains, half_list, law, forces[1], padded);
+    else
+      study::forces_full_list(grains, full, law, forces[0]);
+    benchmark::ClobberMemory();
+  }
+  std::int64_t rows = 0;
+  for (std::int64_t g = 0; g < bed.groups; ++g)
+    rows += half ? bed.half_rows[static_cast<std::size_t>(g)] : bed.full.group_rows()[g];
+  state.counters["rows_per_group"] = static_cast<double>(rows) / static_cast<double>(bed.groups);
+  state.counters["force_difference"] = difference[0] / largest[0];
+  state.counters["torque_difference"] = difference[1] / largest[1];
+  state.counters["time_per_particle_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(p.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel(half ? "half list" : "full list");
+}
+BENCHMARK(list_layout_forces)->ArgNames({"N", "half"})->ArgsProduct({{10000, 100000}, {0, 1}})->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

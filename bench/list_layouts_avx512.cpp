@@ -1,0 +1,127 @@
+// The list-layout study's force loops, compiled for AVX-512 (list_layouts.hpp).
+#include <immintrin.h>
+
+#include <algorithm>
+
+#include "list_layouts.hpp"
+#include "simd/avx512.hpp"
+
+namespace pdem::layout_study {
+namespace {
+
+using Real = simd_avx512::Real;
+using Mask = simd_avx512::Mask;
+using Index = simd_avx512::Index;
+using V = Vec3<Real>;
+constexpr int width = Real::width;
+
+struct Contact {
+  V force_on_i, torque_on_i, torque_on_j;
+};
+
+// The law for one row (separation r_i - r_j), in the lanes in contact; the
+// torque arms are the radii (the paper's law).
+inline Contact row_contact(const ContactParameters& law, const V& separation, Real distance_squared, Real radius_i,
+                           Real radius_j, const V& vi, const V& vj, const V& wi, const V& wj, Mask touching) {
+  const Real zero(0.0), one(1.0);
+  const Real inverse_distance = inverse_sqrt(select(touching, distance_squared, one));
+  const Real distance = select(touching, distance_squared, one) * inverse_distance;
+  const V normal = inverse_distance * separation;
+  const Real overlap = select(touching, radius_i + radius_j - distance, zero);
+  const V contact_velocity = (vi - vj) - cross(radius_i * wi + radius_j * wj, normal);
+  const auto c = contact_response<Real, true, true>(law, overlap, normal, contact_velocity);
+  const Real normal_force = select(touching, c.normal_force, zero);
+  const V tangential{select(touching, c.tangential_force.x, zero), select(touching, c.tangential_force.y, zero),
+                     select(touching, c.tangential_force.z, zero)};
+  const V n_cross_t = cross(normal, tangential);
+  return {normal_force * normal + tangential, -(radius_i * n_cross_t), -(radius_j * n_cross_t)};
+}
+
+struct Grain {
+  V r, v, w;
+  Real radius;
+};
+
+inline Grain load_group(const GrainArrays& a, std::int64_t base) {
+  return {V{Real::load(a.x + base), Real::load(a.y + base), Real::load(a.z + base)},
+          V{Real::load(a.vx + base), Real::load(a.vy + base), Real::load(a.vz + base)},
+          V{Real::load(a.wx + base), Real::load(a.wy + base), Real::load(a.wz + base)}, Real::load(a.radius + base)};
+}
+
+inline V gather3(const double* x, const double* y, const double* z, Index index) {
+  return {Real::gather(x, index), Real::gather(y, index), Real::gather(z, index)};
+}
+
+inline void scatter_add(double* base, Index index, Mask mask, Real add) {
+  const Real sum = Real::gather(base, index) + add;
+  _mm512_mask_i32scatter_pd(base, mask.bits, index.v, sum.v, 8);
+}
+
+}  // namespace
+
+void forces_full_list(const GrainArrays& a, const FullList& list, const ContactParameters& law, Forces out) {
+  const Real zero(0.0);
+  for (std::int64_t g = 0; g < a.groups; ++g) {
+    const std::int64_t base = g * width;
+    const Grain i = load_group(a, base);
+    const Real neighbours = Real::load_int32(list.counts + base);
+    V force{zero, zero, zero}, torque{zero, zero, zero};
+    const std::int32_t* row = list.entries + list.offsets[g];
+    for (std::int32_t s = 0; s < list.rows[g]; ++s, row += width) {
+      const Index index = Index::load(row);
+      const V separation = i.r - gather3(a.x, a.y, a.z, index);
+      const Real distance_squared = dot(separation, separation);
+      const Real radius_j = Real::gather(a.radius, index);
+      const Real contact_distance = i.radius + radius_j;
+      const auto touching =
+          (Real(static_cast<double>(s)) < neighbours) & (distance_squared < contact_distance * contact_distance);
+      if (none(touching)) continue;
+      const Contact c = row_contact(law, separation, distance_squared, i.radius, radius_j, i.v,
+                                    gather3(a.vx, a.vy, a.vz, index), i.w, gather3(a.wx, a.wy, a.wz, index), touching);
+      force = force + c.force_on_i, torque = torque + c.torque_on_i;
+    }
+    force.x.store(out.fx + base), force.y.store(out.fy + base), force.z.store(out.fz + base);
+    torque.x.store(out.tx + base), torque.y.store(out.ty + base), torque.z.store(out.tz + base);
+  }
+}
+
+void forces_half_list(const GrainArrays& a, const HalfList& list, const ContactParameters& law, Forces out,
+                      std::int64_t padded_slots) {
+  for (double* f : {out.fx, out.fy, out.fz, out.tx, out.ty, out.tz}) std::fill(f, f + padded_slots, 0.0);
+  const Real zero(0.0);
+  for (std::int64_t g = 0; g < a.groups; ++g) {
+    const std::int64_t base = g * width;
+    const Grain i = load_group(a, base);
+    V force{zero, zero, zero}, torque{zero, zero, zero};
+    const std::int32_t first = list.offsets[g];
+    for (std::int32_t s = 0; s < list.rows[g]; ++s) {
+      const Index index = Index::load(list.entries + first + s * width);
+      const V separation = i.r - gather3(a.x, a.y, a.z, index);
+      const Real distance_squared = dot(separation, separation);
+      const Real radius_j = Real::gather(a.radius, index);
+      const Real contact_distance = i.radius + radius_j;
+      const Mask listed{list.masks[first / width + s]};
+      const auto touching = listed & (distance_squared < contact_distance * contact_distance);
+      if (none(touching)) continue;
+      const Contact c = row_contact(law, separation, distance_squared, i.radius, radius_j, i.v,
+                                    gather3(a.vx, a.vy, a.vz, index), i.w, gather3(a.wx, a.wy, a.wz, index), touching);
+      force = force + c.force_on_i, torque = torque + c.torque_on_i;
+      // The partners, each named once in this row: no two lanes write one slot.
+      scatter_add(out.fx, index, touching, -c.force_on_i.x);
+      scatter_add(out.fy, index, touching, -c.force_on_i.y);
+      scatter_add(out.fz, index, touching, -c.force_on_i.z);
+      scatter_add(out.tx, index, touching, c.torque_on_j.x);
+      scatter_add(out.ty, index, touching, c.torque_on_j.y);
+      scatter_add(out.tz, index, touching, c.torque_on_j.z);
+    }
+    // After the scatters, which earlier groups and this group's own rows made.
+    (Real::load(out.fx + base) + force.x).store(out.fx + base);
+    (Real::load(out.fy + base) + force.y).store(out.fy + base);
+    (Real::load(out.fz + base) + force.z).store(out.fz + base);
+    (Real::load(out.tx + base) + torque.x).store(out.tx + base);
+    (Real::load(out.ty + base) + torque.y).store(out.ty + base);
+    (Real::load(out.tz + base) + torque.z).store(out.tz + base);
+  }
+}
+
+}  // namespace pdem::layout_study
