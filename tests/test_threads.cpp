@@ -1,9 +1,9 @@
 // OpenMP over grains: two threads give the trajectory of one, bit for bit
 // (each grain's force is computed by one thread, from the same data), and the
-// ledger's sums differ only by the order of additions. This also compares the
-// two ways the vector pass drifts: one thread drifts each group just ahead of
-// its forces (9000 grains: above drift_ahead_from_grains), two threads drift
-// every grain first.
+// ledger's sums differ only by the order of additions. Both drift each group
+// just ahead of its forces (9000 grains: above drift_ahead_from_grains); two
+// threads first drift the ends of their ranges, which the other thread reads,
+// so a grain read before its drift would show here.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -12,8 +12,9 @@
 //
 // With the drift, a large system's pass drifts the groups just ahead of the
 // forces (up to the list's lookahead), so that each grain's state passes
-// through the cache once a step; a small one, or several threads, drift
-// everything first.
+// through the cache once a step; a small one drifts everything first. With
+// several threads, each first drifts the ends of its range that the
+// neighbouring ranges read, and waits for the others at a barrier.
 //
 // Included by one translation unit per instruction set, compiled for it. So
 // that no function compiled for a wider instruction set can stand in for a
@@ -135,11 +136,10 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
   using V = Vec3<Real>;
   constexpr int width = Real::width;
 
-  // Drift just ahead of the forces only where it pays (above); and several
-  // threads read each other's grains, so all must have drifted first.
+  // Drift just ahead of the forces only where it pays (above).
   const bool drift_ahead = in.drift && arrays.count >= drift_ahead_from_grains &&
-                           in.lookahead_groups * arrays.group_width <= drift_ahead_window_grains &&
-                           !uses_threads<Real>(arrays.count, in.threads);
+                           in.lookahead_groups * arrays.group_width <= drift_ahead_window_grains;
+  const bool threaded = uses_threads<Real>(arrays.count, in.threads);
   std::int64_t outside_before = 0;
   if (in.drift && !drift_ahead)
     outside_before = over_group_ranges<std::int64_t>(
@@ -159,6 +159,19 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     const GroupArrays a = arrays;
     const Drift<Real, Tangential> drift(in);
     std::int64_t drifted = first_group, outside = 0;  // groups [first_group, drifted) have moved
+    std::int64_t drift_end = last_group;              // and, with threads, from drift_end on
+    if (drift_ahead && threaded) {
+      // A range's forces read grains up to lookahead_groups beyond either end
+      // (the pairs are listed both ways), so the first and last
+      // lookahead_groups of each range are read by its neighbours' ranges:
+      // every thread drifts those before any evaluates a force. All threads
+      // of the team run this; alone, the barrier does nothing.
+      drifted = first_group + in.lookahead_groups < last_group ? first_group + in.lookahead_groups : last_group;
+      drift_end = last_group - in.lookahead_groups > drifted ? last_group - in.lookahead_groups : drifted;
+      for (std::int64_t g = first_group; g < drifted; ++g) outside += drift.group(a, g);
+      for (std::int64_t g = drift_end; g < last_group; ++g) outside += drift.group(a, g);
+#pragma omp barrier
+    }
     const Real dt(in.dt), shift_x(in.shift_x), shift_y(in.shift_y), shift_z(in.shift_z);
     const Real infinity(std::numeric_limits<double>::infinity());
     Real farthest(0.0), low_x = infinity, low_y = infinity, low_z = infinity;
@@ -181,7 +194,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     std::int64_t law_evaluations = 0, law_contacts = 0;
     for (std::int64_t g = first_group; g < last_group; ++g) {
       if (drift_ahead) {
-        const std::int64_t needed = g + in.lookahead_groups + 1 < last_group ? g + in.lookahead_groups + 1 : last_group;
+        const std::int64_t needed = g + in.lookahead_groups + 1 < drift_end ? g + in.lookahead_groups + 1 : drift_end;
         for (; drifted < needed; ++drifted) outside += drift.group(a, drifted);
       }
       for (int part = 0; part < a.group_width; part += width) {
