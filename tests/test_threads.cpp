@@ -1,9 +1,9 @@
-// OpenMP over grains: two threads give the trajectory of one, bit for bit
-// (each grain's force is computed by one thread, from the same data), and the
-// ledger's sums differ only by the order of additions. Both drift each group
-// just ahead of its forces (9000 grains: above drift_ahead_from_grains); two
-// threads first drift the ends of their ranges, which the other thread reads,
-// so a grain read before its drift would show here.
+// OpenMP over grains: two and three threads give the trajectory of one, bit
+// for bit (each grain's force is computed by one thread, from the same data),
+// and the ledger's sums differ only by the order of additions. All drift each
+// group just ahead of its forces (9000 grains: above drift_ahead_from_grains);
+// several threads first drift the ends of their ranges that the other threads
+// read, so a grain read before its drift would show here.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,19 +29,23 @@ Result shaken_bed(int threads) {
   return Result{pdem::testing::grain_states(system), system.ledger(), system.contact_law_counts()};
 }
 
-TEST(Threads, TwoThreadsReproduceOneThreadExactly) {
+TEST(Threads, TwoAndThreeThreadsReproduceOneThreadExactly) {
   if (pdem::detect_instruction_set() == pdem::InstructionSet::scalar)
     GTEST_SKIP() << "the scalar kernel is serial: nothing to compare";
   const Result one = shaken_bed(1), two = shaken_bed(2), again = shaken_bed(2);
+  // Three threads: a middle range, both of whose ends border another range.
+  const Result three = shaken_bed(3);
   ASSERT_EQ(one.grains.size(), 9000u);
-  std::size_t differing = 0;
-  for (std::size_t i = 0; i < one.grains.size(); ++i) {
-    const auto& a = one.grains[i];
-    const auto& b = two.grains[i];
-    differing += a.position.x != b.position.x || a.position.y != b.position.y || a.position.z != b.position.z ||
-                 a.velocity.x != b.velocity.x || a.angular_velocity.y != b.angular_velocity.y;
+  for (const Result* other : {&two, &three}) {
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < one.grains.size(); ++i) {
+      const auto& a = one.grains[i];
+      const auto& b = other->grains[i];
+      differing += a.position.x != b.position.x || a.position.y != b.position.y || a.position.z != b.position.z ||
+                   a.velocity.x != b.velocity.x || a.angular_velocity.y != b.angular_velocity.y;
+    }
+    EXPECT_EQ(differing, 0u) << (other == &two ? "two" : "three") << " threads";
   }
-  EXPECT_EQ(differing, 0u);
   // Each thread counts the law's evaluations over its own groups: the same totals.
   EXPECT_GT(one.law.contacts, 0);
   EXPECT_EQ(one.law.evaluations, two.law.evaluations);

@@ -79,7 +79,8 @@ struct VectorTotals {
 // perf/results/fused-pass-*.md); tests/test_threads.cpp runs 9000 grains to
 // cover drifting ahead, so keep this below that. And it pays while the
 // lookahead spans at most drift_ahead_window_grains grains (about 1.8 MB of
-// state, within this machine's 2 MB second-level cache): the dense bed at
+// state, within this machine's 2 MB second-level cache; on a machine with a
+// smaller one the window may be too wide): the dense bed at
 // N = 1e5, whose list reaches 4424 grains ahead, went from 3.57 to 3.37 ms
 // (5 alternating rounds, perf/results/drift-ahead-window-*.md). Beyond, the
 // drifted grains leave the cache before their forces are evaluated, and the
@@ -139,7 +140,6 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
   // Drift just ahead of the forces only where it pays (above).
   const bool drift_ahead = in.drift && arrays.count >= drift_ahead_from_grains &&
                            in.lookahead_groups * arrays.group_width <= drift_ahead_window_grains;
-  const bool threaded = uses_threads<Real>(arrays.count, in.threads);
   std::int64_t outside_before = 0;
   if (in.drift && !drift_ahead)
     outside_before = over_group_ranges<std::int64_t>(
@@ -160,14 +160,17 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     const Drift<Real, Tangential> drift(in);
     std::int64_t drifted = first_group, outside = 0;  // groups [first_group, drifted) have moved
     std::int64_t drift_end = last_group;              // and, with threads, from drift_end on
-    if (drift_ahead && threaded) {
-      // A range's forces read grains up to lookahead_groups beyond either end
-      // (the pairs are listed both ways), so the first and last
-      // lookahead_groups of each range are read by its neighbours' ranges:
-      // every thread drifts those before any evaluates a force. All threads
-      // of the team run this; alone, the barrier does nothing.
-      drifted = first_group + in.lookahead_groups < last_group ? first_group + in.lookahead_groups : last_group;
-      drift_end = last_group - in.lookahead_groups > drifted ? last_group - in.lookahead_groups : drifted;
+    // In a team of threads (asked of the runtime, so that this and the
+    // barrier hold whoever split the groups): a range's forces read grains up
+    // to lookahead_groups beyond either end (the pairs are listed both ways),
+    // so the first and last lookahead_groups of a range that border another
+    // range are read by it. Every thread drifts those before any evaluates a
+    // force.
+    if (drift_ahead && omp_get_num_threads() > 1) {
+      if (first_group > 0)
+        drifted = first_group + in.lookahead_groups < last_group ? first_group + in.lookahead_groups : last_group;
+      if (last_group < a.groups)
+        drift_end = last_group - in.lookahead_groups > drifted ? last_group - in.lookahead_groups : drifted;
       for (std::int64_t g = first_group; g < drifted; ++g) outside += drift.group(a, g);
       for (std::int64_t g = drift_end; g < last_group; ++g) outside += drift.group(a, g);
 #pragma omp barrier

@@ -52,7 +52,8 @@ class NeighborList {
 
   // The most groups by which a group's neighbours lie ahead of it: a pass
   // that has moved the grains of groups up to g + lookahead_groups() can
-  // evaluate group g's forces.
+  // evaluate group g's forces. The pairs are listed both ways, so no group's
+  // neighbours lie farther behind it either.
   std::int64_t lookahead_groups() const { return lookahead_groups_; }
 
   std::size_t pair_count() const { return pair_count_; }  // entries (twice the pairs)
