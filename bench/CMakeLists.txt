@@ -8,7 +8,6 @@ add_executable(bench_damper bench_damper.cpp)
 target_link_libraries(bench_damper PRIVATE pdem::damper benchmark::benchmark)
 target_compile_options(bench_damper PRIVATE ${PDEM_WARNINGS})
 
-
 # The list-layout study: its force loops are compiled for AVX-512 in their own
 # object, and the benchmark skips itself on processors without.
 add_executable(bench_list_layouts bench_list_layouts.cpp list_layouts_avx512.cpp)

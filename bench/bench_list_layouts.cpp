@@ -3,9 +3,10 @@
 // walls, ledger or integration) on the dense bed of bench_bed.cpp, N = 1e4
 // and 1e5, AVX-512 only (it skips itself elsewhere), with
 //
-//   full (half:0): the kernel's layout (neighbor_list.hpp): every pair stored
-//         for both grains, one grain per lane; a grain's force is complete
-//         when its group is done, and nothing is written to other grains;
+//   full (half:0): the kernel's layout (neighbor_list.hpp) and loop: every
+//         pair stored for both grains, one grain per lane, contact rows merged
+//         as in simd_kernels.hpp; a grain's force is complete when its group
+//         is done, and nothing is written to other grains;
 //   half (half:1): each pair once, for its lower slot, in rows that never
 //         name a partner twice (conflict-free), so the partners' forces and
 //         torques are updated by gather, add and masked scatter: half the
@@ -111,8 +112,9 @@ void list_layout_forces(benchmark::State& state) {
   make_bed(state.range(0), bed);
   const bool half = state.range(1) == 1;
   const pdem::ParticleArrays& p = bed.p;
-  const study::GrainArrays grains{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
-                                  p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data(), bed.groups};
+  const study::GrainArrays grains{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(),     p.vy.data(),
+                                  p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(),     p.radius.data(),
+                                  0.5 * diameter, bed.groups};
   const study::FullList full{bed.full.counts(), bed.full.group_offsets(), bed.full.group_rows(), bed.full.entries()};
   const study::HalfList half_list{bed.half_offsets.data(), bed.half_rows.data(), bed.half_entries.data(),
                                   bed.half_masks.data()};
@@ -125,22 +127,31 @@ void list_layout_forces(benchmark::State& state) {
     forces[k] = {storage[k][0].data(), storage[k][1].data(), storage[k][2].data(),
                  storage[k][3].data(), storage[k][4].data(), storage[k][5].data()};
   }
+  // The half list adds to its outputs: zeroed here, and within the timing.
+  auto half_pass = [&] {
+    for (auto& a : storage[1]) std::fill(a.begin(), a.end(), 0.0);
+    study::forces_half_list(grains, half_list, law, forces[1]);
+  };
   // Both layouts give the same forces, to round-off (their sums run in another order).
   study::forces_full_list(grains, full, law, forces[0]);
-  study::forces_half_list(grains, half_list, law, forces[1], padded);
+  half_pass();
   double largest[2] = {0.0, 0.0}, difference[2] = {0.0, 0.0};  // forces, torques
   for (int c = 0; c < 6; ++c)
     for (std::size_t i = 0; i < p.size(); ++i) {
       largest[c / 3] = std::max(largest[c / 3], std::fabs(storage[0][c][i]));
       difference[c / 3] = std::max(difference[c / 3], std::fabs(storage[0][c][i] - storage[1][c][i]));
     }
+  if (!(largest[0] > 0.0 && largest[1] > 0.0)) {
+    state.SkipWithError("the bed has no contacts: nothing to compare");
+    return;
+  }
   if (!(difference[0] <= 1e-10 * largest[0] && difference[1] <= 1e-10 * largest[1])) {
     state.SkipWithError("the half list's forces differ from the full list's");
     return;
   }
   for (auto _ : state) {
     if (half)
-      study::forces_half_list(grains, half_list, law, forces[1], padded);
+      half_pass();
     else
       study::forces_full_list(grains, full, law, forces[0]);
     benchmark::ClobberMemory();

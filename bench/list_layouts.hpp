@@ -14,6 +14,7 @@ namespace pdem::layout_study {
 
 struct GrainArrays {
   const double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *radius;
+  double largest_radius;
   std::int64_t groups;  // of 8 slots
 };
 
@@ -36,9 +37,9 @@ struct Forces {
 };
 
 // The contact forces and torques on every grain (all of the law's features;
-// no walls), written to `out`.
+// no walls): written to `out` by the full list, added to `out` (zeroed by the
+// caller) by the half list.
 void forces_full_list(const GrainArrays& grains, const FullList& list, const ContactParameters& law, Forces out);
-void forces_half_list(const GrainArrays& grains, const HalfList& list, const ContactParameters& law, Forces out,
-                      std::int64_t padded_slots);
+void forces_half_list(const GrainArrays& grains, const HalfList& list, const ContactParameters& law, Forces out);
 
 }  // namespace pdem::layout_study

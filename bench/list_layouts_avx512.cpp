@@ -1,7 +1,7 @@
 // The list-layout study's force loops, compiled for AVX-512 (list_layouts.hpp).
 #include <immintrin.h>
 
-#include <algorithm>
+#include <utility>
 
 #include "list_layouts.hpp"
 #include "simd/avx512.hpp"
@@ -59,23 +59,60 @@ inline void scatter_add(double* base, Index index, Mask mask, Real add) {
 
 }  // namespace
 
-void forces_full_list(const GrainArrays& a, const FullList& list, const ContactParameters& law, Forces out) {
-  const Real zero(0.0);
+// Both loops work on local copies of their inputs, as the kernel does: the
+// compiler then knows that the stores leave them alone (the grains' arrays
+// hold a double, and so does the law), instead of reloading them after each.
+void forces_full_list(const GrainArrays& grains, const FullList& full, const ContactParameters& contact_law,
+                      Forces out) {
+  const GrainArrays a = grains;
+  const FullList list = full;
+  const ContactParameters law = contact_law;
+  const Real zero(0.0), largest_radius(a.largest_radius);
   for (std::int64_t g = 0; g < a.groups; ++g) {
     const std::int64_t base = g * width;
     const Grain i = load_group(a, base);
     const Real neighbours = Real::load_int32(list.counts + base);
+    const Real reach = i.radius + largest_radius, reach_squared = reach * reach;
     V force{zero, zero, zero}, torque{zero, zero, zero};
+    // As the kernel does (simd_kernels.hpp): contact rows whose touching lanes
+    // are disjoint are merged into one row for the law; the pass past the
+    // last row flushes the merged one.
+    Mask merged{0};
+    Index merged_index{};
+    V merged_separation{zero, zero, zero};
+    Real merged_distance_squared = zero, merged_radius_j = zero;
     const std::int32_t* row = list.entries + list.offsets[g];
-    for (std::int32_t s = 0; s < list.rows[g]; ++s, row += width) {
-      const Index index = Index::load(row);
-      const V separation = i.r - gather3(a.x, a.y, a.z, index);
-      const Real distance_squared = dot(separation, separation);
-      const Real radius_j = Real::gather(a.radius, index);
-      const Real contact_distance = i.radius + radius_j;
-      const auto touching =
-          (Real(static_cast<double>(s)) < neighbours) & (distance_squared < contact_distance * contact_distance);
-      if (none(touching)) continue;
+    const std::int32_t rows = list.rows[g];
+    for (std::int32_t s = 0; s < rows || (s == rows && any(merged)); ++s, row += width) {
+      const bool last = s == rows;
+      Mask touching{0};
+      V separation{zero, zero, zero};
+      Real distance_squared = zero, radius_j = zero;
+      if (!last) {
+        separation = i.r - gather3(a.x, a.y, a.z, Index::load(row));
+        distance_squared = dot(separation, separation);
+        const auto near = (Real(static_cast<double>(s)) < neighbours) & (distance_squared < reach_squared);
+        if (none(near)) continue;
+        radius_j = Real::gather(a.radius, row);
+        const Real contact_distance = i.radius + radius_j;
+        touching = near & (distance_squared < contact_distance * contact_distance);
+        if (none(touching)) continue;
+        if (none(merged & touching)) {
+          merged_index = select(touching, Index::load(row), merged_index);
+          merged_separation = V{select(touching, separation.x, merged_separation.x),
+                                select(touching, separation.y, merged_separation.y),
+                                select(touching, separation.z, merged_separation.z)};
+          merged_distance_squared = select(touching, distance_squared, merged_distance_squared);
+          merged_radius_j = select(touching, radius_j, merged_radius_j);
+          merged = merged | touching;
+          continue;
+        }
+      }
+      // The law takes the merged row; this one (if any) starts the next.
+      std::swap(touching, merged), std::swap(separation, merged_separation);
+      std::swap(distance_squared, merged_distance_squared), std::swap(radius_j, merged_radius_j);
+      const Index index = merged_index;
+      if (!last) merged_index = Index::load(row);
       const Contact c = row_contact(law, separation, distance_squared, i.radius, radius_j, i.v,
                                     gather3(a.vx, a.vy, a.vz, index), i.w, gather3(a.wx, a.wy, a.wz, index), touching);
       force = force + c.force_on_i, torque = torque + c.torque_on_i;
@@ -85,9 +122,11 @@ void forces_full_list(const GrainArrays& a, const FullList& list, const ContactP
   }
 }
 
-void forces_half_list(const GrainArrays& a, const HalfList& list, const ContactParameters& law, Forces out,
-                      std::int64_t padded_slots) {
-  for (double* f : {out.fx, out.fy, out.fz, out.tx, out.ty, out.tz}) std::fill(f, f + padded_slots, 0.0);
+void forces_half_list(const GrainArrays& grains, const HalfList& half, const ContactParameters& contact_law,
+                      Forces out) {
+  const GrainArrays a = grains;
+  const HalfList list = half;
+  const ContactParameters law = contact_law;
   const Real zero(0.0);
   for (std::int64_t g = 0; g < a.groups; ++g) {
     const std::int64_t base = g * width;
