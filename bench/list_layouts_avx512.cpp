@@ -1,9 +1,9 @@
 // The list-layout study's force loops, compiled for AVX-512 (list_layouts.hpp).
 #include <immintrin.h>
 
-#include <utility>
 
 #include "list_layouts.hpp"
+#include "merged_contact_row.hpp"
 #include "simd/avx512.hpp"
 
 namespace pdem::layout_study {
@@ -77,13 +77,10 @@ void forces_full_list(const GrainArrays& grains, const FullList& full, const Con
     // As the kernel does (simd_kernels.hpp): contact rows whose touching lanes
     // are disjoint are merged into one row for the law; the pass past the
     // last row flushes the merged one.
-    Mask merged{0};
-    Index merged_index{};
-    V merged_separation{zero, zero, zero};
-    Real merged_distance_squared = zero, merged_radius_j = zero;
+    MergedContactRow<Real> merged;
     const std::int32_t* row = list.entries + list.offsets[g];
     const std::int32_t rows = list.rows[g];
-    for (std::int32_t s = 0; s < rows || (s == rows && any(merged)); ++s, row += width) {
+    for (std::int32_t s = 0; s < rows || (s == rows && any(merged.lanes)); ++s, row += width) {
       const bool last = s == rows;
       Mask touching{0};
       V separation{zero, zero, zero};
@@ -97,22 +94,14 @@ void forces_full_list(const GrainArrays& grains, const FullList& full, const Con
         const Real contact_distance = i.radius + radius_j;
         touching = near & (distance_squared < contact_distance * contact_distance);
         if (none(touching)) continue;
-        if (none(merged & touching)) {
-          merged_index = select(touching, Index::load(row), merged_index);
-          merged_separation = V{select(touching, separation.x, merged_separation.x),
-                                select(touching, separation.y, merged_separation.y),
-                                select(touching, separation.z, merged_separation.z)};
-          merged_distance_squared = select(touching, distance_squared, merged_distance_squared);
-          merged_radius_j = select(touching, radius_j, merged_radius_j);
-          merged = merged | touching;
+        if (none(merged.lanes & touching)) {
+          merged.take(touching, Index::load(row), separation, distance_squared, radius_j);
           continue;
         }
       }
       // The law takes the merged row; this one (if any) starts the next.
-      std::swap(touching, merged), std::swap(separation, merged_separation);
-      std::swap(distance_squared, merged_distance_squared), std::swap(radius_j, merged_radius_j);
-      const Index index = merged_index;
-      if (!last) merged_index = Index::load(row);
+      Index index{};
+      merged.exchange(touching, index, separation, distance_squared, radius_j, last ? Index{} : Index::load(row));
       const Contact c = row_contact(law, separation, distance_squared, i.radius, radius_j, i.v,
                                     gather3(a.vx, a.vy, a.vz, index), i.w, gather3(a.wx, a.wy, a.wz, index), touching);
       force = force + c.force_on_i, torque = torque + c.torque_on_i;

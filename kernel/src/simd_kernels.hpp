@@ -24,8 +24,8 @@
 
 #include <cstdint>
 #include <limits>
-#include <utility>
 
+#include "merged_contact_row.hpp"
 #include "pdem/contact_law.hpp"
 #include "threading.hpp"
 
@@ -230,11 +230,8 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         constexpr bool merge = Real::merges_contact_rows;
         const std::int32_t* row = a.entries + a.group_offsets[g] + part;
         const std::int32_t rows = a.group_rows[g];
-        auto merged = Real::first(0);  // the merged row's lanes
-        typename Real::Index merged_index{};
-        V merged_separation{zero, zero, zero};
-        Real merged_distance_squared = zero, merged_radius_j = zero;
-        for (std::int32_t s = 0; s < rows || (merge && s == rows && any(merged)); ++s, row += a.group_width) {
+        MergedContactRow<Real> merged;
+        for (std::int32_t s = 0; s < rows || (merge && s == rows && any(merged.lanes)); ++s, row += a.group_width) {
           const bool last = merge && s == rows;
           auto touching = Real::first(0);
           typename Real::Index index{};  // j's slots
@@ -254,21 +251,13 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
             if (none(touching)) continue;
           }
           if constexpr (merge) {
-            if (!last && none(merged & touching)) {
-              merged_index = select(touching, Real::Index::load(row), merged_index);
-              merged_separation = V{select(touching, separation.x, merged_separation.x),
-                                    select(touching, separation.y, merged_separation.y),
-                                    select(touching, separation.z, merged_separation.z)};
-              merged_distance_squared = select(touching, distance_squared, merged_distance_squared);
-              merged_radius_j = select(touching, radius_j, merged_radius_j);
-              merged = merged | touching;
+            if (!last && none(merged.lanes & touching)) {
+              merged.take(touching, Real::Index::load(row), separation, distance_squared, radius_j);
               continue;
             }
             // The law takes the merged row; this one starts the next.
-            std::swap(touching, merged), std::swap(separation, merged_separation);
-            std::swap(distance_squared, merged_distance_squared), std::swap(radius_j, merged_radius_j);
-            index = merged_index;
-            if (!last) merged_index = Real::Index::load(row);
+            merged.exchange(touching, index, separation, distance_squared, radius_j,
+                            last ? typename Real::Index{} : Real::Index::load(row));
           } else {
             index = row;
           }
