@@ -13,6 +13,8 @@ namespace pdem {
 VectorKernel select_avx512_kernel(bool damping, bool tangential, bool ledger);
 VectorKernel select_avx2_kernel(bool damping, bool tangential, bool ledger);
 
+static_assert(group_width == NeighborList::group_width, "the vector pass's group width is the list's");
+
 namespace {
 
 GroupArrays group_arrays(const NeighborList& list, ParticleArrays& p) {

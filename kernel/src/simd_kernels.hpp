@@ -89,6 +89,23 @@ struct VectorTotals {
 inline constexpr std::int64_t drift_ahead_from_grains = 8192;
 inline constexpr std::int64_t drift_ahead_window_grains = 8192;
 
+// The neighbour list's group width (NeighborList::group_width; dispatch.cpp
+// checks that they agree).
+inline constexpr int group_width = 8;
+
+// The grains of a group, as the loops over its vectors see them. Where a
+// group is one vector (AVX-512) the bound is a compile-time constant and the
+// loop vanishes, in a pass that spills (grains in free flight at N = 256:
+// 1.43 against 1.67 us a step; the damper 1.04x to 1.06x). With AVX2's two
+// vectors a group the compiler would unroll the loop and double the pass's
+// code, for no gain resolved from this machine's noise (dense bed at N = 1e4,
+// fastest of 12 rounds: 1.005x), so there the bound stays the list's
+// (perf/results/free-flight-cost-20261213.md).
+template <class Real>
+int group_span(const GroupArrays& a) {
+  return Real::width == group_width ? group_width : a.group_width;
+}
+
 // x += dt (v + dt/2 a), v += dt a, spin likewise, for the grains of group g;
 // lanes past the last grain stay zero. Returns how many grains end outside
 // the box (or not finite).
@@ -101,8 +118,9 @@ struct Drift {
 
   std::int64_t group(const GroupArrays& a, std::int64_t g) const {
     std::int64_t outside = 0;
-    for (int part = 0; part < a.group_width; part += Real::width) {
-      const std::int64_t i = g * a.group_width + part;
+    const int span = group_span<Real>(a);
+    for (int part = 0; part < span; part += Real::width) {
+      const std::int64_t i = g * span + part;
       if (i >= a.count) break;
       const auto valid = Real::first(a.count - i < Real::width ? static_cast<int>(a.count - i) : Real::width);
       const Real inv_mass = Real::load(a.inv_mass + i);
@@ -195,13 +213,14 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     for (auto& kind : channel) kind[0] = kind[1] = kind[2] = kind[3] = zero;
     Real worst = zero, worst_slot(-1.0);
     std::int64_t law_evaluations = 0, law_contacts = 0;
+    const int span = group_span<Real>(a);
     for (std::int64_t g = first_group; g < last_group; ++g) {
       if (drift_ahead) {
         const std::int64_t needed = g + in.lookahead_groups + 1 < drift_end ? g + in.lookahead_groups + 1 : drift_end;
         for (; drifted < needed; ++drifted) outside += drift.group(a, drifted);
       }
-      for (int part = 0; part < a.group_width; part += width) {
-        const std::int64_t base = g * a.group_width + part;
+      for (int part = 0; part < span; part += width) {
+        const std::int64_t base = g * span + part;
         if (base >= a.count) break;
         const auto valid = Real::first(a.count - base < width ? static_cast<int>(a.count - base) : width);
         const V ri{Real::load(a.x + base), Real::load(a.y + base), Real::load(a.z + base)};
@@ -231,7 +250,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         const std::int32_t* row = a.entries + a.group_offsets[g] + part;
         const std::int32_t rows = a.group_rows[g];
         MergedContactRow<Real> merged;
-        for (std::int32_t s = 0; s < rows || (merge && s == rows && any(merged.lanes)); ++s, row += a.group_width) {
+        for (std::int32_t s = 0; s < rows || (merge && s == rows && any(merged.lanes)); ++s, row += span) {
           const bool last = merge && s == rows;
           auto touching = Real::first(0);
           typename Real::Index index{};  // j's slots
