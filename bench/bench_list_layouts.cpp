@@ -1,7 +1,9 @@
 // Which list layout for the contact forces (the speed issue's first item):
-// the forces and torques alone (the paper's law with every feature; no
-// walls, ledger or integration) on the dense bed of bench_bed.cpp, N = 1e4
-// and 1e5, AVX-512 only (it skips itself elsewhere), with
+// the grain-grain forces and torques alone (the paper's law with every
+// feature; no walls, ledger or integration), AVX-512 only (it skips itself
+// elsewhere), on the dense bed of bench_bed.cpp at N = 1e4 and 1e5 and on a
+// snapshot of the paper's damper (N = 250, spring mode, as bench_damper.cpp
+// times it), with
 //
 //   full (half:0): the kernel's layout (neighbor_list.hpp) and loop: every
 //         pair stored for both grains, one grain per lane, contact rows merged
@@ -13,9 +15,11 @@
 //         law's evaluations and distance tests, and six gathers and six
 //         scatters more per contact row.
 //
-// Both give the same forces (checked before timing). This is a study of the
-// layout, not the kernel, whose step adds walls, kick, ledger and the list
-// criterion in the same pass (which a half list would split in two).
+// Both give the same forces (checked before timing). In the damper, where
+// few listed pairs touch, the distance tests are most of the work. This is a
+// study of the layout, not the kernel, whose step adds walls, kick, ledger
+// and the list criterion in the same pass (which a half list would split in
+// two).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -25,6 +29,7 @@
 #include <random>
 #include <vector>
 
+#include "damper.hpp"
 #include "list_layouts.hpp"
 #include "pdem/instruction_set.hpp"
 #include "pdem/neighbor_list.hpp"
@@ -44,32 +49,13 @@ struct Bed {
   std::int64_t groups = 0;
 };
 
-// The lattice of bench_bed.cpp (each grain touching its six lattice
-// neighbours), with small random displacements, velocities and spins, and its
-// lists.
-void make_bed(std::int64_t count, Bed& bed) {
-  const auto side = static_cast<std::int64_t>(std::ceil(std::cbrt(static_cast<double>(count))));
-  const double length = static_cast<double>(side) * pitch + 0.001 * diameter;
-  bed.p.resize(static_cast<std::size_t>(count));
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> jitter(-1e-6, 1e-6), speed(-1e-3, 1e-3), spin(-1.0, 1.0);
-  const double radius = 0.5 * diameter, mass = 7800.0 * 4.0 / 3.0 * 3.141592653589793 * radius * radius * radius;
-  for (std::int64_t k = 0; k < count; ++k) {
-    const auto i = static_cast<std::size_t>(k);
-    bed.p.x[i] = (static_cast<double>(k % side) + 0.5) * pitch + jitter(rng);
-    bed.p.y[i] = (static_cast<double>((k / side) % side) + 0.5) * pitch + jitter(rng);
-    bed.p.z[i] = (static_cast<double>(k / (side * side)) + 0.5) * pitch + jitter(rng);
-    bed.p.vx[i] = speed(rng), bed.p.vy[i] = speed(rng), bed.p.vz[i] = speed(rng);
-    bed.p.wx[i] = spin(rng), bed.p.wy[i] = spin(rng), bed.p.wz[i] = spin(rng);
-    bed.p.radius[i] = radius, bed.p.mass[i] = mass, bed.p.inv_mass[i] = 1.0 / mass;
-    bed.p.inv_inertia[i] = 1.0 / (0.4 * mass * radius * radius);
-    bed.p.id[i] = static_cast<std::int32_t>(k);
-  }
-  bed.full.build(bed.p, {length, length, length}, 0.0, 0.1 * diameter);
-
-  // Each pair for its lower slot, greedily into the first row where the lane
-  // is free and the partner not yet named; a lane without a pair holds its
-  // own slot, masked off.
+// The full list (the kernel's) for grains in a box over a floor at floor_z,
+// and the half list from it: each pair for its lower slot, greedily into the
+// first row where the lane is free and the partner not yet named; a lane
+// without a pair holds its own slot, masked off.
+void build_lists(Bed& bed, const pdem::BoxGeometry& box, double floor_z, double skin) {
+  const auto count = static_cast<std::int64_t>(bed.p.size());
+  bed.full.build(bed.p, box, floor_z, skin);
   bed.groups = (count + width - 1) / width;
   for (std::int64_t g = 0; g < bed.groups; ++g) {
     std::vector<std::array<std::int32_t, width>> rows;
@@ -103,18 +89,71 @@ void make_bed(std::int64_t count, Bed& bed) {
   }
 }
 
-void list_layout_forces(benchmark::State& state) {
-  if (!pdem::instruction_set_supported(pdem::InstructionSet::avx512)) {
-    state.SkipWithError("needs AVX-512");
-    return;
+// The lattice of bench_bed.cpp (each grain touching its six lattice
+// neighbours), with small random displacements, velocities and spins, and its
+// lists.
+void make_bed(std::int64_t count, Bed& bed) {
+  const auto side = static_cast<std::int64_t>(std::ceil(std::cbrt(static_cast<double>(count))));
+  const double length = static_cast<double>(side) * pitch + 0.001 * diameter;
+  bed.p.resize(static_cast<std::size_t>(count));
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> jitter(-1e-6, 1e-6), speed(-1e-3, 1e-3), spin(-1.0, 1.0);
+  const double radius = 0.5 * diameter, mass = 7800.0 * 4.0 / 3.0 * 3.141592653589793 * radius * radius * radius;
+  for (std::int64_t k = 0; k < count; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    bed.p.x[i] = (static_cast<double>(k % side) + 0.5) * pitch + jitter(rng);
+    bed.p.y[i] = (static_cast<double>((k / side) % side) + 0.5) * pitch + jitter(rng);
+    bed.p.z[i] = (static_cast<double>(k / (side * side)) + 0.5) * pitch + jitter(rng);
+    bed.p.vx[i] = speed(rng), bed.p.vy[i] = speed(rng), bed.p.vz[i] = speed(rng);
+    bed.p.wx[i] = spin(rng), bed.p.wy[i] = spin(rng), bed.p.wz[i] = spin(rng);
+    bed.p.radius[i] = radius, bed.p.mass[i] = mass, bed.p.inv_mass[i] = 1.0 / mass;
+    bed.p.inv_inertia[i] = 1.0 / (0.4 * mass * radius * radius);
+    bed.p.id[i] = static_cast<std::int32_t>(k);
   }
-  Bed bed;
-  make_bed(state.range(0), bed);
-  const bool half = state.range(1) == 1;
+  build_lists(bed, {length, length, length}, 0.0, 0.1 * diameter);
+}
+
+// The paper's damper as bench_damper.cpp times it (spring mode, 15 Hz, three
+// drive cycles past the start), then stepped on to the first step with at
+// least ten grain-grain contacts, so that the forces have something to
+// compare; its grains and their lists, with the System's skin.
+void make_damper(Bed& bed) {
+  pdem::damper::Scene scene;
+  pdem::damper::Damper damper(scene);
+  damper.settle();
+  damper.start_drive(15.0);
+  for (std::int64_t k = 0; k < 3 * damper.steps_per_cycle(); ++k) damper.step();
+  auto grain_contacts = [&] {
+    std::int64_t found = 0;
+    for (const pdem::Contact& c : damper.grains().contacts()) found += c.other >= 0 ? 1 : 0;
+    return found;
+  };
+  for (std::int64_t k = 0; k < damper.steps_per_cycle() && grain_contacts() < 10; ++k) damper.step();
+  pdem::System& grains = damper.grains();
+  bed.p.resize(grains.size());
+  double largest_radius = 0.0;
+  for (std::size_t i = 0; i < grains.size(); ++i) {
+    const pdem::ParticleState g = grains.particle(static_cast<std::int32_t>(i));
+    bed.p.x[i] = g.position.x, bed.p.y[i] = g.position.y, bed.p.z[i] = g.position.z;
+    bed.p.vx[i] = g.velocity.x, bed.p.vy[i] = g.velocity.y, bed.p.vz[i] = g.velocity.z;
+    bed.p.wx[i] = g.angular_velocity.x, bed.p.wy[i] = g.angular_velocity.y, bed.p.wz[i] = g.angular_velocity.z;
+    bed.p.radius[i] = g.radius, bed.p.mass[i] = g.mass, bed.p.inv_mass[i] = 1.0 / g.mass;
+    bed.p.inv_inertia[i] = 1.0 / g.inertia;
+    bed.p.id[i] = static_cast<std::int32_t>(i);
+    largest_radius = std::max(largest_radius, g.radius);
+  }
+  const pdem::SystemConfig& config = grains.config();
+  build_lists(bed, config.box, grains.floor_height(), config.skin_fraction * 2.0 * largest_radius);
+}
+
+// Times one layout's forces on a snapshot, after checking that both layouts agree.
+void time_layout(benchmark::State& state, const Bed& bed, bool half) {
   const pdem::ParticleArrays& p = bed.p;
+  double largest_radius = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) largest_radius = std::max(largest_radius, p.radius[i]);
   const study::GrainArrays grains{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(),     p.vy.data(),
                                   p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(),     p.radius.data(),
-                                  0.5 * diameter, bed.groups};
+                                  largest_radius, bed.groups};
   const study::FullList full{bed.full.counts(), bed.full.group_offsets(), bed.full.group_rows(), bed.full.entries()};
   const study::HalfList half_list{bed.half_offsets.data(), bed.half_rows.data(), bed.half_entries.data(),
                                   bed.half_masks.data()};
@@ -142,7 +181,7 @@ void list_layout_forces(benchmark::State& state) {
       difference[c / 3] = std::max(difference[c / 3], std::fabs(storage[0][c][i] - storage[1][c][i]));
     }
   if (!(largest[0] > 0.0 && largest[1] > 0.0)) {
-    state.SkipWithError("the bed has no contacts: nothing to compare");
+    state.SkipWithError("the snapshot has no contacts: nothing to compare");
     return;
   }
   if (!(difference[0] <= 1e-10 * largest[0] && difference[1] <= 1e-10 * largest[1])) {
@@ -156,6 +195,15 @@ void list_layout_forces(benchmark::State& state) {
       study::forces_full_list(grains, full, law, forces[0]);
     benchmark::ClobberMemory();
   }
+  std::int64_t touching_pairs = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::int32_t s = 0; s < bed.full.neighbor_count(i); ++s) {
+      const auto j = static_cast<std::size_t>(bed.full.neighbor(i, s));
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      const double reach = p.radius[i] + p.radius[j];
+      if (j > i && dx * dx + dy * dy + dz * dz < reach * reach) ++touching_pairs;
+    }
+  state.counters["contacts_per_grain"] = 2.0 * static_cast<double>(touching_pairs) / static_cast<double>(p.size());
   std::int64_t rows = 0;
   for (std::int64_t g = 0; g < bed.groups; ++g)
     rows += half ? bed.half_rows[static_cast<std::size_t>(g)] : bed.full.group_rows()[g];
@@ -167,7 +215,28 @@ void list_layout_forces(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.SetLabel(half ? "half list" : "full list");
 }
+
+void list_layout_forces(benchmark::State& state) {
+  if (!pdem::instruction_set_supported(pdem::InstructionSet::avx512)) {
+    state.SkipWithError("needs AVX-512");
+    return;
+  }
+  Bed bed;
+  make_bed(state.range(0), bed);
+  time_layout(state, bed, state.range(1) == 1);
+}
 BENCHMARK(list_layout_forces)->ArgNames({"N", "half"})->ArgsProduct({{10000, 100000}, {0, 1}})->Unit(benchmark::kMillisecond);
+
+void damper_list_layout_forces(benchmark::State& state) {
+  if (!pdem::instruction_set_supported(pdem::InstructionSet::avx512)) {
+    state.SkipWithError("needs AVX-512");
+    return;
+  }
+  Bed bed;
+  make_damper(bed);
+  time_layout(state, bed, state.range(0) == 1);
+}
+BENCHMARK(damper_list_layout_forces)->ArgName("half")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
