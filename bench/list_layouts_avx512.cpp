@@ -116,20 +116,23 @@ void forces_half_list(const GrainArrays& grains, const HalfList& half, const Con
   const GrainArrays a = grains;
   const HalfList list = half;
   const ContactParameters law = contact_law;
-  const Real zero(0.0);
+  const Real zero(0.0), largest_radius(a.largest_radius);
   for (std::int64_t g = 0; g < a.groups; ++g) {
     const std::int64_t base = g * width;
     const Grain i = load_group(a, base);
+    const Real reach = i.radius + largest_radius, reach_squared = reach * reach;
     V force{zero, zero, zero}, torque{zero, zero, zero};
     const std::int32_t first = list.offsets[g];
     for (std::int32_t s = 0; s < list.rows[g]; ++s) {
       const Index index = Index::load(list.entries + first + s * width);
       const V separation = i.r - gather3(a.x, a.y, a.z, index);
       const Real distance_squared = dot(separation, separation);
+      // The largest radius rules most rows out before the radii are gathered, as in the full list.
+      const auto near = Mask{list.masks[first / width + s]} & (distance_squared < reach_squared);
+      if (none(near)) continue;
       const Real radius_j = Real::gather(a.radius, index);
       const Real contact_distance = i.radius + radius_j;
-      const Mask listed{list.masks[first / width + s]};
-      const auto touching = listed & (distance_squared < contact_distance * contact_distance);
+      const auto touching = near & (distance_squared < contact_distance * contact_distance);
       if (none(touching)) continue;
       const Contact c = row_contact(law, separation, distance_squared, i.radius, radius_j, i.v,
                                     gather3(a.vx, a.vy, a.vz, index), i.w, gather3(a.wx, a.wy, a.wz, index), touching);
