@@ -238,6 +238,38 @@ void damper_list_layout_forces(benchmark::State& state) {
 }
 BENCHMARK(damper_list_layout_forces)->ArgName("half")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// On the same snapshot, the full list's distance tests alone (no law): the
+// part of the damper's forces that any full-list kernel pays for its rows.
+void damper_distance_tests(benchmark::State& state) {
+  if (!pdem::instruction_set_supported(pdem::InstructionSet::avx512)) {
+    state.SkipWithError("needs AVX-512");
+    return;
+  }
+  Bed bed;
+  make_damper(bed);
+  const pdem::ParticleArrays& p = bed.p;
+  double largest_radius = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) largest_radius = std::max(largest_radius, p.radius[i]);
+  const study::GrainArrays grains{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),
+                                  p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data(),
+                                  largest_radius, bed.groups};
+  const study::FullList full{bed.full.counts(), bed.full.group_offsets(), bed.full.group_rows(), bed.full.entries()};
+  std::int64_t touching = 0;
+  for (auto _ : state) {
+    touching = study::touching_lanes_full_list(grains, full);
+    benchmark::DoNotOptimize(touching);
+  }
+  std::int64_t rows = 0;
+  for (std::int64_t g = 0; g < bed.groups; ++g) rows += bed.full.group_rows()[g];
+  state.counters["rows"] = static_cast<double>(rows);
+  state.counters["time_per_row"] = benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(rows),
+                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // Both sides of each touching pair.
+  state.counters["touching_lanes"] = static_cast<double>(touching);
+  state.SetLabel("full list");
+}
+BENCHMARK(damper_distance_tests)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -42,4 +42,9 @@ struct Forces {
 void forces_full_list(const GrainArrays& grains, const FullList& list, const ContactParameters& law, Forces out);
 void forces_half_list(const GrainArrays& grains, const HalfList& list, const ContactParameters& law, Forces out);
 
+// The full list's distance tests alone, as the kernel's loop makes them (the
+// neighbours' positions gathered, the largest-radius rule, the radii gathered
+// for the rows that pass it), without the law: the count of touching lanes.
+std::int64_t touching_lanes_full_list(const GrainArrays& grains, const FullList& list);
+
 }  // namespace pdem::layout_study

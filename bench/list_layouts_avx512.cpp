@@ -111,6 +111,30 @@ void forces_full_list(const GrainArrays& grains, const FullList& full, const Con
   }
 }
 
+std::int64_t touching_lanes_full_list(const GrainArrays& grains, const FullList& full) {
+  const GrainArrays a = grains;
+  const FullList list = full;
+  const Real largest_radius(a.largest_radius);
+  std::int64_t touching_lanes = 0;
+  for (std::int64_t g = 0; g < a.groups; ++g) {
+    const std::int64_t base = g * width;
+    const V ri{Real::load(a.x + base), Real::load(a.y + base), Real::load(a.z + base)};
+    const Real radius_i = Real::load(a.radius + base);
+    const Real neighbours = Real::load_int32(list.counts + base);
+    const Real reach = radius_i + largest_radius, reach_squared = reach * reach;
+    const std::int32_t* row = list.entries + list.offsets[g];
+    for (std::int32_t s = 0; s < list.rows[g]; ++s, row += width) {
+      const V separation = ri - gather3(a.x, a.y, a.z, Index::load(row));
+      const Real distance_squared = dot(separation, separation);
+      const auto near = (Real(static_cast<double>(s)) < neighbours) & (distance_squared < reach_squared);
+      if (none(near)) continue;
+      const Real contact_distance = radius_i + Real::gather(a.radius, row);
+      touching_lanes += count(near & (distance_squared < contact_distance * contact_distance));
+    }
+  }
+  return touching_lanes;
+}
+
 void forces_half_list(const GrainArrays& grains, const HalfList& half, const ContactParameters& contact_law,
                       Forces out) {
   const GrainArrays a = grains;
