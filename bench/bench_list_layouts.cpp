@@ -146,15 +146,41 @@ void make_damper(Bed& bed) {
   build_lists(bed, config.box, grains.floor_height(), config.skin_fraction * 2.0 * largest_radius);
 }
 
-// Times one layout's forces on a snapshot, after checking that both layouts agree.
-void time_layout(benchmark::State& state, const Bed& bed, bool half) {
+// The damper's snapshot, made once per run (its making runs the damper for
+// three drive cycles).
+const Bed& damper_snapshot() {
+  static const Bed bed = [] {
+    Bed made;
+    make_damper(made);
+    return made;
+  }();
+  return bed;
+}
+
+study::GrainArrays grain_arrays(const Bed& bed) {
   const pdem::ParticleArrays& p = bed.p;
   double largest_radius = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) largest_radius = std::max(largest_radius, p.radius[i]);
-  const study::GrainArrays grains{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(),     p.vy.data(),
-                                  p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(),     p.radius.data(),
-                                  largest_radius, bed.groups};
-  const study::FullList full{bed.full.counts(), bed.full.group_offsets(), bed.full.group_rows(), bed.full.entries()};
+  return {p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(), p.vz.data(),
+          p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data(), largest_radius, bed.groups};
+}
+
+study::FullList full_list(const Bed& bed) {
+  return {bed.full.counts(), bed.full.group_offsets(), bed.full.group_rows(), bed.full.entries()};
+}
+
+// Skips the benchmark where the study's AVX-512 loops cannot run.
+bool avx512_available(benchmark::State& state) {
+  if (pdem::instruction_set_supported(pdem::InstructionSet::avx512)) return true;
+  state.SkipWithError("needs AVX-512");
+  return false;
+}
+
+// Times one layout's forces on a snapshot, after checking that both layouts agree.
+void time_layout(benchmark::State& state, const Bed& bed, bool half) {
+  const pdem::ParticleArrays& p = bed.p;
+  const study::GrainArrays grains = grain_arrays(bed);
+  const study::FullList full = full_list(bed);
   const study::HalfList half_list{bed.half_offsets.data(), bed.half_rows.data(), bed.half_entries.data(),
                                   bed.half_masks.data()};
   const std::int64_t padded = bed.groups * width;
@@ -217,10 +243,7 @@ void time_layout(benchmark::State& state, const Bed& bed, bool half) {
 }
 
 void list_layout_forces(benchmark::State& state) {
-  if (!pdem::instruction_set_supported(pdem::InstructionSet::avx512)) {
-    state.SkipWithError("needs AVX-512");
-    return;
-  }
+  if (!avx512_available(state)) return;
   Bed bed;
   make_bed(state.range(0), bed);
   time_layout(state, bed, state.range(1) == 1);
@@ -228,32 +251,18 @@ void list_layout_forces(benchmark::State& state) {
 BENCHMARK(list_layout_forces)->ArgNames({"N", "half"})->ArgsProduct({{10000, 100000}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 void damper_list_layout_forces(benchmark::State& state) {
-  if (!pdem::instruction_set_supported(pdem::InstructionSet::avx512)) {
-    state.SkipWithError("needs AVX-512");
-    return;
-  }
-  Bed bed;
-  make_damper(bed);
-  time_layout(state, bed, state.range(0) == 1);
+  if (!avx512_available(state)) return;
+  time_layout(state, damper_snapshot(), state.range(0) == 1);
 }
 BENCHMARK(damper_list_layout_forces)->ArgName("half")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // On the same snapshot, the full list's distance tests alone (no law): the
 // part of the damper's forces that any full-list kernel pays for its rows.
 void damper_distance_tests(benchmark::State& state) {
-  if (!pdem::instruction_set_supported(pdem::InstructionSet::avx512)) {
-    state.SkipWithError("needs AVX-512");
-    return;
-  }
-  Bed bed;
-  make_damper(bed);
-  const pdem::ParticleArrays& p = bed.p;
-  double largest_radius = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) largest_radius = std::max(largest_radius, p.radius[i]);
-  const study::GrainArrays grains{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(), p.vy.data(),
-                                  p.vz.data(), p.wx.data(), p.wy.data(), p.wz.data(), p.radius.data(),
-                                  largest_radius, bed.groups};
-  const study::FullList full{bed.full.counts(), bed.full.group_offsets(), bed.full.group_rows(), bed.full.entries()};
+  if (!avx512_available(state)) return;
+  const Bed& bed = damper_snapshot();
+  const study::GrainArrays grains = grain_arrays(bed);
+  const study::FullList full = full_list(bed);
   std::int64_t touching = 0;
   for (auto _ : state) {
     touching = study::touching_lanes_full_list(grains, full);
