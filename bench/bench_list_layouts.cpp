@@ -116,8 +116,9 @@ void make_bed(std::int64_t count, Bed& bed) {
 // The paper's damper as bench_damper.cpp times it (spring mode, 15 Hz, three
 // drive cycles past the start), then stepped on to the first step with at
 // least ten grain-grain contacts, so that the forces have something to
-// compare; its grains and their lists, with the System's skin.
-void make_damper(Bed& bed) {
+// compare; its grains and their lists, with the System's skin. Returns
+// whether it found those contacts within a drive cycle.
+bool make_damper(Bed& bed) {
   pdem::damper::Scene scene;
   pdem::damper::Damper damper(scene);
   damper.settle();
@@ -129,6 +130,7 @@ void make_damper(Bed& bed) {
     return found;
   };
   for (std::int64_t k = 0; k < damper.steps_per_cycle() && grain_contacts() < 10; ++k) damper.step();
+  const bool found = grain_contacts() >= 10;
   pdem::System& grains = damper.grains();
   bed.p.resize(grains.size());
   double largest_radius = 0.0;
@@ -144,17 +146,24 @@ void make_damper(Bed& bed) {
   }
   const pdem::SystemConfig& config = grains.config();
   build_lists(bed, config.box, grains.floor_height(), config.skin_fraction * 2.0 * largest_radius);
+  return found;
 }
 
 // The damper's snapshot, made once per run (its making runs the damper for
-// three drive cycles).
-const Bed& damper_snapshot() {
+// three drive cycles); null if it found no step with ten grain-grain contacts.
+const Bed* damper_snapshot() {
   static const Bed bed = [] {
     Bed made;
-    make_damper(made);
+    if (!make_damper(made)) made.p.resize(0);
     return made;
   }();
-  return bed;
+  return bed.p.size() > 0 ? &bed : nullptr;
+}
+
+bool damper_snapshot_available(benchmark::State& state) {
+  if (damper_snapshot() != nullptr) return true;
+  state.SkipWithError("the damper made no step with ten grain-grain contacts within a drive cycle");
+  return false;
 }
 
 study::GrainArrays grain_arrays(const Bed& bed) {
@@ -251,16 +260,16 @@ void list_layout_forces(benchmark::State& state) {
 BENCHMARK(list_layout_forces)->ArgNames({"N", "half"})->ArgsProduct({{10000, 100000}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 void damper_list_layout_forces(benchmark::State& state) {
-  if (!avx512_available(state)) return;
-  time_layout(state, damper_snapshot(), state.range(0) == 1);
+  if (!avx512_available(state) || !damper_snapshot_available(state)) return;
+  time_layout(state, *damper_snapshot(), state.range(0) == 1);
 }
 BENCHMARK(damper_list_layout_forces)->ArgName("half")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // On the same snapshot, the full list's distance tests alone (no law): the
 // part of the damper's forces that any full-list kernel pays for its rows.
 void damper_distance_tests(benchmark::State& state) {
-  if (!avx512_available(state)) return;
-  const Bed& bed = damper_snapshot();
+  if (!avx512_available(state) || !damper_snapshot_available(state)) return;
+  const Bed& bed = *damper_snapshot();
   const study::GrainArrays grains = grain_arrays(bed);
   const study::FullList full = full_list(bed);
   std::int64_t touching = 0;

@@ -96,10 +96,9 @@ inline constexpr int group_width = 8;
 // The grains of a group, as the loops over its vectors see them. Where a
 // group is one vector (AVX-512) the bound is a compile-time constant and the
 // loop vanishes, in a pass that spills (grains in free flight at N = 256:
-// 1.43 against 1.67 us a step; the damper 1.04x to 1.06x). With AVX2's two
-// vectors a group the compiler would unroll the loop and double the pass's
-// code, for no gain resolved from this machine's noise (dense bed at N = 1e4,
-// fastest of 12 rounds: 1.005x), so there the bound stays the list's
+// 1.43 against 1.67 us a step; the damper 1.00x to 1.06x). With AVX2's two
+// vectors a group the constant was not shown to pay (the bed's timings were
+// within this machine's noise), so there the bound stays the list's
 // (perf/results/free-flight-cost-20261213.md).
 template <class Real>
 int group_span(const GroupArrays& a) {
