@@ -82,12 +82,25 @@ void bed_step(benchmark::State& state) {
       static_cast<double>(state.iterations()) * static_cast<double>(bed.contacts().size()), benchmark::Counter::kIsRate);
   state.SetLabel(std::string(pdem::instruction_set_name(bed.instruction_set())));
 }
-// Instruction sets: 1 scalar, 2 avx2, 3 avx512 (an unsupported one is skipped).
-BENCHMARK(bed_step)
-    ->ArgNames({"N", "isa", "threads"})
-    ->ArgsProduct({{1000, 10000, 100000, 1000000}, {1, 2, 3}, {1}})
-    ->ArgsProduct({{100000}, {1, 3}, {2}})
-    ->Unit(benchmark::kMillisecond);
+// Instruction sets: 1 scalar, 2 avx2, 3 avx512 (an unsupported one is
+// skipped). The bed relaxes as it is stepped (its contacts per grain change),
+// so every kernel, thread count and build times the same number of steps
+// from the same start: a count left to the timer would time different states
+// in different runs. About 0.15 s of AVX-512 steps at each N.
+const bool bed_step_registered = [] {
+  const std::int64_t steps[][2] = {{1000, 5000}, {10000, 500}, {100000, 50}, {1000000, 5}};
+  auto add = [](std::int64_t count, std::int64_t set, std::int64_t threads, std::int64_t iterations) {
+    benchmark::RegisterBenchmark("bed_step", bed_step)
+        ->ArgNames({"N", "isa", "threads"})
+        ->Args({count, set, threads})
+        ->Iterations(iterations)
+        ->Unit(benchmark::kMillisecond);
+  };
+  for (std::int64_t set = 1; set <= 3; ++set)
+    for (const auto& n : steps) add(n[0], set, 1, n[1]);
+  for (std::int64_t set : {1, 3}) add(100000, set, 2, 50);
+  return true;
+}();
 
 // N grains that touch nothing (three diameters apart, zero gravity, no list
 // entries): what a step costs beyond its contacts, for the widest vector

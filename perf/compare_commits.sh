@@ -29,7 +29,7 @@ for name in before after; do
   cmake -S "$work/$name" -B "$work/$name/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build "$work/$name/build" -j "$(nproc)" --target bench_bed bench_damper >/dev/null
 done
-bed_filter=${BED_FILTER:-'bed_step/N:(10000|100000)/isa:(1|3)/threads:1$'}
+bed_filter=${BED_FILTER:-'bed_step/N:(10000|100000)/isa:(1|3)/threads:1(/|$)'}
 damper_filter=${DAMPER_FILTER:-'damper_step/prescribed:[01]/variant:0/vector:[01]$'}
 for round in $(seq "$rounds"); do
   for name in before after; do
@@ -45,14 +45,16 @@ out="$root/perf/results/$label-$stamp.md"
 machine="$(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores"
 /usr/bin/python3 - "$work" "$rounds" "$before" "$(git -C "$root" rev-parse --short "$after")" "$machine" \
   "BED_FILTER='$bed_filter' DAMPER_FILTER='$damper_filter' perf/compare_commits.sh $before $after $rounds $label" "$label" >"$out.tmp" <<'PY'
-import glob, json, statistics, sys
+import glob, json, re, statistics, sys
 work, rounds, before, after, machine, command, label = sys.argv[1:]
 times = {}
 for name in ("before", "after"):
     for path in glob.glob(f"{work}/{name}-*.json"):
         for b in json.load(open(path))["benchmarks"]:
-            times.setdefault(b["name"], {}).setdefault(name, []).append(b["real_time"])
-            times[b["name"]]["unit"] = b["time_unit"]
+            # Since bench_bed fixed its step counts its names end in /iterations:N; compare by scene.
+            scene = re.sub(r"/iterations:\d+", "", b["name"])
+            times.setdefault(scene, {}).setdefault(name, []).append(b["real_time"])
+            times[scene]["unit"] = b["time_unit"]
 title = "Neighbour-list layouts" if label == "list-layouts" else label
 detail = " (list per grain) against {} (neighbour-slot-major)" if label == "list-layouts" else " against {}"
 print(f"# {title}: {before}" + detail.format(after) + "\n")

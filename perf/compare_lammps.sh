@@ -22,7 +22,7 @@ for round in $(seq "$rounds"); do
       -log "bed-$side-$round.log")
   done
   (cd "$work" && lmp -in "$root/perf/lammps/damper.in" -var steps 30000 -screen none -log "damper-$round.log")
-  "$build/bench/bench_bed" --benchmark_filter='bed_step/N:(10000|100000)/isa:3/threads:1$' \
+  "$build/bench/bench_bed" --benchmark_filter='bed_step/N:(10000|100000)/isa:3/threads:1/' \
     --benchmark_out="$work/pdem-bed-$round.json" --benchmark_out_format=json >/dev/null
   "$build/bench/bench_damper" --benchmark_filter='damper_step/prescribed:1/variant:[02]/vector:1$' \
     --benchmark_out="$work/pdem-damper-$round.json" --benchmark_out_format=json >/dev/null
@@ -49,7 +49,8 @@ pdem = {}
 for path in glob.glob(f"{work}/pdem-*.json"):
     for b in json.load(open(path))["benchmarks"]:
         value = b["time_per_particle_step"] * 1e9 if b["name"].startswith("bed") else b["real_time"]
-        pdem.setdefault(b["name"], []).append(value)
+        # bench_bed names its fixed step count (/iterations:N); the scene is the rest.
+        pdem.setdefault(re.sub(r"/iterations:\d+", "", b["name"]), []).append(value)
 m = statistics.median
 print("# LAMMPS GRANULAR against pdem\n")
 print(f"Machine: {machine}, one thread. LAMMPS: {lammps} (`perf/lammps/bed.in`, `perf/lammps/damper.in`: "
