@@ -86,7 +86,7 @@ void bed_step(benchmark::State& state) {
 // skipped). The bed relaxes as it is stepped (its contacts per grain change),
 // so every kernel, thread count and build times the same number of steps
 // from the same start: a count left to the timer would time different states
-// in different runs. About 0.15 s of AVX-512 steps at each N.
+// in different runs. About 0.15 to 0.3 s of AVX-512 steps at each N.
 const bool bed_step_registered = [] {
   const std::int64_t steps[][2] = {{1000, 5000}, {10000, 500}, {100000, 50}, {1000000, 5}};
   auto add = [](std::int64_t count, std::int64_t set, std::int64_t threads, std::int64_t iterations) {

@@ -59,7 +59,7 @@ inline void scatter_add(double* base, Index index, Mask mask, Real add) {
 
 }  // namespace
 
-// Both loops work on local copies of their inputs, as the kernel does: the
+// The loops work on local copies of their inputs, as the kernel does: the
 // compiler then knows that the stores leave them alone (the grains' arrays
 // hold a double, and so does the law), instead of reloading them after each.
 void forces_full_list(const GrainArrays& grains, const FullList& full, const ContactParameters& contact_law,
