@@ -2,6 +2,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(OpenMP REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
 
 add_library(pdem_damper
   src/scene.cpp
@@ -10,12 +11,18 @@ add_library(pdem_damper
   src/measurement.cpp
   src/output.cpp
   src/sweep.cpp
+  src/merge.cpp
   src/trace.cpp
+  src/zero_restitution.cpp
+  src/model_device.cpp
+  src/model_output.cpp
+  src/resonance.cpp
+  src/resonance_run.cpp
   src/commands.cpp
 )
 add_library(pdem::damper ALIAS pdem_damper)
 target_include_directories(pdem_damper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(pdem_damper PUBLIC pdem::kernel nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX)
+target_link_libraries(pdem_damper PUBLIC pdem::kernel nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Eigen3::Eigen)
 target_compile_options(pdem_damper PRIVATE ${PDEM_WARNINGS})
 target_compile_definitions(pdem_damper PRIVATE PDEM_PLOT_SCRIPTS="${PROJECT_SOURCE_DIR}/perf")
 

@@ -30,11 +30,7 @@ def main(path, prefix):
     enclosure = meta["enclosure"]
     amplitude = meta["amplitude"]
     grains_mass = meta["grains"] * meta["grain_mass"]
-    standard = {"f", "z_amp", "z_amp_std", "cycles", "converged", "E_coll", "E_fric", "E_coll_wall", "E_fric_wall",
-                "E_dashpot", "W_base", "ledger_residual", "steps", "dt", "wall_s", "z_amp_empty",
-                "z_amp_mass_corrected", "measured_cycles", "W_grains", "stored_change", "M_eff", "M_loss",
-                "bed_height", "settled"}
-    grid_keys = [k for k in points[0] if k not in standard] if points else []
+    grid_keys = [k for k in points[0] if "." in k] if points else []  # scene keys are section.key
     groups = {}
     for p in points:
         groups.setdefault(group_key(p, grid_keys), []).append(p)

@@ -22,12 +22,17 @@ pdem_test(test_vector_kernels)
 pdem_test(test_threads)
 pdem_test(test_memory)
 pdem_test(test_allocation)
+pdem_test(test_sweep_cases)
+pdem_test(test_zero_restitution)
+pdem_test(test_resonance)
 
 add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:pdem>)
 add_test(NAME cli_scene_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene_errors.sh $<TARGET_FILE:pdem>)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME sweep_csv_json_agree COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_outputs.py
   $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes/paper-empty.toml)
+add_test(NAME sweep_shards_merge_to_the_whole_sweep COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_shards.py $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes/paper-empty.toml)
 add_test(NAME consumer_links_installed_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CXX_COMPILER})
 add_test(NAME vector_code_defines_no_shared_symbols

@@ -1,6 +1,7 @@
-// The damper driver: the empty enclosure against the exact FRF, stationary
-// detection on a damped linear case, the per-cycle energy balance of the
-// paper's damper, and the prescribed (shaker) mode's effective mass.
+// The damper driver: the empty enclosure against the exact FRF at default
+// settings, stationary detection on elastic beds (stationary below one g,
+// flagged where they keep taking up energy), the per-cycle energy balance of
+// the paper's damper, and the prescribed (shaker) mode's effective mass.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,37 +28,62 @@ double analytic(const Scene& s, double f) {
   return s.drive.amplitude * pdem::damper::sdof_amplitude_ratio(s.enclosure.mass, s.enclosure.spring, s.enclosure.dashpot, f);
 }
 
-TEST(EmptyEnclosure, ReproducesTheAnalyticFrequencyResponse) {
-  // The transient (decay rate C / 2M = 1.6 /s) is left to die out by the
-  // stationary detection at tolerance 1e-4; velocity Verlet at 20000 steps
-  // per period adds ~1e-7. The issue's bound is 0.2 %.
-  const Scene s = empty_enclosure(1e-4);
-  for (const double f : {5.0, 14.0, 15.16, 16.0, 25.0}) {
-    const PointResult r = pdem::damper::run_point(s, f);
+TEST(EmptyEnclosure, ReproducesTheAnalyticFrequencyResponseAtDefaultSettings) {
+  // The drive starts on the linear steady state, so no free oscillation
+  // (decay time 2M/C = 0.62 s) is left to beat with the drive: at the
+  // default settings the amplitude is that of the closed form up to velocity
+  // Verlet's error at 20000 steps per period, (2 pi / 20000)^2 ~ 1e-7, here
+  // bounded at 1e-5 (the issue asks 0.2 %), at frequencies across 1 to 30 Hz
+  // that include the resonance and its flanks.
+  const Scene s;  // the paper's defaults
+  Scene empty = s;
+  empty.grains.count = 0;
+  for (const double f : {1.0, 2.3, 4.7, 8.9, 13.3, 14.9, 15.07, 15.16, 15.31, 16.2, 19.6, 26.4, 30.0}) {
+    const PointResult r = pdem::damper::run_point(empty, f);
     EXPECT_TRUE(r.converged) << f;
-    EXPECT_NEAR(r.z_amp / analytic(s, f), 1.0, 2e-3) << "f = " << f;
-    EXPECT_NEAR(r.z_amp_empty / analytic(s, f), 1.0, 1e-12);
-    // The ledger per cycle: the base's work is what the dashpot dissipates
-    // plus what the (decaying) transient leaves stored.
-    EXPECT_NEAR(r.W_base, r.E_dashpot + r.stored_change, 1e-3 * r.W_base) << "f = " << f;
+    EXPECT_NEAR(r.z_amp / analytic(empty, f), 1.0, 1e-5) << "f = " << f;
+    EXPECT_NEAR(r.z_amp_empty / analytic(empty, f), 1.0, 1e-12);
+    // Stationary in energy too: the base's work per cycle is what the
+    // dashpot dissipates.
+    EXPECT_LT(r.stored_change_ratio, 1e-4) << "f = " << f;
+    EXPECT_NEAR(r.W_base, r.E_dashpot, 1e-4 * r.W_base) << "f = " << f;
   }
 }
 
-TEST(StationaryDetection, ConvergesOnADampedLinearCaseAndStopsWhenTheAnswerIsKnown) {
-  // Started from rest, the enclosure's transient decays as exp(-1.6 t). A
-  // loose tolerance stops early with a larger error, a tight one runs longer
-  // and lands closer; both say they converged, within about their tolerance.
-  const double f = 14.0;
-  const PointResult loose = pdem::damper::run_point(empty_enclosure(3e-2), f);
-  const PointResult tight = pdem::damper::run_point(empty_enclosure(1e-4), f);
-  const Scene s = empty_enclosure(0);
-  const double exact = analytic(s, f);
-  EXPECT_TRUE(loose.converged);
-  EXPECT_TRUE(tight.converged);
-  EXPECT_LT(loose.cycles, tight.cycles);
-  EXPECT_LT(std::fabs(tight.z_amp / exact - 1.0), 1e-3);
-  EXPECT_LT(std::fabs(loose.z_amp / exact - 1.0), 0.1);
-  EXPECT_LT(std::fabs(tight.z_amp / exact - 1.0), std::fabs(loose.z_amp / exact - 1.0));
+TEST(StationaryDetection, AnElasticBedRidingBelowOneGIsTheMassCorrectedOscillator) {
+  // gamma_n = gamma_t = 0 and N = 250 at 5 Hz: the enclosure's peak
+  // acceleration (5 m/s^2) stays below g and the bed rides the floor as one
+  // mass: the response is the M + m_p oscillator's. What is left is the
+  // grains' own elastic motion, which nothing damps: it rattles the
+  // enclosure (measured: +1.0 % on the per-cycle half range) and trades
+  // energy with it against a work per cycle of only 0.3 mJ (measured: a
+  // stored change of 0.95 of the work over the window), so the point is
+  // flagged as not stationary.
+  Scene s;
+  s.contact.gamma_n = 0.0;
+  s.contact.gamma_t = 0.0;
+  s.run.max_cycles = 30;
+  const PointResult r = pdem::damper::run_point(s, 5.0);
+  std::printf("elastic bed at 5 Hz: z_amp / z_amp(M + m_p) = %.5f, stored change / work = %.3g, converged %d\n",
+              r.z_amp / r.z_amp_mass_corrected, r.stored_change_ratio, r.converged);
+  EXPECT_NEAR(r.z_amp / r.z_amp_mass_corrected, 1.0, 0.02);
+  EXPECT_FALSE(r.converged);
+  EXPECT_GT(r.stored_change_ratio, s.run.tolerance);
+}
+
+TEST(StationaryDetection, FlagsAnElasticBedThatKeepsTakingUpEnergy) {
+  // gamma_n = gamma_t = 0 at 8 Hz: the bed leaves the floor each cycle and,
+  // with nothing to dissipate it, heats up: the work put in goes into the
+  // grains' motion, not the dashpot. The point is not stationary and must
+  // say so, with the stored share of the work above the tolerance.
+  Scene s;
+  s.contact.gamma_n = 0.0;
+  s.contact.gamma_t = 0.0;
+  s.run.max_cycles = 30;
+  const PointResult r = pdem::damper::run_point(s, 8.0);
+  EXPECT_FALSE(r.converged);
+  EXPECT_GT(r.stored_change_ratio, s.run.tolerance);
+  EXPECT_GT(r.W_base, r.E_dashpot);
 }
 
 TEST(StationaryDetection, ReportsNotConvergedAtTheCycleLimit) {

@@ -30,7 +30,7 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
   if (!(setup.steps_per_contact >= 10.0))
     throw pdem::Error(ErrorKind::invalid_argument, "--steps-per-contact must be >= 10");
 
-  const double radius = 0.5 * scene.grains.diameter;
+  const double radius = 0.5 * scene.grain_diameter();
   const double mass = scene.grain_mass();
   SystemConfig config = scene.system_config();
   // A box large enough that only the intended bodies touch, and no gravity.

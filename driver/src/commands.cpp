@@ -4,13 +4,19 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "measurement.hpp"
+#include "merge.hpp"
+#include "model_device.hpp"
+#include "model_output.hpp"
 #include "output.hpp"
+#include "resonance_run.hpp"
+#include "pdem/instruction_set.hpp"
 #include "scene.hpp"
 #include "sdof.hpp"
 #include "sweep.hpp"
@@ -30,12 +36,16 @@ Scene scene_from(const CommonOptions& o) {
 }
 
 nlohmann::json meta(const CommonOptions& o, const Scene& s) {
+  // The kernel's instruction set rounds differently: shards of one sweep run with different ones are not one sweep.
+  const InstructionSet set = s.system_config().instruction_set;
   return {{"pdem", "0.1.0"},
+          {"instruction_set", instruction_set_name(set == InstructionSet::automatic ? detect_instruction_set() : set)},
           {"scene", o.scene_path.empty() ? "built-in defaults (paper optimum)" : o.scene_path},
           {"overrides", o.overrides},
           {"drive_mode", s.drive.mode},
           {"grains", s.grains.count},
           {"grain_mass", s.grain_mass()},
+          {"grains_resolved", grains_json(s)},
           {"enclosure", {{"mass", s.enclosure.mass}, {"spring", s.enclosure.spring}, {"dashpot", s.enclosure.dashpot},
                          {"height", s.enclosure.height}, {"side", s.enclosure.side}}},
           {"amplitude", s.drive.amplitude}};
@@ -74,10 +84,10 @@ std::string format_duration(double seconds) {
   return b;
 }
 
-std::vector<SweepPoint> sweep_with_progress(const Scene& scene, const std::vector<double>& f,
-                                            const std::vector<GridAxis>& grid, int threads) {
+std::vector<SweepPoint> sweep_with_progress(const std::vector<SweepCase>& cases, const std::vector<double>& f,
+                                            int threads, const Shard& shard) {
   const auto started = std::chrono::steady_clock::now();
-  return run_sweep(scene, f, grid, threads, [&](std::size_t done, std::size_t total, const SweepPoint& p) {
+  return run_sweep(cases, f, threads, shard, [&](std::size_t done, std::size_t total, const SweepPoint& p) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const double left = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
     std::fprintf(stderr, "pdem: [%zu/%zu] f = %g Hz: z_amp = %.5g m after %lld cycles%s; about %s left\n", done,
@@ -117,20 +127,33 @@ int run_command(const CommonOptions& o, double frequency) {
   return 0;
 }
 
-int sweep_command(const CommonOptions& o, const std::string& frequencies, const std::vector<std::string>& grid_text,
-                  int threads) {
+int sweep_command(const CommonOptions& o, const SweepOptions& options) {
   const Scene scene = scene_from(o);
-  const std::vector<double> f = parse_list(frequencies, "--f");
-  std::vector<GridAxis> grid;
-  for (const auto& g : grid_text) grid.push_back(parse_grid(g));
-  const std::vector<SweepPoint> points = sweep_with_progress(scene, f, grid, threads);
-  const nlohmann::json document = points_document(o, scene, points);
+  const std::vector<double> f = parse_list(options.frequencies, "--f");
+  std::vector<GridAxis> grid, zip;
+  for (const auto& g : options.grid) grid.push_back(parse_grid(g, "--grid"));
+  for (const auto& z : options.zip) zip.push_back(parse_grid(z, "--zip"));
+  const Shard shard = options.shard.empty() ? Shard{} : parse_shard(options.shard);
+  const std::vector<SweepCase> cases = sweep_cases(scene, grid, zip);
+  const std::vector<SweepPoint> points = sweep_with_progress(cases, f, options.threads, shard);
+  nlohmann::json document = points_document(o, scene, points);
+  document["meta"]["sweep"] = sweep_meta(f, grid, zip, cases);
+  if (!options.shard.empty())
+    document["meta"]["shard"] = {{"K", shard.index}, {"N", shard.count}, {"points_total", cases.size() * f.size()}};
   if (!o.out.empty()) {
     write_points(o.out, "sweep", document, points);
     if (o.plot) plot("plot_sweep.py", o.out + "/sweep.json", o.out + "/sweep");
   }
   if (o.json) std::cout << document.dump(2) << "\n";
   else print_points(points);
+  return 0;
+}
+
+int merge_command(const std::vector<std::string>& folders, const std::string& out) {
+  const MergedSweep merged = merge_shards(folders);
+  write_points(out, "sweep", merged.document, merged.points);
+  std::printf("merged %zu shards, %zu points, into %s/sweep.json and sweep.csv\n", folders.size(),
+              merged.points.size(), out.c_str());
   return 0;
 }
 
@@ -164,11 +187,10 @@ int trace_command(const CommonOptions& o, double frequency, int cycles) {
   return 0;
 }
 
-int model_command(const CommonOptions& o, const std::string& model, const std::string& frequencies) {
-  if (model != "sdof")
-    throw SceneError("model must be \"sdof\" (the empty-enclosure oscillator; got \"" + model + "\")");
-  const Scene s = scene_from(o);
-  const std::vector<double> f = parse_list(frequencies, "--f");
+namespace {
+
+// The empty enclosure (M) and the primary-mass-corrected (M + m_p) oscillators, exact.
+int sdof_model(const CommonOptions& o, const Scene& s, const std::vector<double>& f) {
   const double grains = static_cast<double>(s.grains.count) * s.grain_mass();
   nlohmann::json rows = nlohmann::json::array();
   std::string csv = "f,ratio_empty,z_amp_empty,ratio_mass_corrected,z_amp_mass_corrected\n";
@@ -197,6 +219,119 @@ int model_command(const CommonOptions& o, const std::string& model, const std::s
   return 0;
 }
 
+int zero_restitution_model(const CommonOptions& o, const Scene& s, const std::vector<double>& f,
+                           const ModelOptions& options) {
+  for (const double x : f)
+    if (!(x > 0.0) || x > 10000.0) throw SceneError("--f values must be in (0, 10000] Hz (got " + std::to_string(x) + ")");
+  if (options.measured_cycles < 1 || options.measured_cycles > 10000000)
+    throw SceneError("--cycles must be in [1, 10000000]");
+  if (options.transient_cycles < 0 || options.transient_cycles > 10000000)
+    throw SceneError("--transient must be in [0, 10000000] (0: automatic)");
+  const ModelDevice m = model_device(s, options.clearance);
+  ZeroRestitutionSettings settings;
+  settings.measured_cycles = options.measured_cycles;
+  settings.transient_cycles = options.transient_cycles;
+  std::vector<ZeroRestitutionPoint> points(f.size());
+  std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic)
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    try {
+      points[k] = solve_zero_restitution(m.device, f[k], settings);
+    } catch (...) {
+#pragma omp critical
+      failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& p : points) rows.push_back(model_point_json(p));
+  nlohmann::json model_meta = meta(o, s);
+  model_meta["model"] = "zero-restitution";
+  model_meta["clearance"] = m.device.clearance;
+  model_meta["clearance_source"] = m.clearance_source;
+  model_meta["bed_surface"] = std::isfinite(m.bed_surface) ? nlohmann::json(m.bed_surface) : nlohmann::json(nullptr);
+  model_meta["particle_mass"] = m.device.particle_mass;
+  const nlohmann::json document{{"meta", model_meta}, {"points", rows}};
+  const std::string csv = model_points_csv(points);
+  if (!o.out.empty()) {
+    ensure_folder(o.out);
+    write_atomically(o.out + "/model.csv", csv);
+    write_atomically(o.out + "/model.json", document.dump(2) + "\n");
+  }
+  if (o.json) {
+    std::cout << document.dump(2) << "\n";
+  } else {
+    std::printf("zero-restitution model: m_p = %g kg, clearance %.6g m (%s)\n", m.device.particle_mass,
+                m.device.clearance, m.clearance_source.c_str());
+    std::printf("%10s %12s %14s %10s %10s %10s %8s %8s %7s\n", "f (Hz)", "z_amp (m)", "cycle mean (m)", "E_imp",
+                "E_dashpot", "W_base", "floor", "ceiling", "period");
+    for (const auto& p : points)
+      std::printf("%10.4g %12.6g %14.6g %10.4g %10.4g %10.4g %8.3f %8.3f %7d\n", p.f, p.z_amp, p.z_amp_cycle_mean,
+                  p.E_imp, p.E_dashpot, p.W_base, p.impacts_floor, p.impacts_ceiling, p.period);
+    std::printf("(energies in J per cycle, impacts per cycle; period in drive cycles, 0: aperiodic)\n");
+  }
+  return 0;
+}
+
+}  // namespace
+
+int model_command(const CommonOptions& o, const std::string& model, const std::string& frequencies,
+                  const ModelOptions& options) {
+  if (model != "sdof" && model != "zero-restitution")
+    throw SceneError("model must be \"sdof\" (the empty and the mass-corrected enclosure) or \"zero-restitution\" "
+                     "(the single-particle model; got \"" + model + "\")");
+  const Scene s = scene_from(o);
+  const std::vector<double> f = parse_list(frequencies, "--f");
+  if (model == "sdof") return sdof_model(o, s, f);
+  return zero_restitution_model(o, s, f, options);
+}
+
+ResonanceOptions resonance_options(const ResonanceCommandOptions& c) {
+  ResonanceOptions o;
+  if (c.model == "dem") o.model = ResponseModel::dem;
+  else if (c.model == "zero-restitution") o.model = ResponseModel::zero_restitution;
+  else throw SceneError("--model must be \"dem\" or \"zero-restitution\" (got \"" + c.model + "\")");
+  if (!c.range.empty()) {
+    const auto colon = c.range.find(':');
+    const std::vector<double> ends =
+        colon == std::string::npos ? std::vector<double>{} : parse_list(c.range.substr(0, colon) + "," + c.range.substr(colon + 1), "--f");
+    if (ends.size() != 2 || !(ends[0] > 0.0 && ends[1] > ends[0] && ends[1] <= 10000.0))
+      throw SceneError("--f must be a range a:b with 0 < a < b <= 10000 Hz (got '" + c.range + "')");
+    o.f_low = ends[0], o.f_high = ends[1];
+  }
+  o.tolerance = c.tolerance;
+  o.grid_points = c.grid_points;
+  o.clearance = c.clearance;
+  o.threads = c.threads;
+  return o;
+}
+
+int resonance_command(const CommonOptions& o, const ResonanceCommandOptions& c) {
+  const Scene scene = scene_from(o);
+  const ResonanceOptions options = resonance_options(c);
+  if (!o.out.empty()) ensure_folder(o.out);
+  const SceneResonance r = scene_resonance(scene, options, [](const ResonanceSample& s) {
+    std::fprintf(stderr, "pdem: resonance search: f = %.6g Hz: z_amp = %.6g m\n", s.f, s.z);
+  });
+  nlohmann::json document = resonance_json(r);
+  document["meta"] = meta(o, scene);
+  document["meta"]["model"] = c.model;
+  document["meta"]["tolerance"] = c.tolerance;
+  if (!o.out.empty()) write_atomically(o.out + "/resonance.json", document.dump(2) + "\n");
+  if (o.json) {
+    std::cout << document.dump(2) << "\n";
+  } else {
+    const ResonanceResult& s = r.search;
+    std::printf("resonance (%s): f_r = %.5g Hz +- %.3g Hz, z_r = %.6g m +- %.3g m, from %zu points%s\n", c.model.c_str(),
+                s.f_r, s.f_r_uncertainty, s.z_r, s.z_r_error, s.points.size(),
+                s.resolved ? "" : (s.noise_limited ? " (the scatter of z_amp limits f_r beyond --df)"
+                                                   : " (not resolved: the peak lies at the range's edge or the budget ran out)"));
+    if (r.model_device)
+      std::printf("clearance %.6g m (%s)\n", r.model_device->device.clearance, r.model_device->clearance_source.c_str());
+  }
+  return 0;
+}
+
 int demo_command(const std::string& out, int threads) {
   const auto started = std::chrono::steady_clock::now();
   std::string folder = out;
@@ -216,7 +351,7 @@ int demo_command(const std::string& out, int threads) {
               folder.c_str());
   std::fflush(stdout);
   const std::vector<double> f{10, 12, 13, 14, 15, 16, 17, 19};
-  const std::vector<SweepPoint> points = sweep_with_progress(scene, f, {}, threads);
+  const std::vector<SweepPoint> points = sweep_with_progress(sweep_cases(scene, {}, {}), f, threads, {});
   write_points(folder, "sweep", points_document(o, scene, points), points);
   plot("plot_sweep.py", folder + "/sweep.json", folder + "/sweep");
 

@@ -2,6 +2,8 @@
 // The pdem subcommands behind the CLI of DESIGN.md. Each returns the process
 // exit code; bad input surfaces as SceneError or pdem::Error (exit 2).
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,10 +18,37 @@ struct CommonOptions {
 };
 
 int run_command(const CommonOptions& options, double frequency);
-int sweep_command(const CommonOptions& options, const std::string& frequencies, const std::vector<std::string>& grid,
-                  int threads);
+// pdem sweep's own options.
+struct SweepOptions {
+  std::string frequencies;        // a:b:step or v1,v2,...
+  std::vector<std::string> grid;  // section.key=v1,v2,...: every combination of the axes
+  std::vector<std::string> zip;   // section.key=v1,v2,...: the axes' values together, crossed with the grid
+  std::string shard;              // K/N; empty: the whole sweep
+  int threads = 0;                // 0: all cores
+};
+int sweep_command(const CommonOptions& options, const SweepOptions& sweep);
+// Writes the merged sweep.json and sweep.csv of a sweep's shards (their folders) into out.
+int merge_command(const std::vector<std::string>& folders, const std::string& out);
 int trace_command(const CommonOptions& options, double frequency, int cycles);
-int model_command(const CommonOptions& options, const std::string& model, const std::string& frequencies);
+// The zero-restitution model's settings (`pdem model zero-restitution`).
+struct ModelOptions {
+  std::optional<double> clearance;    // m; none: L_z minus pdem's settled bed
+  std::int64_t measured_cycles = 1000;
+  std::int64_t transient_cycles = 0;  // 0: automatic (30 free decay times 2M/C, at least 100 cycles)
+};
+
+int model_command(const CommonOptions& options, const std::string& model, const std::string& frequencies,
+                  const ModelOptions& model_options);
+// `pdem resonance`: f_r and z_r of the DEM or of the zero-restitution model.
+struct ResonanceCommandOptions {
+  std::string model = "dem";  // dem or zero-restitution
+  std::string range;          // a:b (Hz); empty: 0.8 f_n(M + m_p) to 1.2 f_n(M)
+  double tolerance = 0.02;    // Hz
+  int grid_points = 0;        // 0: the search's default
+  std::optional<double> clearance;
+  int threads = 0;
+};
+int resonance_command(const CommonOptions& options, const ResonanceCommandOptions& resonance);
 int demo_command(const std::string& out, int threads);
 
 }  // namespace pdem::damper

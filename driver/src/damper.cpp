@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "linear_oscillator.hpp"
 #include "pdem/hertz.hpp"
 
 namespace pdem::damper {
@@ -26,7 +27,7 @@ Damper::Damper(const Scene& scene)
   dt_ = dt_target_;
   // A jittered lattice, just wider than a grain, filled layer by layer from
   // the floor; the last layer's sites in random order.
-  const double d = scene_.grains.diameter;
+  const double d = scene_.grain_diameter();
   const double pitch = 1.002 * d;
   const auto per_row = static_cast<std::int64_t>(scene_.enclosure.side / pitch);
   const std::int64_t per_layer = per_row * per_row;
@@ -84,7 +85,7 @@ void Damper::update_wall_force() {
 }
 
 SettleResult Damper::settle() {
-  SettleResult r{false, 0.0, 0.0, 0.0};
+  SettleResult r{false, 0.0, 0.0, 0.0, 0.0};
   const std::int64_t count = scene_.grains.count;
   if (count > 0) {
     const double dt = std::min(dt_target_, system_.max_time_step());
@@ -103,12 +104,14 @@ SettleResult Damper::settle() {
         }
       }
     }
-    double top = 0.0;
+    double top = 0.0, centres = 0.0;
     for (std::int32_t id = 0; id < static_cast<std::int32_t>(count); ++id) {
       const ParticleState p = system_.particle(id);
       top = std::max(top, p.position.z + p.radius - z_);
+      centres += p.position.z - z_;
     }
     r.bed_height = top;
+    r.bed_surface = 2.0 * centres / static_cast<double>(count);
   } else {
     r.settled = true;
   }
@@ -130,10 +133,18 @@ void Damper::start_drive(double frequency) {
   const double amplitude = scene_.drive.amplitude;
   if (prescribed()) {
     z_ = amplitude, v_ = 0.0, a_ = -amplitude * omega_ * omega_;
+    system_.set_floor(z_, v_);
   } else {
-    z_ = static_height(), v_ = 0.0;
+    // The enclosure starts on the linear steady state of M + m_p, the bed
+    // carried with it: what is left of the transient is only the bed's own
+    // response, not the free oscillation of the enclosure, whose decay time
+    // 2M/C (0.62 s) would otherwise beat with the drive for many cycles.
+    const std::complex<double> response = steady_response(
+        {scene_.enclosure.mass + grain_mass_total(), scene_.enclosure.spring, scene_.enclosure.dashpot, amplitude,
+         omega_, scene_.world.gravity});
+    const double z0 = static_height() + response.real(), v0 = -omega_ * response.imag();
+    carry_bed(z0, v0);
   }
-  system_.set_floor(z_, v_);
   update_wall_force();
   if (!prescribed()) {
     suspension_force_ = scene_.enclosure.spring * (z_ - amplitude);
@@ -146,6 +157,21 @@ void Damper::start_drive(double frequency) {
   dashpot_.reset();
   baseline_stored_ = 0.0;
   baseline_stored_ = ledger().stored();
+}
+
+void Damper::carry_bed(double height, double velocity) {
+  // The floor moves first where it goes down and last where it goes up, so
+  // that no grain is ever below it.
+  const double shift = height - z_;
+  if (shift < 0.0) system_.set_floor(height, velocity);
+  for (std::int32_t id = 0; id < static_cast<std::int32_t>(system_.size()); ++id) {
+    ParticleState p = system_.particle(id);
+    p.position.z += shift;
+    p.velocity.z += velocity - v_;
+    system_.set_particle(id, p);
+  }
+  system_.set_floor(height, velocity);
+  z_ = height, v_ = velocity;
 }
 
 void Damper::step() {

@@ -32,6 +32,10 @@ struct SettleResult {
   double time;             // s of settling
   double kinetic_per_grain;  // J, at the end
   double bed_height;       // m above the floor: the highest grain top
+  // m above the floor: twice the grains' mean centre height, the height of a
+  // bed of uniform density with the same centre of mass (the zero-restitution
+  // model's h_bed; the highest grain top stands above the bed's surface).
+  double bed_surface;
 };
 
 class Damper {
@@ -46,9 +50,11 @@ class Damper {
   // kinetic energy per grain is below run.settle_energy.
   SettleResult settle();
 
-  // Starts the drive at the given frequency: t = 0, base (or enclosure) at
-  // +A, enclosure at rest; the ledger's baseline is taken here. The time step
-  // is set so that a drive period is a whole number of steps.
+  // Starts the drive at the given frequency: t = 0, base at +A and the
+  // enclosure, with the bed, on the linear steady state of M + m_p (spring
+  // mode), or the enclosure at +A and at rest (prescribed mode); the ledger's
+  // baseline is taken here. The time step is set so that a drive period is a
+  // whole number of steps.
   void start_drive(double frequency);
   void step();
 
@@ -70,6 +76,9 @@ class Damper {
   bool prescribed() const { return scene_.drive.mode == "prescribed"; }
   double static_height() const;
   void update_wall_force();
+  // Moves the enclosure and every grain with it to the given floor height
+  // and adds the change of the floor's velocity to the grains' velocities.
+  void carry_bed(double height, double velocity);
 
   Scene scene_;
   System system_;

@@ -106,20 +106,44 @@ int main(int argc, char** argv) {
   };
   CommonOptions run_options, sweep_options, trace_options, model_options;
   double run_frequency = std::nan(""), trace_frequency = 0.0;
-  std::string sweep_frequencies, model_frequencies, model_name;
-  std::vector<std::string> sweep_grid;
+  std::string model_frequencies, model_name;
+  pdem::damper::SweepOptions sweep_request;
   int threads = 0, trace_cycles = 3;
 
   auto* run = app.add_subcommand("run", "One drive frequency, run to its stationary state");
   add_common(run, run_options, true);
   run->add_option("--f", run_frequency, "drive frequency, Hz (default: the scene's drive.frequency)");
 
-  auto* sweep = app.add_subcommand("sweep", "A frequency list times a grid of scene keys, points in parallel");
+  auto* sweep =
+      app.add_subcommand("sweep", "A frequency list times cases of scene keys (--grid, --zip), points in parallel");
   add_common(sweep, sweep_options, true);
-  sweep->add_option("--f", sweep_frequencies, "frequencies, a:b:step or v1,v2,... (Hz)")->required();
-  sweep->add_option("--grid", sweep_grid, "a scene key and its values, section.key=v1,v2,...");
-  sweep->add_option("--threads", threads, "threads (0: all cores)")->check(CLI::Range(0, 4096));
+  sweep->add_option("--f", sweep_request.frequencies, "frequencies, a:b:step or v1,v2,... (Hz)")->required();
+  sweep->add_option("--grid", sweep_request.grid,
+                    "a scene key and its values, section.key=v1,v2,...; repeated: every combination");
+  sweep->add_option("--zip", sweep_request.zip,
+                    "a scene key and its values, section.key=v1,v2,...; repeated: the values go together (equal "
+                    "counts), one of each per case");
+  sweep->add_option("--shard", sweep_request.shard,
+                    "K/N (1 <= K <= N): only the points whose index % N is K - 1, for job arrays; pdem merge joins "
+                    "the N shards");
+  sweep->add_option("--threads", sweep_request.threads, "threads (0: all cores)")->check(CLI::Range(0, 4096));
   sweep->add_flag("--plot", sweep_options.plot, "write PNG plots of the FRF and the energy per cycle (with --out)");
+  sweep->footer(
+      "Cases: every combination of the --grid axes (the first varies slowest), each crossed with the --zip values "
+      "(varying fastest); a key is given once in all. Points: each case's frequencies in the order given, numbered "
+      "from 0 in this order (the field index); a point's keys are the --grid keys, then the --zip keys.");
+
+  auto* merge =
+      app.add_subcommand("merge", "The shards of one sweep (pdem sweep --shard K/N) into the unsharded output");
+  std::vector<std::string> merge_folders;
+  std::string merge_out;
+  merge->add_option("DIR", merge_folders, "the shards' output folders (DIR/sweep.json), all N of them")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge->add_option("--out", merge_out, "output folder (created) for sweep.json and sweep.csv")->required();
+  merge->footer(
+      "The shards must be one sweep's: the same meta apart from meta.shard, every shard 1..N once, every point index "
+      "once (otherwise exit 2, nothing written). The output equals the unsharded sweep's but for the points' wall_s.");
 
   auto* trace = app.add_subcommand("trace", "Time series in the stationary state (paper Fig. 2b-d)");
   add_common(trace, trace_options, true);
@@ -127,10 +151,38 @@ int main(int argc, char** argv) {
   trace->add_option("--cycles", trace_cycles, "cycles to record (1 to 1000)");
   trace->add_flag("--plot", trace_options.plot, "write a PNG of the trace (with --out)");
 
-  auto* model = app.add_subcommand("model", "Reference models: sdof (the empty enclosure, exact)");
+  auto* model = app.add_subcommand(
+      "model", "Reference models: sdof (the empty and the M + m_p enclosure, exact) or zero-restitution (one plastic "
+               "mass in the clearance, event-driven, exact)");
   add_common(model, model_options, false);
-  model->add_option("MODEL", model_name, "sdof")->required();
+  pdem::damper::ModelOptions zero_restitution_options;
+  std::string model_scene;
+  double clearance = std::nan("");
+  model->add_option("MODEL", model_name, "sdof or zero-restitution")->required();
+  model->add_option("SCENE", model_scene, "scene file (TOML); or --scene; default: the paper's optimum")
+      ->check(CLI::ExistingFile);
   model->add_option("--f", model_frequencies, "frequencies, a:b:step or v1,v2,... (Hz)")->required();
+  model->add_option("--clearance", clearance,
+                    "zero-restitution: the mass's travel G, m (default: L_z minus pdem's settled bed)");
+  model->add_option("--cycles", zero_restitution_options.measured_cycles,
+                    "zero-restitution: drive cycles measured after the transient (default 1000)");
+  model->add_option("--transient", zero_restitution_options.transient_cycles,
+                    "zero-restitution: cycles discarded first (default 0: 30 free decay times 2M/C, at least 100)");
+
+  auto* resonance = app.add_subcommand("resonance", "f_r and z_r: the peak of the stationary frequency response");
+  CommonOptions resonance_common;
+  pdem::damper::ResonanceCommandOptions resonance_options;
+  double resonance_clearance = std::nan("");
+  add_common(resonance, resonance_common, true);
+  resonance->add_option("--model", resonance_options.model, "dem (default) or zero-restitution");
+  resonance->add_option("--f", resonance_options.range,
+                        "search range a:b, Hz (default 0.8 f_n(M + m_p) to 1.2 f_n(M); widened if the peak is at its edge)");
+  resonance->add_option("--df", resonance_options.tolerance, "frequency tolerance, Hz (default 0.02)");
+  resonance->add_option("--grid-points", resonance_options.grid_points,
+                        "points of the bracketing grid over the range (default 9 for dem, 81 for zero-restitution)");
+  resonance->add_option("--clearance", resonance_clearance,
+                        "zero-restitution: the mass's travel G, m (default: L_z minus pdem's settled bed)");
+  resonance->add_option("--threads", resonance_options.threads, "threads (0: all cores)")->check(CLI::Range(0, 4096));
 
   auto* demo = app.add_subcommand("demo", "The README's main job: the paper's optimum damper around resonance");
   std::string demo_out;
@@ -160,11 +212,22 @@ int main(int argc, char** argv) {
     } else if (run->parsed()) {
       return pdem::damper::run_command(run_options, run_frequency);
     } else if (sweep->parsed()) {
-      return pdem::damper::sweep_command(sweep_options, sweep_frequencies, sweep_grid, threads);
+      return pdem::damper::sweep_command(sweep_options, sweep_request);
+    } else if (merge->parsed()) {
+      return pdem::damper::merge_command(merge_folders, merge_out);
     } else if (trace->parsed()) {
       return pdem::damper::trace_command(trace_options, trace_frequency, trace_cycles);
     } else if (model->parsed()) {
-      return pdem::damper::model_command(model_options, model_name, model_frequencies);
+      if (!model_scene.empty()) {
+        if (!model_options.scene_path.empty())
+          throw pdem::damper::SceneError("give the scene either as SCENE or as --scene, not both");
+        model_options.scene_path = model_scene;
+      }
+      if (!std::isnan(clearance)) zero_restitution_options.clearance = clearance;
+      return pdem::damper::model_command(model_options, model_name, model_frequencies, zero_restitution_options);
+    } else if (resonance->parsed()) {
+      if (!std::isnan(resonance_clearance)) resonance_options.clearance = resonance_clearance;
+      return pdem::damper::resonance_command(resonance_common, resonance_options);
     } else if (demo->parsed()) {
       return pdem::damper::demo_command(demo_out, threads);
     }

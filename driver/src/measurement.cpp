@@ -16,6 +16,14 @@ struct CycleSample {
   double force_cos, force_sin;  // integrals over the cycle of F cos(w t) and F sin(w t), N s
 };
 
+// |change of stored energy| / |work put in| between two ledgers (0 when
+// neither changed).
+double stored_change_ratio(const DamperLedger& begin, const DamperLedger& end) {
+  const double stored = std::fabs(end.stored() - begin.stored());
+  const double work = std::fabs(end.base_work - begin.base_work);
+  return stored == 0.0 ? 0.0 : stored / work;
+}
+
 double mean(const std::vector<double>& v, std::size_t from, std::size_t to) {
   double sum = 0;
   for (std::size_t k = from; k < to; ++k) sum += v[k];
@@ -89,8 +97,14 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
     const double drift = std::fabs(second_half.mean - first_half.mean);
     const double allowed = std::max(scene.run.tolerance * std::fabs(window.mean),
                                     2.0 * std::hypot(first_half.standard_error, second_half.standard_error));
+    // Energy stationarity: over the window the stored energy must change by
+    // little against the work put in (the beat of a slow transient can hold
+    // the amplitude's mean still while energy still flows into storage).
+    const DamperLedger& window_begin = window_start == 0 ? at_start : cycles[window_start - 1].ledger;
+    const double stored_ratio = stored_change_ratio(window_begin, cycles.back().ledger);
     if (report) report(n, window.mean, 2.0 * window.standard_error / std::fabs(window.mean));
-    if (2.0 * window.standard_error <= scene.run.tolerance * std::fabs(window.mean) && drift <= allowed) {
+    if (2.0 * window.standard_error <= scene.run.tolerance * std::fabs(window.mean) && drift <= allowed &&
+        stored_ratio <= scene.run.tolerance) {
       r.converged = true;
       break;
     }
@@ -119,6 +133,7 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
   r.W_base = per_cycle * (end.base_work - begin.base_work);
   r.W_grains = per_cycle * (end.grains.wall_work - begin.grains.wall_work);
   r.stored_change = per_cycle * (end.stored() - begin.stored());
+  r.stored_change_ratio = stored_change_ratio(begin, end);
   // M* = F0 / a0 with F0 = (2/T) int F e^{-i w t} dt and, for the enclosure's
   // motion, a0 = -A w^2 (prescribed); in spring mode the enclosure's own
   // amplitude z_amp stands for A (its phase is then not zero: M_eff and
@@ -142,6 +157,16 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
   r.z_amp_mass_corrected = scene.drive.amplitude * sdof_amplitude_ratio(scene.enclosure.mass + grains_mass,
                                                                          scene.enclosure.spring,
                                                                          scene.enclosure.dashpot, frequency);
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return r;
+}
+
+PointResult measure_from_settled(const Damper& settled, const SettleResult& settle, double frequency) {
+  const auto started = std::chrono::steady_clock::now();
+  Damper damper = settled;
+  PointResult r = measure_stationary(damper, frequency);
+  r.bed_height = settle.bed_height;
+  r.settled = settle.settled;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return r;
 }

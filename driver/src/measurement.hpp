@@ -2,8 +2,10 @@
 // The stationary-state measurement of PHYSICS.md section 5 at one drive
 // frequency: per-cycle amplitude and energies. Every run.block_cycles cycles
 // the transient is cut (MSER rule) and the run stops once the mean amplitude
-// of the remaining cycles is known to run.tolerance (two standard errors) with
-// no trend left, or at run.max_cycles.
+// of the remaining cycles is known to run.tolerance (two standard errors)
+// with no trend left (the window's halves agree) and the stored energy
+// changes by at most run.tolerance of the work put in, or at run.max_cycles
+// (converged = false: not stationary, or jumping between branches).
 
 #include <cstdint>
 #include <functional>
@@ -25,6 +27,7 @@ struct PointResult {
   double E_coll = 0, E_fric = 0, E_coll_wall = 0, E_fric_wall = 0, E_dashpot = 0, W_base = 0;
   double W_grains = 0;  // work the enclosure's walls do on the grains, per cycle
   double stored_change = 0;  // change of stored energy per cycle over the measured cycles
+  double stored_change_ratio = 0;  // |stored change| / |work put in| over the measured cycles (<= run.tolerance when converged)
   // The grains' complex effective mass F/a at the drive frequency (F: the
   // walls' force on the grains, a: the enclosure's acceleration): in-phase
   // part and loss part (>= 0 when the grains absorb energy), kg.
@@ -45,6 +48,10 @@ using BlockReport = std::function<void(std::int64_t, double, double)>;
 
 // Runs the drive on an already settled damper until stationary and measures.
 PointResult measure_stationary(Damper& damper, double frequency, const BlockReport& report = {});
+
+// Measures one point on a copy of a settled damper (sweeps and resonance
+// searches settle a case once), with the settling's bed height and flag.
+PointResult measure_from_settled(const Damper& settled, const SettleResult& settle, double frequency);
 
 // Builds, settles and measures one point of a scene.
 PointResult run_point(const Scene& scene, double frequency, const BlockReport& report = {});

@@ -6,52 +6,53 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <unistd.h>
+#include <variant>
 
 namespace pdem::damper {
 namespace {
 
 // The columns, in order: DESIGN.md's result fields, then pdem's additions.
+// Each names its field, so that a point can be written and read back.
+using Field = std::variant<double PointResult::*, std::int64_t PointResult::*, bool PointResult::*>;
 struct Column {
   const char* name;
-  double (*value)(const PointResult&);
+  Field field;
 };
 
 const std::vector<Column>& columns() {
   static const std::vector<Column> c = {
-      {"f", [](const PointResult& r) { return r.f; }},
-      {"z_amp", [](const PointResult& r) { return r.z_amp; }},
-      {"z_amp_std", [](const PointResult& r) { return r.z_amp_std; }},
-      {"cycles", [](const PointResult& r) { return static_cast<double>(r.cycles); }},
-      {"converged", [](const PointResult& r) { return r.converged ? 1.0 : 0.0; }},
-      {"E_coll", [](const PointResult& r) { return r.E_coll; }},
-      {"E_fric", [](const PointResult& r) { return r.E_fric; }},
-      {"E_coll_wall", [](const PointResult& r) { return r.E_coll_wall; }},
-      {"E_fric_wall", [](const PointResult& r) { return r.E_fric_wall; }},
-      {"E_dashpot", [](const PointResult& r) { return r.E_dashpot; }},
-      {"W_base", [](const PointResult& r) { return r.W_base; }},
-      {"ledger_residual", [](const PointResult& r) { return r.ledger_residual; }},
-      {"steps", [](const PointResult& r) { return static_cast<double>(r.steps); }},
-      {"dt", [](const PointResult& r) { return r.dt; }},
-      {"wall_s", [](const PointResult& r) { return r.wall_s; }},
-      {"z_amp_empty", [](const PointResult& r) { return r.z_amp_empty; }},
-      {"z_amp_mass_corrected", [](const PointResult& r) { return r.z_amp_mass_corrected; }},
-      {"measured_cycles", [](const PointResult& r) { return static_cast<double>(r.measured_cycles); }},
-      {"W_grains", [](const PointResult& r) { return r.W_grains; }},
-      {"stored_change", [](const PointResult& r) { return r.stored_change; }},
-      {"M_eff", [](const PointResult& r) { return r.M_eff; }},
-      {"M_loss", [](const PointResult& r) { return r.M_loss; }},
-      {"bed_height", [](const PointResult& r) { return r.bed_height; }},
-      {"settled", [](const PointResult& r) { return r.settled ? 1.0 : 0.0; }},
+      {"f", &PointResult::f},
+      {"z_amp", &PointResult::z_amp},
+      {"z_amp_std", &PointResult::z_amp_std},
+      {"cycles", &PointResult::cycles},
+      {"converged", &PointResult::converged},
+      {"E_coll", &PointResult::E_coll},
+      {"E_fric", &PointResult::E_fric},
+      {"E_coll_wall", &PointResult::E_coll_wall},
+      {"E_fric_wall", &PointResult::E_fric_wall},
+      {"E_dashpot", &PointResult::E_dashpot},
+      {"W_base", &PointResult::W_base},
+      {"ledger_residual", &PointResult::ledger_residual},
+      {"steps", &PointResult::steps},
+      {"dt", &PointResult::dt},
+      {"wall_s", &PointResult::wall_s},
+      {"z_amp_empty", &PointResult::z_amp_empty},
+      {"z_amp_mass_corrected", &PointResult::z_amp_mass_corrected},
+      {"measured_cycles", &PointResult::measured_cycles},
+      {"W_grains", &PointResult::W_grains},
+      {"stored_change", &PointResult::stored_change},
+      {"stored_change_ratio", &PointResult::stored_change_ratio},
+      {"M_eff", &PointResult::M_eff},
+      {"M_loss", &PointResult::M_loss},
+      {"bed_height", &PointResult::bed_height},
+      {"settled", &PointResult::settled},
   };
   return c;
 }
 
-bool is_integer_column(const std::string& name) {
-  return name == "cycles" || name == "steps" || name == "measured_cycles";
-}
-bool is_boolean_column(const std::string& name) { return name == "converged" || name == "settled"; }
-
+// %.17g reads back as the same double, as nlohmann's JSON numbers do.
 std::string format_number(double v) {
   if (!std::isfinite(v)) return "nan";
   char buffer[32];
@@ -63,39 +64,67 @@ std::string format_number(double v) {
 
 nlohmann::json point_json(const SweepPoint& point) {
   nlohmann::json j;
+  j["index"] = point.index;
   for (const auto& [key, value] : point.grid) j[key] = nlohmann::json::parse(value, nullptr, false).is_discarded()
                                                             ? nlohmann::json(value)
                                                             : nlohmann::json::parse(value);
-  for (const Column& c : columns()) {
-    const double v = c.value(point.result);
-    const std::string name = c.name;
-    if (is_boolean_column(name)) j[name] = v != 0.0;
-    else if (is_integer_column(name)) j[name] = static_cast<long long>(v);
-    else if (std::isfinite(v)) j[name] = v;
-    else j[name] = nullptr;
-  }
+  for (const Column& c : columns())
+    std::visit(
+        [&](auto field) {
+          const auto v = point.result.*field;
+          if constexpr (std::is_same_v<decltype(v), const double>)
+            j[c.name] = std::isfinite(v) ? nlohmann::json(v) : nullptr;
+          else
+            j[c.name] = v;
+        },
+        c.field);
   return j;
+}
+
+nlohmann::json grains_json(const Scene& scene) {
+  return {{"diameter", scene.grain_diameter()},
+          {"mass", scene.grain_mass()},
+          {"total_mass", static_cast<double>(scene.grains.count) * scene.grain_mass()},
+          {"kn", scene.hertz_stiffness()},
+          {"kn_rule", scene.stiffness_rule()}};
+}
+
+SweepPoint point_from_json(const nlohmann::json& j) {
+  SweepPoint point;
+  point.index = j.at("index").get<std::size_t>();
+  for (const Column& c : columns())
+    std::visit(
+        [&](auto field) {
+          auto& v = point.result.*field;
+          const nlohmann::json& value = j.at(c.name);
+          // JSON has no NaN: point_json writes non-finite numbers as null.
+          if constexpr (std::is_same_v<decltype(v), double&>) v = value.is_null() ? std::nan("") : value.get<double>();
+          else v = value.get<std::remove_reference_t<decltype(v)>>();
+        },
+        c.field);
+  return point;
 }
 
 std::string points_csv(const std::vector<SweepPoint>& points) {
   std::ostringstream s;
-  bool first = true;
+  s << "index";
   if (!points.empty())
-    for (const auto& [key, value] : points.front().grid) s << (first ? "" : ",") << key, first = false;
-  for (const Column& c : columns()) s << (first ? "" : ",") << c.name, first = false;
+    for (const auto& [key, value] : points.front().grid) s << "," << key;
+  for (const Column& c : columns()) s << "," << c.name;
   s << "\n";
   for (const SweepPoint& p : points) {
-    first = true;
-    for (const auto& [key, value] : p.grid) s << (first ? "" : ",") << value, first = false;
-    for (const Column& c : columns()) {
-      const double v = c.value(p.result);
-      const std::string name = c.name;
-      s << (first ? "" : ",");
-      first = false;
-      if (is_boolean_column(name)) s << (v != 0.0 ? "true" : "false");
-      else if (is_integer_column(name)) s << static_cast<long long>(v);
-      else s << format_number(v);
-    }
+    s << p.index;
+    for (const auto& [key, value] : p.grid) s << "," << value;
+    for (const Column& c : columns())
+      std::visit(
+          [&](auto field) {
+            const auto v = p.result.*field;
+            s << ",";
+            if constexpr (std::is_same_v<decltype(v), const double>) s << format_number(v);
+            else if constexpr (std::is_same_v<decltype(v), const bool>) s << (v ? "true" : "false");
+            else s << v;
+          },
+          c.field);
     s << "\n";
   }
   return s.str();

@@ -1,5 +1,6 @@
 #include "scene.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <functional>
@@ -61,10 +62,13 @@ const std::vector<KeyDefinition>& definitions() {
       real("grains.diameter", 0, 1, true, [](Scene& s, double v) { s.grains.diameter = v; }),
       real("grains.mass", 0, infinity, true, [](Scene& s, double v) { s.grains.mass = v; }),
       real("grains.density", 0, infinity, true, [](Scene& s, double v) { s.grains.density = v; }),
+      real("grains.total_mass", 0, infinity, true, [](Scene& s, double v) { s.grains.total_mass = v; }),
       integer("grains.seed", 0, 9007199254740991.0, [](Scene& s, double v) { s.grains.seed = static_cast<std::int64_t>(v); }),
       real("contact.kn", 0, infinity, true, [](Scene& s, double v) { s.contact.kn = v; }),
       real("contact.young", 0, infinity, true, [](Scene& s, double v) { s.contact.young = v; }),
       real("contact.poisson", -1, 0.5, true, [](Scene& s, double v) { s.contact.poisson = v; }),
+      choice("contact.kn_scaling", {"hertz", "fixed"},
+             [](Scene& s, const std::string& v) { s.contact.kn_scaling = v; }),
       real("contact.gamma_n", 0, infinity, false, [](Scene& s, double v) { s.contact.gamma_n = v; }),
       real("contact.gamma_t", 0, infinity, false, [](Scene& s, double v) { s.contact.gamma_t = v; }),
       real("contact.mu", 0, infinity, false, [](Scene& s, double v) { s.contact.mu = v; }),
@@ -161,12 +165,30 @@ void apply_node(Scene& scene, const KeyDefinition& key, const toml::node& node) 
   }
 }
 
+// grains.total_mass decides the grains only where there are grains to share it.
+bool shares_total_mass(const Scene& s) { return s.grains.total_mass > 0.0 && s.grains.count > 0; }
+
+double sphere_volume(double diameter) { return std::numbers::pi / 6.0 * diameter * diameter * diameter; }
+
+// The shortest text that reads back as v.
+std::string shortest(double v) {
+  char buffer[32];
+  return {buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr};
+}
+
 // Mutually exclusive keys and derived constraints, checked once all keys are read.
 void check_consistency(const Scene& s, bool mass_set, bool density_set, bool kn_set, bool young_set) {
   if (mass_set && density_set) throw SceneError("scene keys grains.mass and grains.density are exclusive: set one");
   if (kn_set && young_set) throw SceneError("scene keys contact.kn and contact.young are exclusive: set one");
-  if (s.grains.diameter >= s.enclosure.side || s.grains.diameter >= s.enclosure.height)
+  const double d = s.grain_diameter();
+  if (d < s.enclosure.side && d < s.enclosure.height) return;
+  if (!shares_total_mass(s))
     throw SceneError("scene key grains.diameter must be smaller than enclosure.side and enclosure.height");
+  std::ostringstream message;
+  message << "scene keys grains.total_mass = " << s.grains.total_mass << " kg and grains.count = " << s.grains.count
+          << " give grains of diameter " << d << " m (density " << s.grain_density()
+          << " kg/m^3), which must be smaller than enclosure.side and enclosure.height";
+  throw SceneError(message.str());
 }
 
 struct Presence {
@@ -182,14 +204,36 @@ struct Presence {
 }  // namespace
 
 double Scene::grain_mass() const {
-  if (grains.density > 0.0) return grains.density * std::numbers::pi / 6.0 * std::pow(grains.diameter, 3);
+  if (shares_total_mass(*this)) return grains.total_mass / static_cast<double>(grains.count);
+  if (grains.density > 0.0) return grains.density * sphere_volume(grains.diameter);
   return grains.mass;
 }
 
+double Scene::grain_density() const {
+  return grains.density > 0.0 ? grains.density : grains.mass / sphere_volume(grains.diameter);
+}
+
+double Scene::grain_diameter() const {
+  if (!shares_total_mass(*this)) return grains.diameter;
+  return std::cbrt(6.0 / std::numbers::pi * grain_mass() / grain_density());
+}
+
 double Scene::hertz_stiffness() const {
+  // "fixed" evaluates the law at the reference diameter, where sqrt(d / d) is exactly 1.
+  const double d = contact.kn_scaling == "fixed" ? grains.diameter : grain_diameter();
   if (contact.young > 0.0)
-    return contact.young * std::sqrt(0.5 * grains.diameter) / (3.0 * (1.0 - contact.poisson * contact.poisson));
-  return contact.kn;
+    return contact.young * std::sqrt(0.5 * d) / (3.0 * (1.0 - contact.poisson * contact.poisson));
+  return contact.kn * std::sqrt(d / grains.diameter);
+}
+
+std::string Scene::stiffness_rule() const {
+  const bool fixed = contact.kn_scaling == "fixed";
+  const std::string d = fixed ? shortest(grains.diameter) : "d";
+  if (contact.young > 0.0)
+    return contact.kn_scaling + ": k_n = " + shortest(contact.young) + " * sqrt(" + d + " / 2) / (3 (1 - " +
+           shortest(contact.poisson) + "^2))";
+  if (fixed) return "fixed: k_n = " + shortest(contact.kn);
+  return "hertz: k_n = " + shortest(contact.kn) + " * sqrt(d / " + shortest(grains.diameter) + ")";
 }
 
 SystemConfig Scene::system_config() const {

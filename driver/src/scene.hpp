@@ -21,15 +21,22 @@ class SceneError : public std::runtime_error {
 struct Scene {
   struct Grains {
     std::int64_t count = 250;
-    double diameter = 0.006;  // m
+    double diameter = 0.006;  // m; with total_mass, the reference for the density and k_n
     double mass = 9.08e-4;    // kg per grain (or set density)
     double density = 0.0;     // kg/m^3; 0 means "derived from mass"
+    // kg shared equally by the grains, whose diameter then follows from the
+    // density (paper Fig. 4: N varies at constant m_p); 0 means "unset". It
+    // wins over mass, which with diameter then only gives the density.
+    double total_mass = 0.0;
     std::int64_t seed = 1;
   } grains;
   struct Contact {
     double kn = 4.02e9;   // N m^-3/2 (or set young and poisson)
     double young = 0.0;   // Pa; 0 means "kn given directly"
     double poisson = 0.28;
+    // "hertz": k_n follows the grain diameter d as sqrt(d / grains.diameter)
+    // (Hertz); "fixed": k_n stays its value at grains.diameter.
+    std::string kn_scaling = "hertz";
     double gamma_n = 3660.0;
     double gamma_t = 10980.0;
     double mu = 0.3;
@@ -63,10 +70,26 @@ struct Scene {
     std::string instruction_set = "automatic";  // force kernel: automatic, scalar, avx2, avx512
   } run;
 
-  // The grain's mass, from mass or density.
+  // The grains as they are simulated. Users derive them here at use time,
+  // never from grains.* directly, so that overrides in any order (grains.count
+  // after grains.total_mass) give the same grains.
+  //
+  // The grain's mass: total_mass / count when total_mass is set and there
+  // are grains; else mass, or density times the volume at grains.diameter.
   double grain_mass() const;
-  // k_n, given or derived from young and poisson as E sqrt(R) / (3 (1 - nu^2)) (PHYSICS.md section 1).
+  // grains.density, or the density that grains.mass and grains.diameter imply
+  // (8028 kg/m^3 for the paper's grains).
+  double grain_density() const;
+  // grains.diameter, or with total_mass the diameter of a sphere of
+  // grain_mass() at grain_density().
+  double grain_diameter() const;
+  // k_n at grain_diameter() (PHYSICS.md section 1): contact.kn times
+  // sqrt(d / grains.diameter), or from young and poisson E sqrt(d / 2) /
+  // (3 (1 - nu^2)); with kn_scaling "fixed", d = grains.diameter.
   double hertz_stiffness() const;
+  // hertz_stiffness()'s rule with the scene's numbers, for the outputs' meta,
+  // e.g. "hertz: k_n = 4.02e+09 * sqrt(d / 0.006)".
+  std::string stiffness_rule() const;
   // The kernel's configuration: the enclosure as the box, the contact law,
   // gravity, ledger and instruction set.
   SystemConfig system_config() const;

@@ -1,10 +1,13 @@
 #include "sweep.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <exception>
 #include <omp.h>
 #include <sstream>
+#include <string_view>
 
 #include "damper.hpp"
 #include "measurement.hpp"
@@ -42,21 +45,49 @@ std::vector<double> parse_list(const std::string& text, const std::string& what)
   return values;
 }
 
-GridAxis parse_grid(const std::string& text) {
+GridAxis parse_grid(const std::string& text, const std::string& option) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    throw SceneError("--grid expects section.key=v1,v2,... (got '" + text + "')");
+    throw SceneError(option + " expects section.key=v1,v2,... (got '" + text + "')");
   GridAxis axis{text.substr(0, eq), {}};
   std::stringstream s(text.substr(eq + 1));
   for (std::string item; std::getline(s, item, ',');) axis.values.push_back(item);
   return axis;
 }
 
-std::vector<SweepPoint> run_sweep(const Scene& base, const std::vector<double>& frequencies,
-                                  const std::vector<GridAxis>& grid, int threads, const PointReport& report) {
-  for (const double f : frequencies)
-    if (!(f > 0.0) || f > 10000.0) throw SceneError("drive frequency must be in (0, 10000] Hz (got " + std::to_string(f) + ")");
-  // The grid's combinations, each checked now.
+Shard parse_shard(const std::string& text) {
+  // 0 for anything but a whole number that fits (no sign, no spaces).
+  auto whole = [](std::string_view part) {
+    std::size_t v = 0;
+    const auto [end, error] = std::from_chars(part.data(), part.data() + part.size(), v);
+    return error == std::errc{} && end == part.data() + part.size() ? v : 0;
+  };
+  const auto slash = text.find('/');
+  const std::size_t index = slash == std::string::npos ? 0 : whole(std::string_view(text).substr(0, slash));
+  const std::size_t count = slash == std::string::npos ? 0 : whole(std::string_view(text).substr(slash + 1));
+  if (index < 1 || count < 1 || index > count)
+    throw SceneError("--shard expects K/N with whole numbers 1 <= K <= N (got '" + text + "')");
+  return {index, count};
+}
+
+std::vector<SweepCase> sweep_cases(const Scene& base, const std::vector<GridAxis>& grid,
+                                   const std::vector<GridAxis>& zip) {
+  // A key given twice would set one scene key two ways in one case.
+  std::vector<std::pair<std::string, std::string>> seen;  // key, option
+  for (const auto& [axes, option] : {std::pair{&grid, "--grid"}, std::pair{&zip, "--zip"}})
+    for (const GridAxis& axis : *axes) {
+      for (const auto& [key, first] : seen)
+        if (key == axis.key)
+          throw SceneError("scene key " + key + " is given twice (" + first + " and " + option +
+                           "): give each key once");
+      seen.emplace_back(axis.key, option);
+    }
+  for (const GridAxis& axis : zip)
+    if (axis.values.size() != zip.front().values.size())
+      throw SceneError("--zip axes must have equal lengths: " + zip.front().key + " has " +
+                       std::to_string(zip.front().values.size()) + " values, " + axis.key + " has " +
+                       std::to_string(axis.values.size()));
+
   std::vector<std::vector<std::pair<std::string, std::string>>> combinations{{}};
   for (const GridAxis& axis : grid) {
     std::vector<std::vector<std::pair<std::string, std::string>>> next;
@@ -68,24 +99,61 @@ std::vector<SweepPoint> run_sweep(const Scene& base, const std::vector<double>& 
       }
     combinations = next;
   }
-  std::vector<Scene> scenes;
+  if (!zip.empty()) {
+    std::vector<std::vector<std::pair<std::string, std::string>>> next;
+    for (const auto& partial : combinations)
+      for (std::size_t i = 0; i < zip.front().values.size(); ++i) {
+        auto extended = partial;
+        for (const GridAxis& axis : zip) extended.emplace_back(axis.key, axis.values[i]);
+        next.push_back(extended);
+      }
+    combinations = next;
+  }
+  std::vector<SweepCase> cases;
   for (const auto& combination : combinations) {
     Scene s = base;
     for (const auto& [key, value] : combination) apply_override(s, key + "=" + value);
     Damper check(s);  // fails here, before any run, if the grains do not fit
-    scenes.push_back(s);
+    cases.push_back({combination, s});
   }
+  return cases;
+}
+
+nlohmann::json sweep_meta(const std::vector<double>& frequencies, const std::vector<GridAxis>& grid,
+                          const std::vector<GridAxis>& zip, const std::vector<SweepCase>& cases) {
+  auto axes = [](const std::vector<GridAxis>& list) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const GridAxis& axis : list) out.push_back({{"key", axis.key}, {"values", axis.values}});
+    return out;
+  };
+  nlohmann::json case_list = nlohmann::json::array();
+  for (const SweepCase& c : cases) case_list.push_back({{"keys", c.keys}, {"grains_resolved", grains_json(c.scene)}});
+  return {{"frequencies", frequencies}, {"grid", axes(grid)}, {"zip", axes(zip)}, {"cases", case_list}};
+}
+
+std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std::vector<double>& frequencies,
+                                  int threads, const Shard& shard, const PointReport& report) {
+  for (const double f : frequencies)
+    if (!(f > 0.0) || f > 10000.0) throw SceneError("drive frequency must be in (0, 10000] Hz (got " + std::to_string(f) + ")");
+  // The shard's points and the cases they fall in. A settled bed depends on
+  // its scene alone, so each shard settles its cases as the whole sweep does.
+  std::vector<std::size_t> indices, needed;
+  for (std::size_t k = 0; k < cases.size() * frequencies.size(); ++k)
+    if (shard.holds(k)) {
+      indices.push_back(k);
+      if (needed.empty() || needed.back() != k / frequencies.size()) needed.push_back(k / frequencies.size());
+    }
 
   if (threads > 0) omp_set_num_threads(threads);
   std::vector<Damper> settled;
-  settled.reserve(scenes.size());
-  for (const Scene& s : scenes) settled.emplace_back(s);
-  std::vector<SettleResult> settle_results(scenes.size());
+  settled.reserve(needed.size());
+  for (const std::size_t c : needed) settled.emplace_back(cases[c].scene);
+  std::vector<SettleResult> settle_results(needed.size());
   std::exception_ptr failure;
 #pragma omp parallel for schedule(dynamic)
-  for (std::size_t c = 0; c < scenes.size(); ++c) {
+  for (std::size_t n = 0; n < needed.size(); ++n) {
     try {
-      settle_results[c] = settled[c].settle();
+      settle_results[n] = settled[n].settle();
     } catch (...) {
 #pragma omp critical
       failure = std::current_exception();
@@ -93,24 +161,25 @@ std::vector<SweepPoint> run_sweep(const Scene& base, const std::vector<double>& 
   }
   if (failure) std::rethrow_exception(failure);
 
-  const std::size_t total = scenes.size() * frequencies.size();
+  const std::size_t total = indices.size();
   std::vector<SweepPoint> points(total);
   std::size_t done = 0;
 #pragma omp parallel for schedule(dynamic)
-  for (std::size_t k = 0; k < total; ++k) {
+  for (std::size_t i = 0; i < total; ++i) {
     try {
-      const std::size_t c = k / frequencies.size();
+      const std::size_t k = indices[i], c = k / frequencies.size();
+      const auto n = static_cast<std::size_t>(std::lower_bound(needed.begin(), needed.end(), c) - needed.begin());
       const auto started = std::chrono::steady_clock::now();
-      Damper damper = settled[c];
+      Damper damper = settled[n];
       PointResult r = measure_stationary(damper, frequencies[k % frequencies.size()]);
-      r.bed_height = settle_results[c].bed_height;
-      r.settled = settle_results[c].settled;
+      r.bed_height = settle_results[n].bed_height;
+      r.settled = settle_results[n].settled;
       r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      points[k] = {combinations[c], r};
+      points[i] = {cases[c].keys, r, k};
 #pragma omp critical
       {
         ++done;
-        if (report) report(done, total, points[k]);
+        if (report) report(done, total, points[i]);
       }
     } catch (...) {
 #pragma omp critical

@@ -1,0 +1,150 @@
+#include "resonance.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "pdem/error.hpp"
+
+namespace pdem::damper {
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw Error(ErrorKind::invalid_argument, "resonance search: " + what);
+}
+
+// Two points differ beyond their scatter (two standard errors of the difference).
+bool apart(const ResonanceSample& high, const ResonanceSample& low) {
+  return high.z - low.z > 2.0 * std::hypot(high.error, low.error);
+}
+
+// The vertex of the parabola through three points around a maximum, kept
+// within their span; the middle point where the three are not concave.
+double parabola_vertex(const ResonanceSample& a, const ResonanceSample& b, const ResonanceSample& c) {
+  const double p = (b.f - a.f) * (b.z - c.z), q = (b.f - c.f) * (b.z - a.z);
+  const double denominator = p - q;
+  if (!(denominator > 0.0)) return b.f;
+  const double vertex = b.f - 0.5 * ((b.f - a.f) * p - (b.f - c.f) * q) / denominator;
+  return std::clamp(vertex, a.f, c.f);
+}
+
+// The vertex of the weighted least-squares parabola through points (weights
+// 1/error^2), kept within their span; `fallback` where the fit is not concave.
+double fitted_vertex(const std::vector<ResonanceSample>& points, double fallback) {
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d right = Eigen::Vector3d::Zero();
+  for (const ResonanceSample& s : points) {
+    const double x = s.f - fallback, w = 1.0 / std::max(s.error * s.error, 1e-300);
+    const Eigen::Vector3d basis(1.0, x, x * x);
+    normal += w * basis * basis.transpose();
+    right += w * s.z * basis;
+  }
+  const Eigen::Vector3d c = normal.ldlt().solve(right);
+  if (!(c[2] < 0.0)) return fallback;
+  return std::clamp(fallback - c[1] / (2.0 * c[2]), points.front().f, points.back().f);
+}
+
+}  // namespace
+
+ResonanceResult find_resonance(const ResponseEvaluator& evaluate, const ResonanceSettings& settings) {
+  require(std::isfinite(settings.f_low) && std::isfinite(settings.f_high) && settings.f_low > 0.0 &&
+              settings.f_high > settings.f_low && settings.f_high <= 10000.0,
+          "the range must satisfy 0 < low < high <= 10000 Hz");
+  require(std::isfinite(settings.tolerance) && settings.tolerance > 0.0, "the frequency tolerance must be > 0 Hz");
+  require(settings.grid_points >= 3 && settings.grid_points <= 10000, "the grid needs 3 to 10000 points");
+  require(settings.max_points > settings.grid_points && settings.max_points <= 100000,
+          "the evaluations allowed must exceed the grid's points (and be at most 100000)");
+  require(settings.range_extensions >= 0 && settings.range_extensions <= 100, "range extensions must be in [0, 100]");
+
+  ResonanceResult r;
+  std::vector<ResonanceSample> sorted;
+  auto add = [&](const std::vector<double>& f) {
+    const std::vector<ResonanceSample> samples = evaluate(f);
+    require(samples.size() == f.size(), "the evaluator returned a wrong number of points");
+    for (const ResonanceSample& s : samples) {
+      require(std::isfinite(s.z) && std::isfinite(s.error) && s.error >= 0.0,
+              "a response at f = " + std::to_string(s.f) + " Hz is not finite");
+      r.points.push_back(s);
+      sorted.push_back(s);
+    }
+    std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.f < b.f; });
+  };
+  auto budget_left = [&]() { return settings.max_points - static_cast<int>(r.points.size()); };
+
+  double low = settings.f_low, high = settings.f_high;
+  const double spacing = (high - low) / (settings.grid_points - 1);
+  std::vector<double> grid;
+  for (int k = 0; k < settings.grid_points; ++k) grid.push_back(low + k * spacing);
+  add(grid);
+
+  std::size_t k = 0;
+  int extensions = 0;
+  for (;;) {
+    k = static_cast<std::size_t>(std::max_element(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
+                                   return a.z < b.z;
+                                 }) - sorted.begin());
+    const bool at_low_edge = k == 0, at_high_edge = k + 1 == sorted.size();
+    if (at_low_edge || at_high_edge) {
+      // The peak may lie beyond the range: widen it by half, at the grid's spacing.
+      const int count = std::max(1, (settings.grid_points - 1) / 2);
+      if (extensions == settings.range_extensions || budget_left() < count) break;
+      std::vector<double> more;
+      for (int j = 1; j <= count; ++j) {
+        const double f = at_low_edge ? low - j * spacing : high + j * spacing;
+        if (f > 0.0 && f <= 10000.0) more.push_back(f);
+      }
+      if (more.empty()) break;
+      ++extensions;
+      low = std::min(low, *std::min_element(more.begin(), more.end()));
+      high = std::max(high, *std::max_element(more.begin(), more.end()));
+      add(more);
+      continue;
+    }
+    const ResonanceSample &left = sorted[k - 1], &peak = sorted[k], &right = sorted[k + 1];
+    if (std::max(peak.f - left.f, right.f - peak.f) <= settings.tolerance) break;
+    if (!apart(peak, left) && !apart(peak, right) && peak.error > 0.0) {
+      r.noise_limited = true;
+      break;
+    }
+    std::vector<double> halves;
+    if (peak.f - left.f > settings.tolerance) halves.push_back(0.5 * (left.f + peak.f));
+    if (right.f - peak.f > settings.tolerance) halves.push_back(0.5 * (peak.f + right.f));
+    if (budget_left() < static_cast<int>(halves.size()) + 1) break;
+    add(halves);
+  }
+
+  const bool interior = k > 0 && k + 1 < sorted.size();
+  if (!interior) {
+    r.f_r = sorted[k].f;
+    r.f_r_uncertainty = std::numeric_limits<double>::infinity();
+  } else if (r.noise_limited) {
+    // The points that cannot be told from the highest, and one more on each
+    // side, carry the fit; the uncertainty is the half span of the former.
+    std::size_t first = k, last = k;
+    while (first > 0 && !apart(sorted[k], sorted[first - 1])) --first;
+    while (last + 1 < sorted.size() && !apart(sorted[k], sorted[last + 1])) ++last;
+    r.f_r_uncertainty = std::max(0.5 * (sorted[last].f - sorted[first].f), 0.5 * settings.tolerance);
+    const std::vector<ResonanceSample> fit(sorted.begin() + static_cast<std::ptrdiff_t>(first > 0 ? first - 1 : first),
+                                           sorted.begin() + static_cast<std::ptrdiff_t>(std::min(last + 2, sorted.size())));
+    r.f_r = fitted_vertex(fit, sorted[k].f);
+  } else {
+    r.f_r = parabola_vertex(sorted[k - 1], sorted[k], sorted[k + 1]);
+    r.f_r_uncertainty = std::max(sorted[k].f - sorted[k - 1].f, sorted[k + 1].f - sorted[k].f);
+  }
+  r.resolved = r.f_r_uncertainty <= settings.tolerance;
+
+  // z_r is measured at f_r, unless a point already stands there.
+  const auto nearest = std::min_element(sorted.begin(), sorted.end(), [&](const auto& a, const auto& b) {
+    return std::fabs(a.f - r.f_r) < std::fabs(b.f - r.f_r);
+  });
+  if (std::fabs(nearest->f - r.f_r) <= 1e-9 * r.f_r) {
+    r.z_r = nearest->z, r.z_r_error = nearest->error;
+  } else {
+    add({r.f_r});
+    r.z_r = r.points.back().z, r.z_r_error = r.points.back().error;
+  }
+  return r;
+}
+
+}  // namespace pdem::damper
