@@ -18,6 +18,7 @@ add_library(pdem_damper
   src/model_output.cpp
   src/resonance.cpp
   src/resonance_run.cpp
+  src/resonance_sweep.cpp
   src/commands.cpp
 )
 add_library(pdem::damper ALIAS pdem_damper)

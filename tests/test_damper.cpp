@@ -87,7 +87,11 @@ TEST(StationaryDetection, FlagsAnElasticBedThatKeepsTakingUpEnergy) {
 }
 
 TEST(StationaryDetection, ReportsNotConvergedAtTheCycleLimit) {
-  Scene s = empty_enclosure(1e-6);
+  // A tolerance below what the discrete start leaves (velocity Verlet's
+  // steady state differs from the closed form's by ~1e-8 at resonance, so
+  // the stored energy still moves by that share of the work): the run stops
+  // at its cycle limit and says it did not converge.
+  Scene s = empty_enclosure(1e-12);
   s.run.max_cycles = 20;
   const PointResult r = pdem::damper::run_point(s, 15.16);
   EXPECT_FALSE(r.converged);

@@ -90,4 +90,34 @@ TEST(ZeroRestitutionModel, EnergyBalanceClosesOverTheWindow) {
   }
 }
 
+TEST(ZeroRestitutionModel, ImpactsConserveMomentumWhereTheGapCloses) {
+  // At every impact of the window: the mass is at the wall to within its
+  // approach speed times the 1e-13 s resolution of the event search, the
+  // mass approaches the wall, and the plastic impact conserves the momentum
+  // of enclosure and mass (to round-off). Both walls, at resonance and in
+  // an aperiodic band.
+  pdem::damper::ZeroRestitutionSettings settings;
+  settings.record_impacts = true;
+  settings.measured_cycles = 300;
+  for (const double f : {14.0, 15.0, 17.0}) {
+    const ZeroRestitutionPoint r = solve_zero_restitution(paper_device(), f, settings);
+    ASSERT_GT(r.impacts.size(), 100u) << f;
+    int ceiling = 0;
+    for (const auto& i : r.impacts) {
+      const double approach = i.mass_velocity - i.enclosure_velocity;  // > 0 towards the ceiling
+      EXPECT_LE(std::fabs(i.gap), std::fabs(approach) * 2e-13 + 1e-15) << "f = " << f << ", t = " << i.t;
+      EXPECT_TRUE(i.ceiling ? approach >= 0.0 : approach <= 0.0) << "f = " << f << ", t = " << i.t;
+      const double before = 2.37 * i.enclosure_velocity + 0.227 * i.mass_velocity;
+      EXPECT_NEAR((2.37 + 0.227) * i.common_velocity, before, 1e-14 * (std::fabs(before) + 1.0));
+      ceiling += i.ceiling;
+    }
+    EXPECT_GT(ceiling, 0) << f;
+    // The impacts per cycle reported are those recorded, over the cycles measured.
+    const double window_end = static_cast<double>(r.transient_cycles + r.cycles) / f;
+    double counted = 0;
+    for (const auto& i : r.impacts) counted += i.t < window_end;
+    EXPECT_NEAR(counted, (r.impacts_floor + r.impacts_ceiling) * static_cast<double>(r.cycles), 1e-9) << f;
+  }
+}
+
 }  // namespace

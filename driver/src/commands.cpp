@@ -8,6 +8,8 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "measurement.hpp"
@@ -16,6 +18,7 @@
 #include "model_output.hpp"
 #include "output.hpp"
 #include "resonance_run.hpp"
+#include "resonance_sweep.hpp"
 #include "pdem/instruction_set.hpp"
 #include "scene.hpp"
 #include "sdof.hpp"
@@ -51,16 +54,36 @@ nlohmann::json meta(const CommonOptions& o, const Scene& s) {
           {"amplitude", s.drive.amplitude}};
 }
 
-// Runs a plot script of perf/ with Debian's python3 (matplotlib); a missing
-// interpreter or library is reported, not fatal.
-void plot(const std::string& script, const std::string& input, const std::string& output_prefix) {
-  const std::string path = std::string(PDEM_PLOT_SCRIPTS) + "/" + script;
-  if (!std::filesystem::exists("/usr/bin/python3") || !std::filesystem::exists(path)) {
-    std::cerr << "pdem: no plot: needs /usr/bin/python3 and " << path << "\n";
+// Runs a plot script of perf/ with Debian's python3 (matplotlib), its
+// arguments passed as they are (no shell); a missing interpreter or library
+// is reported, not fatal.
+void plot(const std::string& script, const std::vector<std::string>& arguments) {
+  const std::string python = "/usr/bin/python3", path = std::string(PDEM_PLOT_SCRIPTS) + "/" + script;
+  if (!std::filesystem::exists(python) || !std::filesystem::exists(path)) {
+    std::cerr << "pdem: no plot: needs " << python << " and " << path << "\n";
     return;
   }
-  const std::string command = "/usr/bin/python3 '" + path + "' '" + input + "' '" + output_prefix + "'";
-  if (std::system(command.c_str()) != 0) std::cerr << "pdem: the plot script failed: " << command << "\n";
+  std::vector<std::string> words{python, path};
+  words.insert(words.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    ::execv(python.c_str(), argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  if (child < 0 || ::waitpid(child, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    std::cerr << "pdem: the plot script " << path << " failed\n";
+}
+
+// This executable's path, for plot scripts that run pdem themselves.
+std::string own_executable() {
+  std::error_code error;
+  const auto path = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::string("pdem") : path.string();
 }
 
 void print_points(const std::vector<SweepPoint>& points) {
@@ -109,6 +132,28 @@ nlohmann::json points_document(const CommonOptions& o, const Scene& s, const std
   return {{"meta", meta(o, s)}, {"points", list}};
 }
 
+// The resonance search's options from the command line's.
+ResonanceOptions resonance_options(const ResonanceCommandOptions& c) {
+  ResonanceOptions o;
+  if (c.model == "dem") o.model = ResponseModel::dem;
+  else if (c.model == "zero-restitution") o.model = ResponseModel::zero_restitution;
+  else throw SceneError("--model must be \"dem\" or \"zero-restitution\" (got \"" + c.model + "\")");
+  if (!c.range.empty()) {
+    const auto colon = c.range.find(':');
+    const std::vector<double> ends =
+        colon == std::string::npos ? std::vector<double>{} : parse_list(c.range.substr(0, colon) + "," + c.range.substr(colon + 1), "--f");
+    if (ends.size() != 2 || !(ends[0] > 0.0 && ends[1] > ends[0] && ends[1] <= 10000.0))
+      throw SceneError("--f must be a range a:b with 0 < a < b <= 10000 Hz (got '" + c.range + "')");
+    o.f_low = ends[0], o.f_high = ends[1];
+  }
+  o.tolerance = c.tolerance;
+  o.grid_points = c.grid_points;
+  o.clearance = c.clearance;
+  o.threads = c.threads;
+  check_resonance_options(o);
+  return o;
+}
+
 }  // namespace
 
 int run_command(const CommonOptions& o, double frequency) {
@@ -127,14 +172,53 @@ int run_command(const CommonOptions& o, double frequency) {
   return 0;
 }
 
+namespace {
+
+int resonance_sweep_command(const CommonOptions& o, const SweepOptions& options, const Scene& scene,
+                            const std::vector<GridAxis>& grid, const std::vector<GridAxis>& zip,
+                            const std::vector<SweepCase>& cases, const Shard& shard) {
+  ResonanceCommandOptions search = options.search;
+  search.range = options.frequencies;
+  search.threads = options.threads;
+  const ResonanceOptions resonance = resonance_options(search);
+  const auto started = std::chrono::steady_clock::now();
+  nlohmann::json document = points_document(o, scene, {});
+  document.erase("points");
+  document["meta"]["sweep"] = sweep_meta({}, grid, zip, cases);
+  document["meta"]["resonance"] = {{"model", search.model}, {"range", search.range}, {"df", search.tolerance},
+                                   {"grid_points", search.grid_points}};
+  if (!options.shard.empty())
+    document["meta"]["shard"] = {{"K", shard.index}, {"N", shard.count}, {"cases_total", cases.size()}};
+  document["cases"] = run_resonance_sweep(cases, resonance, shard, [&](std::size_t done, std::size_t total,
+                                                                       const nlohmann::json& c) {
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    std::fprintf(stderr, "pdem: [%zu/%zu] case %zu: f_r = %.5g Hz, z_r = %.5g m from %zu points; about %s left\n", done,
+                 total, c.at("index").get<std::size_t>(), c.at("f_r").get<double>(), c.at("z_r").get<double>(),
+                 c.at("evaluations").get<std::size_t>(),
+                 format_duration(elapsed / static_cast<double>(done) * static_cast<double>(total - done)).c_str());
+  });
+  if (!o.out.empty()) {
+    ensure_folder(o.out);
+    write_atomically(o.out + "/resonance.csv", resonance_csv(document));
+    write_atomically(o.out + "/resonance.json", document.dump(2) + "\n");
+  }
+  if (o.json) std::cout << document.dump(2) << "\n";
+  else std::cout << resonance_csv(document);
+  return 0;
+}
+
+}  // namespace
+
 int sweep_command(const CommonOptions& o, const SweepOptions& options) {
   const Scene scene = scene_from(o);
-  const std::vector<double> f = parse_list(options.frequencies, "--f");
   std::vector<GridAxis> grid, zip;
   for (const auto& g : options.grid) grid.push_back(parse_grid(g, "--grid"));
   for (const auto& z : options.zip) zip.push_back(parse_grid(z, "--zip"));
   const Shard shard = options.shard.empty() ? Shard{} : parse_shard(options.shard);
   const std::vector<SweepCase> cases = sweep_cases(scene, grid, zip);
+  if (options.resonance) return resonance_sweep_command(o, options, scene, grid, zip, cases, shard);
+  if (options.frequencies.empty()) throw SceneError("pdem sweep needs --f (or --resonance)");
+  const std::vector<double> f = parse_list(options.frequencies, "--f");
   const std::vector<SweepPoint> points = sweep_with_progress(cases, f, options.threads, shard);
   nlohmann::json document = points_document(o, scene, points);
   document["meta"]["sweep"] = sweep_meta(f, grid, zip, cases);
@@ -142,7 +226,7 @@ int sweep_command(const CommonOptions& o, const SweepOptions& options) {
     document["meta"]["shard"] = {{"K", shard.index}, {"N", shard.count}, {"points_total", cases.size() * f.size()}};
   if (!o.out.empty()) {
     write_points(o.out, "sweep", document, points);
-    if (o.plot) plot("plot_sweep.py", o.out + "/sweep.json", o.out + "/sweep");
+    if (o.plot) plot("plot_sweep.py", {o.out + "/sweep.json", o.out + "/sweep", own_executable()});
   }
   if (o.json) std::cout << document.dump(2) << "\n";
   else print_points(points);
@@ -150,6 +234,16 @@ int sweep_command(const CommonOptions& o, const SweepOptions& options) {
 }
 
 int merge_command(const std::vector<std::string>& folders, const std::string& out) {
+  // A resonance sweep's shards hold resonance.json, a sweep's sweep.json.
+  if (!folders.empty() && std::filesystem::exists(folders.front() + "/resonance.json")) {
+    const nlohmann::json merged = merge_resonance_shards(folders);
+    ensure_folder(out);
+    write_atomically(out + "/resonance.csv", resonance_csv(merged));
+    write_atomically(out + "/resonance.json", merged.dump(2) + "\n");
+    std::printf("merged %zu shards, %zu cases, into %s/resonance.json and resonance.csv\n", folders.size(),
+                merged.at("cases").size(), out.c_str());
+    return 0;
+  }
   const MergedSweep merged = merge_shards(folders);
   write_points(out, "sweep", merged.document, merged.points);
   std::printf("merged %zu shards, %zu points, into %s/sweep.json and sweep.csv\n", folders.size(),
@@ -164,7 +258,7 @@ int trace_command(const CommonOptions& o, double frequency, int cycles) {
   if (!o.out.empty()) {
     ensure_folder(o.out);
     write_atomically(o.out + "/trace.csv", trace_csv(trace));
-    if (o.plot) plot("plot_trace.py", o.out + "/trace.csv", o.out + "/trace");
+    if (o.plot) plot("plot_trace.py", {o.out + "/trace.csv", o.out + "/trace"});
   }
   if (o.json) {
     nlohmann::json columns;
@@ -286,30 +380,9 @@ int model_command(const CommonOptions& o, const std::string& model, const std::s
   return zero_restitution_model(o, s, f, options);
 }
 
-ResonanceOptions resonance_options(const ResonanceCommandOptions& c) {
-  ResonanceOptions o;
-  if (c.model == "dem") o.model = ResponseModel::dem;
-  else if (c.model == "zero-restitution") o.model = ResponseModel::zero_restitution;
-  else throw SceneError("--model must be \"dem\" or \"zero-restitution\" (got \"" + c.model + "\")");
-  if (!c.range.empty()) {
-    const auto colon = c.range.find(':');
-    const std::vector<double> ends =
-        colon == std::string::npos ? std::vector<double>{} : parse_list(c.range.substr(0, colon) + "," + c.range.substr(colon + 1), "--f");
-    if (ends.size() != 2 || !(ends[0] > 0.0 && ends[1] > ends[0] && ends[1] <= 10000.0))
-      throw SceneError("--f must be a range a:b with 0 < a < b <= 10000 Hz (got '" + c.range + "')");
-    o.f_low = ends[0], o.f_high = ends[1];
-  }
-  o.tolerance = c.tolerance;
-  o.grid_points = c.grid_points;
-  o.clearance = c.clearance;
-  o.threads = c.threads;
-  return o;
-}
-
 int resonance_command(const CommonOptions& o, const ResonanceCommandOptions& c) {
   const Scene scene = scene_from(o);
   const ResonanceOptions options = resonance_options(c);
-  if (!o.out.empty()) ensure_folder(o.out);
   const SceneResonance r = scene_resonance(scene, options, [](const ResonanceSample& s) {
     std::fprintf(stderr, "pdem: resonance search: f = %.6g Hz: z_amp = %.6g m\n", s.f, s.z);
   });
@@ -317,7 +390,10 @@ int resonance_command(const CommonOptions& o, const ResonanceCommandOptions& c) 
   document["meta"] = meta(o, scene);
   document["meta"]["model"] = c.model;
   document["meta"]["tolerance"] = c.tolerance;
-  if (!o.out.empty()) write_atomically(o.out + "/resonance.json", document.dump(2) + "\n");
+  if (!o.out.empty()) {
+    ensure_folder(o.out);
+    write_atomically(o.out + "/resonance.json", document.dump(2) + "\n");
+  }
   if (o.json) {
     std::cout << document.dump(2) << "\n";
   } else {
@@ -353,7 +429,7 @@ int demo_command(const std::string& out, int threads) {
   const std::vector<double> f{10, 12, 13, 14, 15, 16, 17, 19};
   const std::vector<SweepPoint> points = sweep_with_progress(sweep_cases(scene, {}, {}), f, threads, {});
   write_points(folder, "sweep", points_document(o, scene, points), points);
-  plot("plot_sweep.py", folder + "/sweep.json", folder + "/sweep");
+  plot("plot_sweep.py", {folder + "/sweep.json", folder + "/sweep", own_executable()});
 
   std::printf("\n%8s %14s %18s %14s\n", "f (Hz)", "z_amp DEM (mm)", "z_amp empty (mm)", "attenuation");
   double peak_dem = 0, peak_empty = 0;

@@ -18,6 +18,15 @@ struct CommonOptions {
 };
 
 int run_command(const CommonOptions& options, double frequency);
+// `pdem resonance`: f_r and z_r of the DEM or of the zero-restitution model.
+struct ResonanceCommandOptions {
+  std::string model = "dem";  // dem or zero-restitution
+  std::string range;          // a:b (Hz); empty: 0.8 f_n(M + m_p) to 1.2 f_n(M)
+  double tolerance = 0.02;    // Hz
+  int grid_points = 0;        // 0: the search's default
+  std::optional<double> clearance;
+  int threads = 0;
+};
 // pdem sweep's own options.
 struct SweepOptions {
   std::string frequencies;        // a:b:step or v1,v2,...
@@ -25,6 +34,10 @@ struct SweepOptions {
   std::vector<std::string> zip;   // section.key=v1,v2,...: the axes' values together, crossed with the grid
   std::string shard;              // K/N; empty: the whole sweep
   int threads = 0;                // 0: all cores
+  // --resonance: a resonance search per case instead of the frequency list,
+  // whose --f is then the search range a:b (empty: the default range).
+  bool resonance = false;
+  ResonanceCommandOptions search;
 };
 int sweep_command(const CommonOptions& options, const SweepOptions& sweep);
 // Writes the merged sweep.json and sweep.csv of a sweep's shards (their folders) into out.
@@ -39,15 +52,6 @@ struct ModelOptions {
 
 int model_command(const CommonOptions& options, const std::string& model, const std::string& frequencies,
                   const ModelOptions& model_options);
-// `pdem resonance`: f_r and z_r of the DEM or of the zero-restitution model.
-struct ResonanceCommandOptions {
-  std::string model = "dem";  // dem or zero-restitution
-  std::string range;          // a:b (Hz); empty: 0.8 f_n(M + m_p) to 1.2 f_n(M)
-  double tolerance = 0.02;    // Hz
-  int grid_points = 0;        // 0: the search's default
-  std::optional<double> clearance;
-  int threads = 0;
-};
 int resonance_command(const CommonOptions& options, const ResonanceCommandOptions& resonance);
 int demo_command(const std::string& out, int threads);
 

@@ -76,7 +76,11 @@ double Damper::static_height() const {
   return -(scene_.enclosure.mass + grain_mass_total()) * scene_.world.gravity / scene_.enclosure.spring;
 }
 
-double Damper::base_height() const { return scene_.drive.amplitude * std::cos(omega_ * time()); }
+double Damper::base_height() const { return scene_.drive.amplitude * std::cos(omega_ * time() + drive_phase_); }
+
+double Damper::base_velocity() const {
+  return -scene_.drive.amplitude * omega_ * std::sin(omega_ * time() + drive_phase_);
+}
 
 void Damper::update_wall_force() {
   double total = 0.0;
@@ -132,23 +136,26 @@ void Damper::start_drive(double frequency) {
   drive_steps_ = 0;
   const double amplitude = scene_.drive.amplitude;
   if (prescribed()) {
+    drive_phase_ = 0.0;
     z_ = amplitude, v_ = 0.0, a_ = -amplitude * omega_ * omega_;
     system_.set_floor(z_, v_);
+    update_wall_force();
   } else {
     // The enclosure starts on the linear steady state of M + m_p, the bed
     // carried with it: what is left of the transient is only the bed's own
     // response, not the free oscillation of the enclosure, whose decay time
     // 2M/C (0.62 s) would otherwise beat with the drive for many cycles.
+    // The drive's phase is chosen so that this state passes the static
+    // equilibrium, where the settled bed is, at t = 0: only the velocities
+    // change, at -w |Z| (Z the steady response).
     const std::complex<double> response = steady_response(
         {scene_.enclosure.mass + grain_mass_total(), scene_.enclosure.spring, scene_.enclosure.dashpot, amplitude,
          omega_, scene_.world.gravity});
-    const double z0 = static_height() + response.real(), v0 = -omega_ * response.imag();
-    carry_bed(z0, v0);
-  }
-  update_wall_force();
-  if (!prescribed()) {
-    suspension_force_ = scene_.enclosure.spring * (z_ - amplitude);
-    relative_velocity_ = 0.0;
+    drive_phase_ = 0.5 * std::numbers::pi - std::arg(response);
+    carry_bed(-omega_ * std::abs(response));
+    update_wall_force();
+    suspension_force_ = scene_.enclosure.spring * (z_ - base_height()) + scene_.enclosure.dashpot * (v_ - base_velocity());
+    relative_velocity_ = v_ - base_velocity();
     a_ = (-suspension_force_ - scene_.enclosure.mass * scene_.world.gravity - wall_force_on_grains_) /
          scene_.enclosure.mass;
   }
@@ -159,27 +166,22 @@ void Damper::start_drive(double frequency) {
   baseline_stored_ = ledger().stored();
 }
 
-void Damper::carry_bed(double height, double velocity) {
-  // The floor moves first where it goes down and last where it goes up, so
-  // that no grain is ever below it.
-  const double shift = height - z_;
-  if (shift < 0.0) system_.set_floor(height, velocity);
+void Damper::carry_bed(double velocity) {
   for (std::int32_t id = 0; id < static_cast<std::int32_t>(system_.size()); ++id) {
     ParticleState p = system_.particle(id);
-    p.position.z += shift;
     p.velocity.z += velocity - v_;
     system_.set_particle(id, p);
   }
-  system_.set_floor(height, velocity);
-  z_ = height, v_ = velocity;
+  system_.set_floor(z_, velocity);
+  v_ = velocity;
 }
 
 void Damper::step() {
   const double t_end = static_cast<double>(drive_steps_ + 1) * dt_;
   const double amplitude = scene_.drive.amplitude;
   if (prescribed()) {
-    const double z_end = amplitude * std::cos(omega_ * t_end);
-    const double v_end = -amplitude * omega_ * std::sin(omega_ * t_end);
+    const double z_end = amplitude * std::cos(omega_ * t_end + drive_phase_);
+    const double v_end = -amplitude * omega_ * std::sin(omega_ * t_end + drive_phase_);
     system_.step(dt_, z_end, v_end);
     z_ = z_end, v_ = v_end, a_ = -omega_ * omega_ * z_end;
     ++drive_steps_;
@@ -196,9 +198,9 @@ void Damper::step() {
   system_.step(dt_, z_end, v_predicted);
   ++drive_steps_;
   update_wall_force();
-  const double base_start = amplitude * std::cos(omega_ * (t_end - dt_));
-  const double base_end = amplitude * std::cos(omega_ * t_end);
-  const double base_velocity_end = -amplitude * omega_ * std::sin(omega_ * t_end);
+  const double base_start = amplitude * std::cos(omega_ * (t_end - dt_) + drive_phase_);
+  const double base_end = amplitude * std::cos(omega_ * t_end + drive_phase_);
+  const double base_velocity_end = -amplitude * omega_ * std::sin(omega_ * t_end + drive_phase_);
   const double relative_velocity = v_predicted - base_velocity_end;
   const double suspension = K * (z_end - base_end) + C * relative_velocity;
   // The grains push the enclosure with minus the force the walls exert on them.

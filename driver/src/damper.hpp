@@ -50,11 +50,12 @@ class Damper {
   // kinetic energy per grain is below run.settle_energy.
   SettleResult settle();
 
-  // Starts the drive at the given frequency: t = 0, base at +A and the
-  // enclosure, with the bed, on the linear steady state of M + m_p (spring
-  // mode), or the enclosure at +A and at rest (prescribed mode); the ledger's
-  // baseline is taken here. The time step is set so that a drive period is a
-  // whole number of steps.
+  // Starts the drive at the given frequency: t = 0, the enclosure with the
+  // bed on the linear steady state of M + m_p, passing its static
+  // equilibrium (spring mode: the base then moves as A cos(w t + phi)), or
+  // the enclosure at +A and at rest (prescribed mode); the ledger's baseline
+  // is taken here. The time step is set so that a drive period is a whole
+  // number of steps.
   void start_drive(double frequency);
   void step();
 
@@ -65,6 +66,7 @@ class Damper {
   double enclosure_height() const { return z_; }
   double enclosure_velocity() const { return v_; }
   double base_height() const;
+  double base_velocity() const;
   // z component of the total force the walls exert on the grains, N.
   double wall_force_on_grains() const { return wall_force_on_grains_; }
   DamperLedger ledger();
@@ -76,15 +78,15 @@ class Damper {
   bool prescribed() const { return scene_.drive.mode == "prescribed"; }
   double static_height() const;
   void update_wall_force();
-  // Moves the enclosure and every grain with it to the given floor height
-  // and adds the change of the floor's velocity to the grains' velocities.
-  void carry_bed(double height, double velocity);
+  // Gives the enclosure the velocity v and adds its change to every grain's.
+  void carry_bed(double velocity);
 
   Scene scene_;
   System system_;
   double dt_target_;
   double dt_;
   double frequency_ = 0.0, omega_ = 0.0;
+  double drive_phase_ = 0.0;  // phi in z_b = A cos(w t + phi) (spring mode) or z = A cos(w t + phi) (prescribed: 0)
   std::int64_t steps_per_cycle_ = 0;
   std::int64_t drive_steps_ = 0;
   double z_ = 0.0, v_ = 0.0, a_ = 0.0;  // enclosure floor height, velocity, acceleration

@@ -9,6 +9,7 @@
 // which g <= 0. The zero-restitution model locates its impacts and
 // separations with it.
 
+#include <algorithm>
 #include <optional>
 
 namespace pdem::damper {

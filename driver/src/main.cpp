@@ -117,7 +117,16 @@ int main(int argc, char** argv) {
   auto* sweep =
       app.add_subcommand("sweep", "A frequency list times cases of scene keys (--grid, --zip), points in parallel");
   add_common(sweep, sweep_options, true);
-  sweep->add_option("--f", sweep_request.frequencies, "frequencies, a:b:step or v1,v2,... (Hz)")->required();
+  sweep->add_option("--f", sweep_request.frequencies,
+                    "frequencies, a:b:step or v1,v2,... (Hz); with --resonance the search range a:b (optional)");
+  sweep->add_flag("--resonance", sweep_request.resonance,
+                  "a resonance search per case (f_r, z_r and the point at f_r) instead of the frequency list");
+  sweep->add_option("--model", sweep_request.search.model, "with --resonance: dem (default) or zero-restitution");
+  sweep->add_option("--df", sweep_request.search.tolerance, "with --resonance: frequency tolerance, Hz (default 0.02)");
+  sweep->add_option("--grid-points", sweep_request.search.grid_points,
+                    "with --resonance: points of the bracketing grid (default 9 for dem, 81 for zero-restitution)");
+  double sweep_clearance = std::nan("");
+  sweep->add_option("--clearance", sweep_clearance, "with --resonance --model zero-restitution: the clearance G, m");
   sweep->add_option("--grid", sweep_request.grid,
                     "a scene key and its values, section.key=v1,v2,...; repeated: every combination");
   sweep->add_option("--zip", sweep_request.zip,
@@ -212,6 +221,7 @@ int main(int argc, char** argv) {
     } else if (run->parsed()) {
       return pdem::damper::run_command(run_options, run_frequency);
     } else if (sweep->parsed()) {
+      if (!std::isnan(sweep_clearance)) sweep_request.search.clearance = sweep_clearance;
       return pdem::damper::sweep_command(sweep_options, sweep_request);
     } else if (merge->parsed()) {
       return pdem::damper::merge_command(merge_folders, merge_out);

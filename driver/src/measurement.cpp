@@ -166,6 +166,7 @@ PointResult measure_from_settled(const Damper& settled, const SettleResult& sett
   Damper damper = settled;
   PointResult r = measure_stationary(damper, frequency);
   r.bed_height = settle.bed_height;
+  r.bed_surface = settle.bed_surface;
   r.settled = settle.settled;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return r;
@@ -177,6 +178,7 @@ PointResult run_point(const Scene& scene, double frequency, const BlockReport& r
   const SettleResult settled = damper.settle();
   PointResult r = measure_stationary(damper, frequency, report);
   r.bed_height = settled.bed_height;
+  r.bed_surface = settled.bed_surface;
   r.settled = settled.settled;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return r;

@@ -38,7 +38,8 @@ struct PointResult {
   double wall_s = 0;
   // Beside the DEM: the analytic empty enclosure (mass M) and the same with M + m_p.
   double z_amp_empty = 0, z_amp_mass_corrected = 0;
-  double bed_height = 0;
+  double bed_height = 0;   // m, the settled bed's highest grain top above the floor
+  double bed_surface = 0;  // m, twice its mean grain-centre height (the zero-restitution model's h_bed)
   bool settled = false;
 };
 

@@ -23,4 +23,9 @@ struct MergedSweep {
 // CSV equals the unsharded sweep's. Throws SceneError naming the problem.
 MergedSweep merge_shards(const std::vector<std::string>& folders);
 
+// The same for the shards of a resonance sweep (pdem sweep --resonance
+// --shard K/N, FOLDER/resonance.json): the merged document, its cases in
+// index order.
+nlohmann::json merge_resonance_shards(const std::vector<std::string>& folders);
+
 }  // namespace pdem::damper

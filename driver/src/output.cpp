@@ -47,6 +47,7 @@ const std::vector<Column>& columns() {
       {"M_eff", &PointResult::M_eff},
       {"M_loss", &PointResult::M_loss},
       {"bed_height", &PointResult::bed_height},
+      {"bed_surface", &PointResult::bed_surface},
       {"settled", &PointResult::settled},
   };
   return c;

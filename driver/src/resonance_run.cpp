@@ -44,11 +44,15 @@ ResonanceSettings settings_for(const Scene& scene, const ResonanceOptions& o) {
 
 }  // namespace
 
-SceneResonance scene_resonance(const Scene& scene, const ResonanceOptions& o, const ResonanceProgress& progress) {
+void check_resonance_options(const ResonanceOptions& o) {
   if (!(std::isfinite(o.tolerance) && o.tolerance > 0.0 && o.tolerance <= 100.0))
     throw SceneError("--df must be in (0, 100] Hz (got " + std::to_string(o.tolerance) + ")");
   if (o.grid_points != 0 && (o.grid_points < 3 || o.grid_points > 1000))
     throw SceneError("--grid-points must be in [3, 1000] (got " + std::to_string(o.grid_points) + ")");
+}
+
+SceneResonance scene_resonance(const Scene& scene, const ResonanceOptions& o, const ResonanceProgress& progress) {
+  check_resonance_options(o);
   const ResonanceSettings settings = settings_for(scene, o);
   if (o.threads > 0) omp_set_num_threads(o.threads);
   SceneResonance r;
@@ -83,12 +87,14 @@ SceneResonance scene_resonance(const Scene& scene, const ResonanceOptions& o, co
         for (const auto& p : points) {
           r.dem_points.push_back(p);
           // The standard error of the mean amplitude over the measured
-          // cycles, but at least half the tolerance the point was run to:
-          // successive cycles are correlated, so the plain standard error
-          // understates the scatter between neighbouring points.
+          // cycles, but with grains at least half the tolerance the point
+          // was run to: the bed's cycles are correlated, so the plain
+          // standard error understates the scatter between neighbouring
+          // points. Without grains the response is deterministic.
           const double standard_error =
               p.measured_cycles > 1 ? p.z_amp_std / std::sqrt(static_cast<double>(p.measured_cycles)) : 0.0;
-          const double error = std::max(standard_error, 0.5 * scene.run.tolerance * p.z_amp);
+          const double floor = scene.grains.count > 0 ? 0.5 * scene.run.tolerance * p.z_amp : 0.0;
+          const double error = std::max(standard_error, floor);
           samples.push_back({p.f, p.z_amp, error});
           report(samples.back());
         }

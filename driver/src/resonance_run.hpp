@@ -42,6 +42,9 @@ struct SceneResonance {
 // Called after each evaluated point with its frequency and response.
 using ResonanceProgress = std::function<void(const ResonanceSample&)>;
 
+// Throws SceneError for a tolerance or grid outside their ranges.
+void check_resonance_options(const ResonanceOptions& options);
+
 // Throws SceneError / pdem::Error for bad input.
 SceneResonance scene_resonance(const Scene& scene, const ResonanceOptions& options,
                                const ResonanceProgress& progress = {});

@@ -169,13 +169,8 @@ std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std
     try {
       const std::size_t k = indices[i], c = k / frequencies.size();
       const auto n = static_cast<std::size_t>(std::lower_bound(needed.begin(), needed.end(), c) - needed.begin());
-      const auto started = std::chrono::steady_clock::now();
-      Damper damper = settled[n];
-      PointResult r = measure_stationary(damper, frequencies[k % frequencies.size()]);
-      r.bed_height = settle_results[n].bed_height;
-      r.settled = settle_results[n].settled;
-      r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      points[i] = {cases[c].keys, r, k};
+      points[i] = {cases[c].keys, measure_from_settled(settled[n], settle_results[n], frequencies[k % frequencies.size()]),
+                   k};
 #pragma omp critical
       {
         ++done;

@@ -73,8 +73,8 @@ class Model {
   }
 
   // Advances s by one drive cycle, adding the cycle's energies, extremes and
-  // impacts into c.
-  void advance(State& s, ZeroRestitutionCycle& c) const {
+  // impacts into c, and each impact to `impacts` if given.
+  void advance(State& s, ZeroRestitutionCycle& c, std::vector<ZeroRestitutionImpact>* impacts) const {
     std::int64_t events = 0;
     while (s.offset < period_) {
       const LinearOscillator motion(s.contact == Contact::free ? alone_ : together_, s.offset, s.z, s.v);
@@ -88,7 +88,7 @@ class Model {
       s.z = z[0], s.v = z[1];
       if (s.contact == Contact::free) s.x = before.x + before.u * tau - 0.5 * d_.gravity * tau * tau, s.u = before.u - d_.gravity * tau;
       else s.x = s.z + (s.contact == Contact::ceiling ? d_.clearance : 0.0), s.u = s.v;
-      if (event) apply(*event, s, c);
+      if (event) apply(*event, s, c, impacts);
       else s.just_left = Contact::free;  // a phase cut by the cycle's end does not start in contact
       if (++events > 100000) {
         std::ostringstream m;
@@ -163,7 +163,7 @@ class Model {
     return std::nullopt;
   }
 
-  void apply(const Event& e, State& s, ZeroRestitutionCycle& c) const {
+  void apply(const Event& e, State& s, ZeroRestitutionCycle& c, std::vector<ZeroRestitutionImpact>* impacts) const {
     if (e.kind == EventKind::separation) {
       s.just_left = s.contact;
       s.contact = Contact::free;
@@ -172,9 +172,12 @@ class Model {
     // A perfectly plastic impact: momentum conserved, relative velocity zero.
     const double M = d_.enclosure_mass, m = d_.particle_mass;
     const double common = (M * s.v + m * s.u) / (M + m);
+    const bool at_floor = e.kind == EventKind::floor_impact;
+    if (impacts)
+      impacts->push_back({(static_cast<double>(s.cycle) + s.offset / period_) * period_, !at_floor,
+                          s.x - s.z - (at_floor ? 0.0 : d_.clearance), s.v, s.u, common});
     c.impact_loss += 0.5 * M * m / (M + m) * (s.u - s.v) * (s.u - s.v);
     s.v = s.u = common;
-    const bool at_floor = e.kind == EventKind::floor_impact;
     s.x = s.z + (at_floor ? 0.0 : d_.clearance);
     (at_floor ? c.impacts_floor : c.impacts_ceiling) += 1;
     // The mass rides on if the contact force is compressive at once, else
@@ -283,7 +286,7 @@ ZeroRestitutionPoint solve_zero_restitution(const ZeroRestitutionDevice& device,
   for (std::int64_t n = 0; n < total; ++n) {
     if (n == r.transient_cycles) strobes.push_back(model.strobe(s));
     ZeroRestitutionCycle c{s.z, s.z, 0.0, 0.0, 0.0, 0, 0};
-    model.advance(s, c);
+    model.advance(s, c, settings.record_impacts && n >= r.transient_cycles ? &r.impacts : nullptr);
     if (n >= r.transient_cycles) {
       r.per_cycle.push_back(c);
       strobes.push_back(model.strobe(s));

@@ -32,6 +32,16 @@ struct ZeroRestitutionSettings {
   std::int64_t transient_cycles = 0;
   std::int64_t measured_cycles = 1000;  // the window (a whole number of periods of it is used)
   int longest_period = 64;              // periods up to this many drive cycles are recognised
+  bool record_impacts = false;          // keep every impact of the measured window (ZeroRestitutionPoint::impacts)
+};
+
+struct ZeroRestitutionImpact {
+  double t;                  // s from the start of the run
+  bool ceiling;              // at the ceiling (else the floor)
+  double gap;                // m: the mass's distance to the wall where the search placed the impact (0 exactly at it)
+  double enclosure_velocity;  // m/s, just before
+  double mass_velocity;       // m/s, just before
+  double common_velocity;     // m/s, after: the two move together
 };
 
 struct ZeroRestitutionCycle {  // one measured drive cycle
@@ -52,6 +62,7 @@ struct ZeroRestitutionPoint {
   std::int64_t cycles = 0;      // measured cycles (a whole number of periods)
   std::int64_t transient_cycles = 0;
   std::vector<ZeroRestitutionCycle> per_cycle;  // the measured cycles
+  std::vector<ZeroRestitutionImpact> impacts;   // with settings.record_impacts: the measured window's
 };
 
 // The stationary response at drive frequency f (Hz). The run starts from the

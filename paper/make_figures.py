@@ -1,0 +1,546 @@
+#!/usr/bin/python3
+"""Every panel of the paper's Figs. 2 to 5 (Sanchez, Rosenthal, Pugnaloni,
+"Universal response of optimal granular damping devices") from pdem, each as
+a PNG and the CSV of what it plots, and summary.md with the numbers behind
+the claims that paper/REPORT.md discusses.
+
+Usage: make_figures.py [--quick] [--out DIR] [--jobs N] [--pdem PATH]
+
+The work is split into many small pdem runs (sweep shards, resonance searches
+of one case, traces, the zero-restitution model), run --jobs at a time
+(default: every core). A run whose output exists is not run again, so an
+interrupted call resumes where it stopped; the shards of each sweep are then
+merged with `pdem merge`. To spread the work over machines, give each machine
+the same --out on a shared disk (or copy the runs/ folders together): a run
+is only started where its output is missing. --quick uses fewer frequencies,
+dissipation values and heights and looser stationary tolerances, to finish in
+minutes; the full run has the paper's resolution (at least 25 frequencies a
+curve, 8 dissipation values a panel).
+
+Run with Debian's /usr/bin/python3 (python3-matplotlib)."""
+import argparse
+import concurrent.futures
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+OPTIMUM = ROOT / "scenes" / "paper-optimum.toml"
+TALL = ROOT / "scenes" / "paper-tall.toml"
+REFERENCE_GAMMA_N, REFERENCE_GAMMA_T = 3660.0, 10980.0
+
+FULL = {
+    "frf_frequencies": "3:28:1",  # 26 frequencies a curve
+    "model_frequencies": "3:28:0.05",
+    "fig2a_heights": [0.057, 0.12255, 0.19],
+    "scan_heights": [0.06, 0.08, 0.10, 0.11, 0.12255, 0.14, 0.16, 0.19, 0.22, 0.25, 0.28],
+    "gamma_n": [0.0, 500.0, 1000.0, 2000.0, 3660.0, 5000.0, 7500.0, 10000.0],
+    "gamma_t": [0.0, 1000.0, 2500.0, 5000.0, 7500.0, 10980.0, 15000.0, 20000.0],
+    "counts": [10, 25, 50, 100, 250],
+    "resonance": ["--df", "0.05"],
+    "points_per_shard": 2,
+    "settings": [],
+}
+QUICK = {
+    "frf_frequencies": "6:24:2.5",  # 8 frequencies a curve
+    "model_frequencies": "6:24:0.1",
+    "fig2a_heights": [0.057, 0.12255, 0.19],
+    "scan_heights": [0.06, 0.12255, 0.19, 0.28],
+    "gamma_n": [0.0, 3660.0, 10000.0],
+    "gamma_t": [0.0, 10980.0, 20000.0],
+    "counts": [10, 50, 250],
+    "resonance": ["--df", "0.45", "--grid-points", "5", "--f", "13:16.5"],
+    "points_per_shard": 2,
+    "settings": ["--set", "run.tolerance=0.05", "--set", "run.block_cycles=3"],
+}
+# Fig. 3a's (gamma_n, gamma_t) sets: the reference, friction only,
+# collisions only, both large, and none; Fig. 3b's energies use the first three.
+GAMMA_SETS = [(3660.0, 10980.0), (0.0, 10980.0), (3660.0, 0.0), (10000.0, 10000.0), (0.0, 0.0)]
+TRACES = (("b", 5.5), ("c", 14.5), ("d", 21.0))
+PANELS = ("fig2a", "fig2a-scan", "fig2b", "fig2c", "fig2d", "fig3a", "fig3b", "fig3c", "fig3d", "fig4a", "fig4b", "fig5a",
+          "fig5b", "claim6-seeds")
+
+
+def number_list(values):
+    return ",".join(repr(v) for v in values)
+
+
+class Runner:
+    """Runs pdem commands into folders under out/runs, skipping those done."""
+
+    def __init__(self, pdem, out, jobs):
+        self.pdem, self.out, self.jobs = pdem, out, jobs
+        self.pending = []  # (folder, arguments, output file)
+        self.sweeps = []  # (name, shard folders, merged folder, file)
+
+    def folder(self, name):
+        return self.out / "runs" / name
+
+    def add(self, name, arguments, output):
+        folder = self.folder(name)
+        if not (folder / output).exists():
+            self.pending.append((folder, arguments + ["--out", str(folder)], output))
+        return folder
+
+    def add_sweep(self, name, arguments, points, resonance=False):
+        """A sweep (or a resonance sweep) as shards of a few points (one case
+        for resonance searches), merged when all are done."""
+        output = "resonance.json" if resonance else "sweep.json"
+        merged = self.folder(name) / "merged"
+        shards = points if resonance else max(1, math.ceil(points / CONFIG["points_per_shard"]))
+        folders = []
+        for k in range(1, shards + 1):
+            shard = ["--shard", f"{k}/{shards}", "--threads", "1"]
+            folders.append(self.add(f"{name}/shard-{k}", [self.pdem, "sweep"] + arguments + shard, output))
+        self.sweeps.append((name, folders, merged, output))
+        return merged / output
+
+    def run(self):
+        started = time.time()
+        total = len(self.pending)
+        print(f"paper: {total} runs to do with {self.jobs} at a time", flush=True)
+
+        def one(job):
+            folder, arguments, output = job
+            folder.parent.mkdir(parents=True, exist_ok=True)
+            result = subprocess.run(arguments, capture_output=True, text=True)
+            if result.returncode != 0:
+                raise RuntimeError(f"{' '.join(arguments)} failed ({result.returncode}):\n{result.stderr[-2000:]}")
+            return folder
+
+        done, failures = 0, []
+        with concurrent.futures.ThreadPoolExecutor(max_workers=self.jobs) as pool:
+            # A failed run does not stop the others: their results are kept
+            # for the next call, which retries only what is missing.
+            for future in concurrent.futures.as_completed([pool.submit(one, job) for job in self.pending]):
+                done += 1
+                elapsed = time.time() - started
+                try:
+                    folder = future.result()
+                    print(f"paper: [{done}/{total}] {folder.relative_to(self.out)} ({elapsed:.0f} s)", flush=True)
+                except RuntimeError as error:
+                    failures.append(str(error))
+                    print(f"paper: [{done}/{total}] failed: {error}", flush=True)
+        if failures:
+            sys.exit(f"paper: {len(failures)} runs failed (above); run again to retry them")
+        for name, folders, merged, output in self.sweeps:
+            if not (merged / output).exists():
+                arguments = [self.pdem, "merge"] + [str(f) for f in folders] + ["--out", str(merged)]
+                subprocess.run(arguments, check=True, capture_output=True, text=True)
+        return time.time() - started
+
+
+def load(path):
+    with open(path) as handle:
+        return json.load(handle)
+
+
+def write_csv(path, header, rows):
+    with open(path, "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(header)
+        writer.writerows(rows)
+
+
+def sdof_ratio(mass, spring, dashpot, f):
+    w = 2 * math.pi * f
+    return math.sqrt((spring**2 + (dashpot * w) ** 2) / ((spring - mass * w * w) ** 2 + (dashpot * w) ** 2))
+
+
+def save(fig, ax, path, legend=True):
+    if legend:
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
+    ax.grid(True, alpha=0.3)
+    fig.savefig(path, dpi=130, bbox_inches="tight")
+    plt.close(fig)
+
+
+def by_case(points, key):
+    groups = {}
+    for p in points:
+        groups.setdefault(p[key], []).append(p)
+    for group in groups.values():
+        group.sort(key=lambda p: p["f"])
+    return groups
+
+
+def analytic_lines(ax, f_min, f_max, amplitude, mass, grains, spring=21500.0, dashpot=7.6):
+    fine = [f_min + (f_max - f_min) * k / 1000 for k in range(1001)]
+    ax.plot(fine, [1e3 * amplitude * sdof_ratio(mass, spring, dashpot, f) for f in fine], "--", color="tab:orange",
+            lw=1.2, label="empty enclosure (analytic)")
+    if grains:
+        ax.plot(fine, [1e3 * amplitude * sdof_ratio(mass + grains, spring, dashpot, f) for f in fine], "--",
+                color="tab:brown", lw=1.2, label="M + m_p (analytic)")
+
+
+def figure_2a(out, sweep):
+    document = load(sweep)
+    groups = by_case(document["points"], "enclosure.height")
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    analytic_lines(ax, 2.0, 28.0, 0.0045, 2.37, 0.0)
+    rows = []
+    for height, group in sorted(groups.items()):
+        ax.plot([p["f"] for p in group], [1e3 * p["z_amp"] for p in group], "o-", ms=4, label=f"L_z = {height} m")
+        rows += [[height, p["f"], p["z_amp"], p["z_amp_std"], p["converged"]] for p in group]
+    ax.set_yscale("log")
+    ax.set_xlabel("drive frequency f (Hz)")
+    ax.set_ylabel("z_max (mm)")
+    ax.set_title("Fig. 2a: N = 250, three enclosure heights")
+    save(fig, ax, out / "fig2a.png")
+    write_csv(out / "fig2a.csv", ["L_z", "f", "z_amp", "z_amp_std", "converged"], rows)
+
+
+def resonance_cases(path):
+    return load(path)["cases"]
+
+
+def figure_2a_scan(out, resonance):
+    cases = sorted(resonance_cases(resonance), key=lambda c: c["enclosure.height"])
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.errorbar([c["enclosure.height"] for c in cases], [1e3 * c["z_r"] for c in cases],
+                yerr=[2e3 * c["z_r_std"] for c in cases], fmt="o-", ms=5, capsize=2, label="DEM, N = 250")
+    ax.axvline(0.12255, color="gray", ls=":", label="the paper's optimum, 0.12255 m")
+    ax.set_xlabel("enclosure height L_z (m)")
+    ax.set_ylabel("resonant amplitude z_r (mm)")
+    ax.set_title("Fig. 2a, scan: z_r against L_z")
+    save(fig, ax, out / "fig2a_scan.png")
+    write_csv(out / "fig2a_scan.csv", ["L_z", "f_r", "f_r_uncertainty", "z_r", "z_r_std", "resolved"],
+              [[c["enclosure.height"], c["f_r"], c["f_r_uncertainty"], c["z_r"], c["z_r_std"], c["resolved"]]
+               for c in cases])
+    return cases
+
+
+def trace_rows(folder):
+    with open(folder / "trace.csv") as handle:
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(handle)]
+
+
+def figure_trace(out, folder, panel, f):
+    rows = trace_rows(folder)
+    t = [r["t"] - rows[0]["t"] for r in rows]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(t, [1e3 * r["floor"] for r in rows], "k-", lw=1.5, label="floor and ceiling")
+    ax.plot(t, [1e3 * r["ceiling"] for r in rows], "k-", lw=1.5)
+    ax.fill_between(t, [1e3 * r["grain_bottom"] for r in rows], [1e3 * r["grain_top"] for r in rows],
+                    color="tab:orange", alpha=0.5, label="grains: lowermost to uppermost centre")
+    ax.plot(t, [1e3 * r["grain_centre_of_mass"] for r in rows], "r:", lw=1.5, label="grains' centre of mass")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("height (mm)")
+    ax.set_title(f"Fig. 2{panel}: L_z = 0.12255 m, f = {f} Hz")
+    save(fig, ax, out / f"fig2{panel}.png")
+    write_csv(out / f"fig2{panel}.csv", ["t", "floor", "ceiling", "grain_bottom", "grain_top", "grain_centre_of_mass"],
+              [[r["t"], r["floor"], r["ceiling"], r["grain_bottom"], r["grain_top"], r["grain_centre_of_mass"]]
+               for r in rows])
+
+
+def set_label(gamma_n, gamma_t):
+    return f"gamma_n = {gamma_n:g}, gamma_t = {gamma_t:g}"
+
+
+def fig3_groups(sweep):
+    groups = {}
+    for p in load(sweep)["points"]:
+        groups.setdefault((p["contact.gamma_n"], p["contact.gamma_t"]), []).append(p)
+    for group in groups.values():
+        group.sort(key=lambda p: p["f"])
+    return groups
+
+
+def figure_3a(out, sweep, model):
+    groups = fig3_groups(sweep)
+    model_points = load(model)["points"]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    analytic_lines(ax, 2.0, 28.0, 0.0045, 2.37, 0.227)
+    ax.plot([p["f"] for p in model_points], [1e3 * p["z_amp"] for p in model_points], "k-", lw=1.2,
+            label="zero-restitution model")
+    rows = []
+    for (gn, gt), marker in zip(GAMMA_SETS, "os^vD"):
+        group = groups[(gn, gt)]
+        ax.plot([p["f"] for p in group], [1e3 * p["z_amp"] for p in group], marker, ms=5, mfc="none",
+                label=set_label(gn, gt))
+        rows += [[gn, gt, p["f"], p["z_amp"], p["z_amp_std"], p["converged"], p["stored_change_ratio"]] for p in group]
+    ax.set_yscale("log")
+    ax.set_xlabel("drive frequency f (Hz)")
+    ax.set_ylabel("z_max (mm)")
+    ax.set_title("Fig. 3a: L_z = 0.12255 m, N = 250")
+    save(fig, ax, out / "fig3a.png")
+    write_csv(out / "fig3a.csv", ["gamma_n", "gamma_t", "f", "z_amp", "z_amp_std", "converged", "stored_change_ratio"],
+              rows)
+    write_csv(out / "fig3a_model.csv", ["f", "z_amp", "z_amp_cycle_mean", "E_imp", "period", "impacts_floor",
+                                        "impacts_ceiling"],
+              [[p["f"], p["z_amp"], p["z_amp_cycle_mean"], p["E_imp"], p["period"], p["impacts_floor"],
+                p["impacts_ceiling"]] for p in model_points])
+    return groups, model_points
+
+
+def figure_3b(out, groups, model_points):
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot([p["f"] for p in model_points], [p["E_imp"] for p in model_points], "k-", lw=1.2,
+            label="zero-restitution model (impacts)")
+    colours = ["tab:blue", "tab:green", "tab:red"]
+    rows = []
+    for (gn, gt), colour in zip(GAMMA_SETS[:3], colours):
+        group = groups[(gn, gt)]
+        f = [p["f"] for p in group]
+        ax.plot(f, [p["E_coll"] + p["E_fric"] for p in group], "o-", color=colour, ms=5, mfc="none",
+                label=f"total, {set_label(gn, gt)}")
+        ax.plot(f, [p["E_fric"] for p in group], "s:", color=colour, ms=4, label="frictional")
+        ax.plot(f, [p["E_coll"] for p in group], "^--", color=colour, ms=4, label="collisional")
+        rows += [[gn, gt, p["f"], p["E_coll"], p["E_fric"], p["E_coll"] + p["E_fric"], p["E_dashpot"], p["W_base"]]
+                 for p in group]
+    ax.set_xlabel("drive frequency f (Hz)")
+    ax.set_ylabel("energy dissipated by the grains per cycle (J)")
+    ax.set_title("Fig. 3b: energy per cycle by mode")
+    save(fig, ax, out / "fig3b.png")
+    write_csv(out / "fig3b.csv", ["gamma_n", "gamma_t", "f", "E_coll", "E_fric", "E_grains", "E_dashpot", "W_base"],
+              rows)
+
+
+def energy_at_resonance(out, name, resonance, key, title, fixed):
+    cases = sorted(resonance_cases(resonance), key=lambda c: c[key])
+    x = [c[key] for c in cases]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.plot(x, [c["E_coll"] + c["E_fric"] for c in cases], "o-", color="black", ms=5, mfc="none", label="total")
+    ax.plot(x, [c["E_fric"] for c in cases], "s:", color="tab:blue", ms=5, label="frictional")
+    ax.plot(x, [c["E_coll"] for c in cases], "^--", color="tab:red", ms=5, label="collisional")
+    ax.set_xlabel(f"{key.split('.')[1]} (kg m^-1/2 s^-1), {fixed}")
+    ax.set_ylabel("energy dissipated per cycle at resonance (J)")
+    ax.set_title(title)
+    save(fig, ax, out / f"{name}.png")
+    write_csv(out / f"{name}.csv", [key, "f_r", "f_r_uncertainty", "z_r", "z_r_std", "E_coll", "E_fric", "E_grains",
+                                    "W_base", "converged", "stored_change_ratio"],
+              [[c[key], c["f_r"], c["f_r_uncertainty"], c["z_r"], c["z_r_std"], c["E_coll"], c["E_fric"],
+                c["E_coll"] + c["E_fric"], c["W_base"], c["converged"], c["stored_change_ratio"]] for c in cases])
+    return cases
+
+
+def figure_4(out, name, resonance, key, title, fixed):
+    cases = resonance_cases(resonance)
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    rows = []
+    for count in CONFIG["counts"]:
+        group = sorted([c for c in cases if c["grains.count"] == count], key=lambda c: c[key])
+        ax.errorbar([c[key] for c in group], [1e3 * c["z_r"] for c in group], yerr=[2e3 * c["z_r_std"] for c in group],
+                    fmt="o-", ms=4, capsize=2, label=f"N = {count}")
+        rows += [[count, c[key], c["f_r"], c["z_r"], c["z_r_std"], c["resolved"]] for c in group]
+    ax.set_xlabel(f"{key.split('.')[1]} (kg m^-1/2 s^-1), {fixed}")
+    ax.set_ylabel("resonant amplitude z_r (mm)")
+    ax.set_title(title)
+    save(fig, ax, out / f"{name}.png")
+    write_csv(out / f"{name}.csv", ["N", key, "f_r", "z_r", "z_r_std", "resolved"], rows)
+    return cases
+
+
+def spread(values):
+    values = [v for v in values if v is not None]
+    mean = sum(values) / len(values)
+    return (max(values) - min(values)) / mean, mean
+
+
+def summary(out, data, wall_s):
+    """The numbers behind claims 1 to 7, for REPORT.md."""
+    lines = [f"# Summary of a {'quick' if QUICK_RUN else 'full'} run", "",
+             f"Wall time of the computations: {wall_s:.0f} s with {JOBS} jobs.", ""]
+    if "scan" in data:
+        scan = data["scan"]
+        best = min(scan, key=lambda c: c["z_r"])
+        lines += ["## Claim 1: optimum height", "",
+                  "| L_z (m) | f_r (Hz) | z_r (mm) | 2 s.e. (mm) |", "|---|---|---|---|"]
+        lines += [f"| {c['enclosure.height']} | {c['f_r']:.2f} | {1e3 * c['z_r']:.2f} | {2e3 * c['z_r_std']:.2f} |"
+                  for c in sorted(scan, key=lambda c: c["enclosure.height"])]
+        lines += ["", f"Smallest z_r at L_z = {best['enclosure.height']} m ({1e3 * best['z_r']:.2f} mm).", ""]
+    if "fig3" in data:
+        lines += fig3_summary(data["fig3"], data["model"])
+    if "traces" in data:
+        lines += ["## Claim 7: the bed at 5.5, 14.5 and 21 Hz (Figs. 2b-d)", "",
+                  "Heights above the floor over the traced cycles: the grains' centre of mass, and the spread from the",
+                  "lowermost to the uppermost grain centre (a lumped mass keeps both nearly constant; a gas spreads).", "",
+                  "| f (Hz) | centre of mass: min to max (mm) | spread: min to max (mm) | lowest grain centre: max (mm) |",
+                  "|---|---|---|---|"]
+        for f, rows in data["traces"]:
+            com = [r["grain_centre_of_mass"] - r["floor"] for r in rows]
+            band = [r["grain_top"] - r["grain_bottom"] for r in rows]
+            low = [r["grain_bottom"] - r["floor"] for r in rows]
+            lines.append(f"| {f} | {1e3 * min(com):.1f} to {1e3 * max(com):.1f} | {1e3 * min(band):.1f} to "
+                         f"{1e3 * max(band):.1f} | {1e3 * max(low):.1f} |")
+        lines.append("")
+    lines += resonance_summary(data)
+    (out / "summary.md").write_text("\n".join(lines) + "\n")
+
+
+def fig3_summary(groups, model):
+    lines = []
+    lines += ["## Claims 2 and 4: FRF at the optimum height", "",
+              "| set | peak z_amp on the grid (mm) | at f (Hz) |", "|---|---|---|"]
+    for gn, gt in GAMMA_SETS:
+        peak = max(groups[(gn, gt)], key=lambda p: p["z_amp"])
+        lines.append(f"| {set_label(gn, gt)} | {1e3 * peak['z_amp']:.2f} | {peak['f']} |")
+    model_peak = max(model, key=lambda p: p["z_amp"])
+    lines += [f"| zero-restitution model | {1e3 * model_peak['z_amp']:.2f} | {model_peak['f']:.2f} |", ""]
+    frequencies = sorted({p["f"] for p in groups[GAMMA_SETS[0]]})
+    lines += ["Per frequency: the spread (max - min) / mean over the four dissipative sets of z_amp and of the grains'",
+              "energy per cycle; the model's z_amp (window half range), z_amp_cycle_mean and E_imp against the DEM",
+              "means; the model's period (0: aperiodic):", "",
+              "| f (Hz) | z_amp spread | energy spread | model z_amp / DEM | model cycle mean / DEM | model E_imp / DEM |"
+              " period |", "|---|---|---|---|---|---|---|"]
+    for f in frequencies:
+        points = [next(p for p in groups[s] if p["f"] == f) for s in GAMMA_SETS[:4]]
+        z_spread, z_mean = spread([p["z_amp"] for p in points])
+        e_spread, e_mean = spread([p["E_coll"] + p["E_fric"] for p in points])
+        nearest = min(model, key=lambda p: abs(p["f"] - f))
+        lines.append(f"| {f} | {100 * z_spread:.1f} % | {100 * e_spread:.1f} % | {nearest['z_amp'] / z_mean:.3f} | "
+                     f"{nearest['z_amp_cycle_mean'] / z_mean:.3f} | {nearest['E_imp'] / e_mean:.3f} | "
+                     f"{nearest['period']} |")
+    return lines + [""]
+
+
+def resonance_summary(data):
+    lines = ["## Claims 3 and 6: energy per cycle at resonance against gamma", ""]
+    for name in ("fig3c", "fig3d", "fig5a", "fig5b", "claim6-seeds"):
+        if name not in data:
+            continue
+        cases = data[name]
+        key = "contact.gamma_t" if name in ("fig3d", "fig5b") else "contact.gamma_n"
+        s, mean = spread([c["E_coll"] + c["E_fric"] for c in cases])
+        seeded = "grains.seed" in cases[0]
+        lines += [f"{name}: total grain dissipation at resonance {mean:.3f} J per cycle on average, spread {100 * s:.1f} %"
+                  f" over {len(cases)} cases:", "",
+                  "| gamma | seed | f_r (Hz) | f_r unc. | z_r (mm) | E_coll | E_fric | total | converged |",
+                  "|---|---|---|---|---|---|---|---|---|"]
+        lines += [f"| {c[key]:g} | {c['grains.seed'] if seeded else 1} | {c['f_r']:.2f} | {c['f_r_uncertainty']:.2f} | "
+                  f"{1e3 * c['z_r']:.2f} | {c['E_coll']:.3f} | {c['E_fric']:.3f} | {c['E_coll'] + c['E_fric']:.3f} | "
+                  f"{c['converged']} |" for c in sorted(cases, key=lambda c: (c[key], c.get("grains.seed", 1)))]
+        lines.append("")
+    lines += ["## Claim 5: z_r against gamma at m_p = 0.227 kg", ""]
+    for name in ("fig4a", "fig4b"):
+        if name not in data:
+            continue
+        key = "contact.gamma_n" if name == "fig4a" else "contact.gamma_t"
+        lines += [f"{name}:", "", "| N | " + " | ".join(f"{key.split('.')[1]} = {g:g}" for g in
+                                                        sorted({c[key] for c in data[name]})) + " | spread |",
+                  "|---" * (len({c[key] for c in data[name]}) + 2) + "|"]
+        for count in CONFIG["counts"]:
+            group = sorted([c for c in data[name] if c["grains.count"] == count], key=lambda c: c[key])
+            s, _ = spread([c["z_r"] for c in group])
+            lines.append(f"| {count} | " + " | ".join(f"{1e3 * c['z_r']:.2f}" for c in group) + f" | {100 * s:.1f} % |")
+        lines.append("")
+    return lines
+
+
+def main():
+    global CONFIG, QUICK_RUN, JOBS
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--quick", action="store_true", help="fewer points and looser tolerances (minutes)")
+    parser.add_argument("--out", type=Path, help="output folder (default paper/results or paper/results-quick)")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="pdem runs at a time (default: cores)")
+    parser.add_argument("--pdem", default=str(ROOT / "build" / "driver" / "pdem"), help="the pdem executable")
+    parser.add_argument("--only", help=f"a comma-separated list of panels to make: {', '.join(PANELS)}")
+    args = parser.parse_args()
+    QUICK_RUN, JOBS = args.quick, args.jobs
+    CONFIG = QUICK if args.quick else FULL
+    out = (args.out or ROOT / "paper" / ("results-quick" if args.quick else "results")).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    if not Path(args.pdem).exists():
+        sys.exit(f"paper: no pdem at {args.pdem}: build it first (scripts/build)")
+    runner = Runner(args.pdem, out, args.jobs)
+    settings = CONFIG["settings"]
+    frf = CONFIG["frf_frequencies"]
+    # pdem's own reading of the frequency list (a:b:step), for the shard counts.
+    listed = subprocess.run([args.pdem, "model", "sdof", "--f", frf, "--json"], check=True, capture_output=True,
+                            text=True)
+    frf_count = len(json.loads(listed.stdout)["points"])
+    resonance = ["--resonance"] + CONFIG["resonance"]
+    gamma_n, gamma_t = CONFIG["gamma_n"], CONFIG["gamma_t"]
+    counts = CONFIG["counts"]
+
+    wanted = set(args.only.split(",")) if args.only else None
+    unknown = (wanted or set()) - set(PANELS)
+    if unknown:
+        sys.exit(f"paper: --only takes {', '.join(PANELS)} (got {', '.join(sorted(unknown))})")
+
+    def want(name):
+        return wanted is None or name in wanted
+
+    runs = {}
+    if want("fig2a"):
+        runs["fig2a"] = runner.add_sweep("fig2a", [str(OPTIMUM), "--f", frf, "--grid",
+                                                   f"enclosure.height={number_list(CONFIG['fig2a_heights'])}"]
+                                         + settings, frf_count * len(CONFIG["fig2a_heights"]))
+    if want("fig2a-scan"):
+        runs["fig2a-scan"] = runner.add_sweep("fig2a-scan", [str(OPTIMUM), "--grid",
+                                                             f"enclosure.height={number_list(CONFIG['scan_heights'])}"]
+                                              + resonance + settings, len(CONFIG["scan_heights"]), resonance=True)
+    for panel, f in TRACES:
+        if want(f"fig2{panel}"):
+            runs[f"fig2{panel}"] = runner.add(f"fig2{panel}", [args.pdem, "trace", str(OPTIMUM), "--f", str(f),
+                                                               "--cycles", "3"], "trace.csv")
+    if want("fig3a") or want("fig3b"):
+        runs["fig3a"] = runner.add_sweep("fig3a", [str(OPTIMUM), "--f", frf,
+                                                   "--zip", f"contact.gamma_n={number_list([s[0] for s in GAMMA_SETS])}",
+                                                   "--zip", f"contact.gamma_t={number_list([s[1] for s in GAMMA_SETS])}"]
+                                         + settings, frf_count * len(GAMMA_SETS))
+        runs["model"] = runner.add("model", [args.pdem, "model", "zero-restitution", str(OPTIMUM), "--f",
+                                             CONFIG["model_frequencies"]], "model.json") / "model.json"
+    against = {"fig3c": (OPTIMUM, "contact.gamma_n", gamma_n), "fig3d": (OPTIMUM, "contact.gamma_t", gamma_t),
+               "fig5a": (TALL, "contact.gamma_n", gamma_n), "fig5b": (TALL, "contact.gamma_t", gamma_t)}
+    for name, (scene, key, values) in against.items():
+        if want(name):
+            runs[name] = runner.add_sweep(name, [str(scene), "--grid", f"{key}={number_list(values)}"] + resonance
+                                          + settings, len(values), resonance=True)
+    fixed_mass = ["--set", "grains.total_mass=0.227", "--grid", f"grains.count={number_list(counts)}"]
+    for name, key, values in (("fig4a", "contact.gamma_n", gamma_n), ("fig4b", "contact.gamma_t", gamma_t)):
+        if want(name):
+            runs[name] = runner.add_sweep(name, [str(OPTIMUM)] + fixed_mass + ["--grid", f"{key}={number_list(values)}"]
+                                          + resonance + settings, len(counts) * len(values), resonance=True)
+    if want("claim6-seeds"):
+        # Claim 6's check: the tall box at two gamma_n with three seeds each.
+        runs["claim6-seeds"] = runner.add_sweep("claim6-seeds", [str(TALL), "--grid", "contact.gamma_n=3660,10000",
+                                                                 "--grid", "grains.seed=1,2,3"] + resonance + settings,
+                                                6, resonance=True)
+    wall_s = runner.run()
+
+    figures = out / "figures"
+    figures.mkdir(exist_ok=True)
+    data = {}
+    if "fig2a" in runs:
+        figure_2a(figures, runs["fig2a"])
+    if "fig2a-scan" in runs:
+        data["scan"] = figure_2a_scan(figures, runs["fig2a-scan"])
+    for panel, f in TRACES:
+        if f"fig2{panel}" in runs:
+            figure_trace(figures, runs[f"fig2{panel}"], panel, f)
+            data.setdefault("traces", []).append((f, trace_rows(runs[f"fig2{panel}"])))
+    if "fig3a" in runs:
+        data["fig3"], data["model"] = figure_3a(figures, runs["fig3a"], runs["model"])
+        figure_3b(figures, data["fig3"], data["model"])
+    titles = {"fig3c": ("Fig. 3c: at resonance, N = 250", "gamma_t = 10980"),
+              "fig3d": ("Fig. 3d: at resonance, N = 250", "gamma_n = 3660"),
+              "fig5a": ("Fig. 5a: tall enclosure (L_z = 0.282 m), at resonance", "gamma_t = 10980"),
+              "fig5b": ("Fig. 5b: tall enclosure (L_z = 0.282 m), at resonance", "gamma_n = 3660")}
+    for name, (title, fixed) in titles.items():
+        if name in runs:
+            data[name] = energy_at_resonance(figures, name, runs[name], against[name][1], title, fixed)
+    if "fig4a" in runs:
+        data["fig4a"] = figure_4(figures, "fig4a", runs["fig4a"], "contact.gamma_n", "Fig. 4a: m_p = 0.227 kg",
+                                 "gamma_t = 10980")
+    if "fig4b" in runs:
+        data["fig4b"] = figure_4(figures, "fig4b", runs["fig4b"], "contact.gamma_t", "Fig. 4b: m_p = 0.227 kg",
+                                 "gamma_n = 3660")
+    if "claim6-seeds" in runs:
+        data["claim6-seeds"] = resonance_cases(runs["claim6-seeds"])
+    summary(out, data, wall_s)
+    print(f"paper: figures in {figures}, numbers in {out / 'summary.md'}")
+
+
+if __name__ == "__main__":
+    main()
