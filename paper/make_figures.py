@@ -67,6 +67,7 @@ QUICK = {
 # collisions only, both large, and none; Fig. 3b's energies use the first three.
 GAMMA_SETS = [(3660.0, 10980.0), (0.0, 10980.0), (3660.0, 0.0), (10000.0, 10000.0), (0.0, 0.0)]
 TRACES = (("b", 5.5), ("c", 14.5), ("d", 21.0))
+MODEL_SCAN_HEIGHTS = [0.06, 0.07, 0.08, 0.09, 0.10, 0.11, 0.12255, 0.13, 0.14, 0.15, 0.16, 0.18, 0.20, 0.22, 0.25, 0.28]
 PANELS = ("fig2a", "fig2a-scan", "fig2b", "fig2c", "fig2d", "fig3a", "fig3b", "fig3c", "fig3d", "fig4a", "fig4b", "fig5a",
           "fig5b", "claim6-seeds")
 
@@ -204,11 +205,16 @@ def resonance_cases(path):
     return load(path)["cases"]
 
 
-def figure_2a_scan(out, resonance):
+def figure_2a_scan(out, resonance, model):
     cases = sorted(resonance_cases(resonance), key=lambda c: c["enclosure.height"])
+    model_cases = sorted(resonance_cases(model), key=lambda c: c["enclosure.height"])
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.errorbar([c["enclosure.height"] for c in cases], [1e3 * c["z_r"] for c in cases],
                 yerr=[2e3 * c["z_r_std"] for c in cases], fmt="o-", ms=5, capsize=2, label="DEM, N = 250")
+    ax.plot([c["enclosure.height"] for c in model_cases], [1e3 * c["z_r"] for c in model_cases], "k-", lw=1.2,
+            label="zero-restitution model (z_amp)")
+    ax.plot([c["enclosure.height"] for c in model_cases], [1e3 * c["z_amp_cycle_mean"] for c in model_cases], "k:",
+            lw=1.2, label="model, cycle mean at its f_r")
     ax.axvline(0.12255, color="gray", ls=":", label="the paper's optimum, 0.12255 m")
     ax.set_xlabel("enclosure height L_z (m)")
     ax.set_ylabel("resonant amplitude z_r (mm)")
@@ -217,7 +223,10 @@ def figure_2a_scan(out, resonance):
     write_csv(out / "fig2a_scan.csv", ["L_z", "f_r", "f_r_uncertainty", "z_r", "z_r_std", "resolved"],
               [[c["enclosure.height"], c["f_r"], c["f_r_uncertainty"], c["z_r"], c["z_r_std"], c["resolved"]]
                for c in cases])
-    return cases
+    write_csv(out / "fig2a_scan_model.csv", ["L_z", "clearance", "f_r", "z_r", "z_amp_cycle_mean", "period"],
+              [[c["enclosure.height"], c["clearance"], c["f_r"], c["z_r"], c["z_amp_cycle_mean"], c["period"]]
+               for c in model_cases])
+    return cases, model_cases
 
 
 def trace_rows(folder):
@@ -352,13 +361,21 @@ def summary(out, data, wall_s):
     lines = [f"# Summary of a {'quick' if QUICK_RUN else 'full'} run", "",
              f"Wall time of the computations: {wall_s:.0f} s with {JOBS} jobs.", ""]
     if "scan" in data:
-        scan = data["scan"]
+        scan, model_scan = data["scan"]
         best = min(scan, key=lambda c: c["z_r"])
+        model_best = min(model_scan, key=lambda c: c["z_r"])
         lines += ["## Claim 1: optimum height", "",
                   "| L_z (m) | f_r (Hz) | z_r (mm) | 2 s.e. (mm) |", "|---|---|---|---|"]
         lines += [f"| {c['enclosure.height']} | {c['f_r']:.2f} | {1e3 * c['z_r']:.2f} | {2e3 * c['z_r_std']:.2f} |"
                   for c in sorted(scan, key=lambda c: c["enclosure.height"])]
-        lines += ["", f"Smallest z_r at L_z = {best['enclosure.height']} m ({1e3 * best['z_r']:.2f} mm).", ""]
+        lines += ["", f"Smallest DEM z_r at L_z = {best['enclosure.height']} m ({1e3 * best['z_r']:.2f} mm); the "
+                  f"zero-restitution model's smallest z_r at L_z = {model_best['enclosure.height']} m "
+                  f"({1e3 * model_best['z_r']:.2f} mm, clearance {1e3 * model_best['clearance']:.1f} mm).", "",
+                  "| L_z (m) | model clearance (mm) | model f_r (Hz) | model z_r (mm) | cycle mean at f_r (mm) | period |",
+                  "|---|---|---|---|---|---|"]
+        lines += [f"| {c['enclosure.height']} | {1e3 * c['clearance']:.1f} | {c['f_r']:.2f} | {1e3 * c['z_r']:.2f} | "
+                  f"{1e3 * c['z_amp_cycle_mean']:.2f} | {c['period']} |" for c in model_scan]
+        lines.append("")
     if "fig3" in data:
         lines += fig3_summary(data["fig3"], data["model"])
     if "traces" in data:
@@ -480,6 +497,11 @@ def main():
         runs["fig2a-scan"] = runner.add_sweep("fig2a-scan", [str(OPTIMUM), "--grid",
                                                              f"enclosure.height={number_list(CONFIG['scan_heights'])}"]
                                               + resonance + settings, len(CONFIG["scan_heights"]), resonance=True)
+        # The zero-restitution model's z_r at many heights (it is cheap), the clearance above each settled bed.
+        runs["fig2a-scan-model"] = runner.add(
+            "fig2a-scan-model", [args.pdem, "sweep", str(OPTIMUM), "--resonance", "--model", "zero-restitution",
+                                 "--grid", f"enclosure.height={number_list(MODEL_SCAN_HEIGHTS)}"], "resonance.json") \
+            / "resonance.json"
     for panel, f in TRACES:
         if want(f"fig2{panel}"):
             runs[f"fig2{panel}"] = runner.add(f"fig2{panel}", [args.pdem, "trace", str(OPTIMUM), "--f", str(f),
@@ -515,7 +537,7 @@ def main():
     if "fig2a" in runs:
         figure_2a(figures, runs["fig2a"])
     if "fig2a-scan" in runs:
-        data["scan"] = figure_2a_scan(figures, runs["fig2a-scan"])
+        data["scan"] = figure_2a_scan(figures, runs["fig2a-scan"], runs["fig2a-scan-model"])
     for panel, f in TRACES:
         if f"fig2{panel}" in runs:
             figure_trace(figures, runs[f"fig2{panel}"], panel, f)
