@@ -4,23 +4,27 @@
 a PNG and the CSV of what it plots, and summary.md with the numbers behind
 the claims that paper/REPORT.md discusses.
 
-Usage: make_figures.py [--quick] [--out DIR] [--jobs N] [--pdem PATH]
+Usage: make_figures.py [--quick] [--only PANELS] [--out DIR] [--jobs N] [--pdem PATH]
 
 The work is split into many small pdem runs (sweep shards, resonance searches
 of one case, traces, the zero-restitution model), run --jobs at a time
 (default: every core). A run whose output exists is not run again, so an
-interrupted call resumes where it stopped; the shards of each sweep are then
-merged with `pdem merge`. To spread the work over machines, give each machine
+interrupted call resumes where it stopped (each run's folder is named by a
+hash of its command line, so a changed setting never reuses another's
+output); the shards of each sweep are then merged with `pdem merge`. To spread the work over machines, give each machine
 the same --out on a shared disk (or copy the runs/ folders together): a run
 is only started where its output is missing. --quick uses fewer frequencies,
 dissipation values and heights and looser stationary tolerances, to finish in
 minutes; the full run has the paper's resolution (at least 25 frequencies a
-curve, 8 dissipation values a panel).
+curve, 8 dissipation values a panel) and checks claim 6 with three seeds
+(`--only claim6-seeds` runs that check alone, also with --quick). --only
+makes just the panels named, and writes summary-NAMES.md.
 
 Run with Debian's /usr/bin/python3 (python3-matplotlib)."""
 import argparse
 import concurrent.futures
 import csv
+import hashlib
 import json
 import math
 import os
@@ -52,16 +56,17 @@ FULL = {
     "settings": [],
 }
 QUICK = {
-    "frf_frequencies": "6:24:2.5",  # 8 frequencies a curve
-    "model_frequencies": "6:24:0.1",
+    "frf_frequencies": "6,11,13.5,14.5,15.5,17,21",  # 7 frequencies a curve, closer near resonance
+    "model_frequencies": "6:21:0.1",
     "fig2a_heights": [0.057, 0.12255, 0.19],
     "scan_heights": [0.06, 0.12255, 0.19, 0.28],
     "gamma_n": [0.0, 3660.0, 10000.0],
     "gamma_t": [0.0, 10980.0, 20000.0],
     "counts": [10, 50, 250],
-    "resonance": ["--df", "0.45", "--grid-points", "5", "--f", "13:16.5"],
+    "resonance": ["--df", "0.5", "--grid-points", "4", "--f", "13.5:16.5"],
     "points_per_shard": 2,
-    "settings": ["--set", "run.tolerance=0.05", "--set", "run.block_cycles=3"],
+    # Points that are not stationary (the elastic bed) stop at 60 cycles, not 200.
+    "settings": ["--set", "run.tolerance=0.05", "--set", "run.block_cycles=3", "--set", "run.max_cycles=60"],
 }
 # Fig. 3a's (gamma_n, gamma_t) sets: the reference, friction only,
 # collisions only, both large, and none; Fig. 3b's energies use the first three.
@@ -84,11 +89,14 @@ class Runner:
         self.pending = []  # (folder, arguments, output file)
         self.sweeps = []  # (name, shard folders, merged folder, file)
 
-    def folder(self, name):
-        return self.out / "runs" / name
+    def folder(self, name, arguments):
+        """runs/NAME/HASH: the hash of the command line, so that a changed
+        setting never reuses the output of another."""
+        digest = hashlib.sha1("\0".join(arguments[1:]).encode()).hexdigest()[:10]
+        return self.out / "runs" / name / digest
 
     def add(self, name, arguments, output):
-        folder = self.folder(name)
+        folder = self.folder(name, arguments)
         if not (folder / output).exists():
             self.pending.append((folder, arguments + ["--out", str(folder)], output))
         return folder
@@ -97,12 +105,12 @@ class Runner:
         """A sweep (or a resonance sweep) as shards of a few points (one case
         for resonance searches), merged when all are done."""
         output = "resonance.json" if resonance else "sweep.json"
-        merged = self.folder(name) / "merged"
+        merged = self.folder(name, [self.pdem, "sweep"] + arguments) / "merged"
         shards = points if resonance else max(1, math.ceil(points / CONFIG["points_per_shard"]))
         folders = []
         for k in range(1, shards + 1):
             shard = ["--shard", f"{k}/{shards}", "--threads", "1"]
-            folders.append(self.add(f"{name}/shard-{k}", [self.pdem, "sweep"] + arguments + shard, output))
+            folders.append(self.add(name, [self.pdem, "sweep"] + arguments + shard, output))
         self.sweeps.append((name, folders, merged, output))
         return merged / output
 
@@ -271,7 +279,9 @@ def figure_3a(out, sweep, model):
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     analytic_lines(ax, 2.0, 28.0, 0.0045, 2.37, 0.227)
     ax.plot([p["f"] for p in model_points], [1e3 * p["z_amp"] for p in model_points], "k-", lw=1.2,
-            label="zero-restitution model")
+            label="zero-restitution model (window half range)")
+    ax.plot([p["f"] for p in model_points], [1e3 * p["z_amp_cycle_mean"] for p in model_points], "k:", lw=1.2,
+            label="zero-restitution model (cycle mean, as the DEM)")
     rows = []
     for (gn, gt), marker in zip(GAMMA_SETS, "os^vD"):
         group = groups[(gn, gt)]
@@ -301,10 +311,11 @@ def figure_3b(out, groups, model_points):
     for (gn, gt), colour in zip(GAMMA_SETS[:3], colours):
         group = groups[(gn, gt)]
         f = [p["f"] for p in group]
+        short = f"{gn:g} / {gt:g}"
         ax.plot(f, [p["E_coll"] + p["E_fric"] for p in group], "o-", color=colour, ms=5, mfc="none",
-                label=f"total, {set_label(gn, gt)}")
-        ax.plot(f, [p["E_fric"] for p in group], "s:", color=colour, ms=4, label="frictional")
-        ax.plot(f, [p["E_coll"] for p in group], "^--", color=colour, ms=4, label="collisional")
+                label=f"total, gamma_n / gamma_t = {short}")
+        ax.plot(f, [p["E_fric"] for p in group], "s:", color=colour, ms=4, label=f"frictional, {short}")
+        ax.plot(f, [p["E_coll"] for p in group], "^--", color=colour, ms=4, label=f"collisional, {short}")
         rows += [[gn, gt, p["f"], p["E_coll"], p["E_fric"], p["E_coll"] + p["E_fric"], p["E_dashpot"], p["W_base"]]
                  for p in group]
     ax.set_xlabel("drive frequency f (Hz)")
@@ -356,7 +367,7 @@ def spread(values):
     return (max(values) - min(values)) / mean, mean
 
 
-def summary(out, data, wall_s):
+def summary(path, data, wall_s):
     """The numbers behind claims 1 to 7, for REPORT.md."""
     lines = [f"# Summary of a {'quick' if QUICK_RUN else 'full'} run", "",
              f"Wall time of the computations: {wall_s:.0f} s with {JOBS} jobs.", ""]
@@ -392,7 +403,7 @@ def summary(out, data, wall_s):
                          f"{1e3 * max(band):.1f} | {1e3 * max(low):.1f} |")
         lines.append("")
     lines += resonance_summary(data)
-    (out / "summary.md").write_text("\n".join(lines) + "\n")
+    path.write_text("\n".join(lines) + "\n")
 
 
 def fig3_summary(groups, model):
@@ -505,7 +516,7 @@ def main():
     for panel, f in TRACES:
         if want(f"fig2{panel}"):
             runs[f"fig2{panel}"] = runner.add(f"fig2{panel}", [args.pdem, "trace", str(OPTIMUM), "--f", str(f),
-                                                               "--cycles", "3"], "trace.csv")
+                                                               "--cycles", "3"] + settings, "trace.csv")
     if want("fig3a") or want("fig3b"):
         runs["fig3a"] = runner.add_sweep("fig3a", [str(OPTIMUM), "--f", frf,
                                                    "--zip", f"contact.gamma_n={number_list([s[0] for s in GAMMA_SETS])}",
@@ -524,7 +535,7 @@ def main():
         if want(name):
             runs[name] = runner.add_sweep(name, [str(OPTIMUM)] + fixed_mass + ["--grid", f"{key}={number_list(values)}"]
                                           + resonance + settings, len(counts) * len(values), resonance=True)
-    if want("claim6-seeds"):
+    if (wanted is None and not QUICK_RUN) or (wanted and "claim6-seeds" in wanted):
         # Claim 6's check: the tall box at two gamma_n with three seeds each.
         runs["claim6-seeds"] = runner.add_sweep("claim6-seeds", [str(TALL), "--grid", "contact.gamma_n=3660,10000",
                                                                  "--grid", "grains.seed=1,2,3"] + resonance + settings,
@@ -560,8 +571,8 @@ def main():
                                  "gamma_n = 3660")
     if "claim6-seeds" in runs:
         data["claim6-seeds"] = resonance_cases(runs["claim6-seeds"])
-    summary(out, data, wall_s)
-    print(f"paper: figures in {figures}, numbers in {out / 'summary.md'}")
+    summary(out / (f"summary-{'-'.join(sorted(wanted))}.md" if wanted else "summary.md"), data, wall_s)
+    print(f"paper: figures in {figures}, numbers in {out}/summary*.md")
 
 
 if __name__ == "__main__":
