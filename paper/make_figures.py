@@ -59,10 +59,10 @@ QUICK = {
     "frf_frequencies": "6,11,13.5,14.5,15.5,17,21",  # 7 frequencies a curve, closer near resonance
     "model_frequencies": "6:21:0.1",
     "fig2a_heights": [0.057, 0.12255, 0.19],
-    "scan_heights": [0.06, 0.12255, 0.19, 0.28],
+    "scan_heights": [0.06, 0.12255, 0.28],
     "gamma_n": [0.0, 3660.0, 10000.0],
     "gamma_t": [0.0, 10980.0, 20000.0],
-    "counts": [10, 50, 250],
+    "counts": [10, 50],  # N = 250 is Fig. 3c's and 3d's runs
     "resonance": ["--df", "0.5", "--grid-points", "4", "--f", "13.5:16.5"],
     "points_per_shard": 2,
     # Points that are not stationary (the elastic bed) stop at 60 cycles, not 200.
@@ -344,11 +344,16 @@ def energy_at_resonance(out, name, resonance, key, title, fixed):
     return cases
 
 
-def figure_4(out, name, resonance, key, title, fixed):
+def figure_4(out, name, resonance, key, title, fixed, grains_250=None):
+    """z_r against gamma per N at m_p = 0.227 kg. Where N = 250 is not among the
+    counts run (--quick), its cases are Fig. 3c's or 3d's (grains_250): the
+    same grains, since 250 grains of 0.227 kg are the paper's."""
     cases = resonance_cases(resonance)
+    if grains_250 is not None:
+        cases = cases + [dict(c, **{"grains.count": 250}) for c in grains_250]
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     rows = []
-    for count in CONFIG["counts"]:
+    for count in sorted({c["grains.count"] for c in cases}):
         group = sorted([c for c in cases if c["grains.count"] == count], key=lambda c: c[key])
         ax.errorbar([c[key] for c in group], [1e3 * c["z_r"] for c in group], yerr=[2e3 * c["z_r_std"] for c in group],
                     fmt="o-", ms=4, capsize=2, label=f"N = {count}")
@@ -457,7 +462,7 @@ def resonance_summary(data):
         lines += [f"{name}:", "", "| N | " + " | ".join(f"{key.split('.')[1]} = {g:g}" for g in
                                                         sorted({c[key] for c in data[name]})) + " | spread |",
                   "|---" * (len({c[key] for c in data[name]}) + 2) + "|"]
-        for count in CONFIG["counts"]:
+        for count in sorted({c["grains.count"] for c in data[name]}):
             group = sorted([c for c in data[name] if c["grains.count"] == count], key=lambda c: c[key])
             s, _ = spread([c["z_r"] for c in group])
             lines.append(f"| {count} | " + " | ".join(f"{1e3 * c['z_r']:.2f}" for c in group) + f" | {100 * s:.1f} % |")
@@ -526,8 +531,10 @@ def main():
                                              CONFIG["model_frequencies"]], "model.json") / "model.json"
     against = {"fig3c": (OPTIMUM, "contact.gamma_n", gamma_n), "fig3d": (OPTIMUM, "contact.gamma_t", gamma_t),
                "fig5a": (TALL, "contact.gamma_n", gamma_n), "fig5b": (TALL, "contact.gamma_t", gamma_t)}
+    # Without N = 250 among the counts, Fig. 4 takes it from Figs. 3c and 3d.
+    needed_by_fig4 = {"fig3c": "fig4a", "fig3d": "fig4b"} if 250 not in counts else {}
     for name, (scene, key, values) in against.items():
-        if want(name):
+        if want(name) or (name in needed_by_fig4 and want(needed_by_fig4[name])):
             runs[name] = runner.add_sweep(name, [str(scene), "--grid", f"{key}={number_list(values)}"] + resonance
                                           + settings, len(values), resonance=True)
     fixed_mass = ["--set", "grains.total_mass=0.227", "--grid", f"grains.count={number_list(counts)}"]
@@ -563,12 +570,12 @@ def main():
     for name, (title, fixed) in titles.items():
         if name in runs:
             data[name] = energy_at_resonance(figures, name, runs[name], against[name][1], title, fixed)
-    if "fig4a" in runs:
-        data["fig4a"] = figure_4(figures, "fig4a", runs["fig4a"], "contact.gamma_n", "Fig. 4a: m_p = 0.227 kg",
-                                 "gamma_t = 10980")
-    if "fig4b" in runs:
-        data["fig4b"] = figure_4(figures, "fig4b", runs["fig4b"], "contact.gamma_t", "Fig. 4b: m_p = 0.227 kg",
-                                 "gamma_n = 3660")
+    reuse_250 = 250 not in counts
+    for name, key, fixed, same in (("fig4a", "contact.gamma_n", "gamma_t = 10980", "fig3c"),
+                                   ("fig4b", "contact.gamma_t", "gamma_n = 3660", "fig3d")):
+        if name in runs:
+            data[name] = figure_4(figures, name, runs[name], key, f"Fig. {name[3:]}: m_p = 0.227 kg", fixed,
+                                  data.get(same) if reuse_250 else None)
     if "claim6-seeds" in runs:
         data["claim6-seeds"] = resonance_cases(runs["claim6-seeds"])
     summary(out / (f"summary-{'-'.join(sorted(wanted))}.md" if wanted else "summary.md"), data, wall_s)
