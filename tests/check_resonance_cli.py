@@ -75,7 +75,8 @@ with tempfile.TemporaryDirectory() as work:
     for arguments, words in [(["resonance", scene, "--df", "0"], "--df must be in (0, 100]"),
                              (["resonance", scene, "--f", "17:13"], "--f must be a range a:b"),
                              (["resonance", scene, "--model", "lumped"], "--model must be"),
-                             (["resonance", scene, "--grid-points", "2"], "--grid-points must be in [3, 1000]")]:
+                             (["resonance", scene, "--grid-points", "2"], "--grid-points must be in [3, 1000]"),
+                             (["sweep", scene, "--f", "10", "--model", "zero-restitution"], "add --resonance")]:
         out = f"{work}/refused"
         result = subprocess.run([pdem, *arguments, "--out", out], capture_output=True, text=True)
         check(result.returncode == 2 and words in result.stderr, f"{words}: exit {result.returncode}, {result.stderr}")

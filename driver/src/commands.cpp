@@ -217,6 +217,8 @@ int sweep_command(const CommonOptions& o, const SweepOptions& options) {
   const Shard shard = options.shard.empty() ? Shard{} : parse_shard(options.shard);
   const std::vector<SweepCase> cases = sweep_cases(scene, grid, zip);
   if (options.resonance) return resonance_sweep_command(o, options, scene, grid, zip, cases, shard);
+  if (options.search.model != "dem" || options.search.grid_points != 0 || options.search.clearance)
+    throw SceneError("--model, --grid-points and --clearance belong to a resonance sweep: add --resonance");
   if (options.frequencies.empty()) throw SceneError("pdem sweep needs --f (or --resonance)");
   const std::vector<double> f = parse_list(options.frequencies, "--f");
   const std::vector<SweepPoint> points = sweep_with_progress(cases, f, options.threads, shard);
