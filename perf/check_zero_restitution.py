@@ -480,10 +480,15 @@ def table(args):
     lines.append(f'# periodic cases (same period in both): largest relative difference {d:.2e} '
                  f'({where[2]} at f = {where[0]:g} Hz, G = {where[1]:g} m)')
     lines.append(f'# wall time of the python runs: {wall:.0f} s on {args.jobs} processes')
+    emit(lines, args.out)
+
+
+def emit(lines, out):
+    """Prints the report and, with --out, writes it there too."""
     text = '\n'.join(lines)
     print(text)
-    if args.out:
-        with open(args.out, 'w') as fh:
+    if out:
+        with open(out, 'w') as fh:
             fh.write(text + '\n')
 
 
@@ -536,11 +541,7 @@ def peak(args):
         lines.append(f'  {f:6.2f} {p["z_amp"]:20.14g} {r["z_amp"]:20.14g} '
                      f'{rel(p["z_amp"], r["z_amp"]):9.2e} {p["period"]:11d} {r["period"]:5d}')
     lines.append(f'# wall time of the python runs: {wall:.0f} s on {args.jobs} processes')
-    text = '\n'.join(lines)
-    print(text)
-    if args.out:
-        with open(args.out, 'w') as fh:
-            fh.write(text + '\n')
+    emit(lines, args.out)
 
 
 def diverge(args):

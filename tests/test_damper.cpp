@@ -50,6 +50,16 @@ TEST(EmptyEnclosure, ReproducesTheAnalyticFrequencyResponseAtDefaultSettings) {
   }
 }
 
+// The paper's 250 grains with no dissipation (gamma_n = gamma_t = 0), run
+// for at most 30 cycles.
+Scene elastic_bed() {
+  Scene s;
+  s.contact.gamma_n = 0.0;
+  s.contact.gamma_t = 0.0;
+  s.run.max_cycles = 30;
+  return s;
+}
+
 TEST(StationaryDetection, AnElasticBedRidingBelowOneGIsTheMassCorrectedOscillator) {
   // gamma_n = gamma_t = 0 and N = 250 at 5 Hz: the enclosure's peak
   // acceleration (5 m/s^2) stays below g and the bed rides the floor as one
@@ -59,10 +69,7 @@ TEST(StationaryDetection, AnElasticBedRidingBelowOneGIsTheMassCorrectedOscillato
   // energy with it against a work per cycle of only 0.3 mJ (measured: a
   // stored change of 0.95 of the work over the window), so the point is
   // flagged as not stationary.
-  Scene s;
-  s.contact.gamma_n = 0.0;
-  s.contact.gamma_t = 0.0;
-  s.run.max_cycles = 30;
+  const Scene s = elastic_bed();
   const PointResult r = pdem::damper::run_point(s, 5.0);
   std::printf("elastic bed at 5 Hz: z_amp / z_amp(M + m_p) = %.5f, stored change / work = %.3g, converged %d\n",
               r.z_amp / r.z_amp_mass_corrected, r.stored_change_ratio, r.converged);
@@ -76,10 +83,7 @@ TEST(StationaryDetection, FlagsAnElasticBedThatKeepsTakingUpEnergy) {
   // with nothing to dissipate it, heats up: the work put in goes into the
   // grains' motion, not the dashpot. The point is not stationary and must
   // say so, with the stored share of the work above the tolerance.
-  Scene s;
-  s.contact.gamma_n = 0.0;
-  s.contact.gamma_t = 0.0;
-  s.run.max_cycles = 30;
+  const Scene s = elastic_bed();
   const PointResult r = pdem::damper::run_point(s, 8.0);
   EXPECT_FALSE(r.converged);
   EXPECT_GT(r.stored_change_ratio, s.run.tolerance);
