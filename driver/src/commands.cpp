@@ -17,6 +17,7 @@
 #include "model_device.hpp"
 #include "model_output.hpp"
 #include "output.hpp"
+#include "parallel_for.hpp"
 #include "resonance_run.hpp"
 #include "resonance_sweep.hpp"
 #include "pdem/instruction_set.hpp"
@@ -328,17 +329,7 @@ int zero_restitution_model(const CommonOptions& o, const Scene& s, const std::ve
   settings.measured_cycles = options.measured_cycles;
   settings.transient_cycles = options.transient_cycles;
   std::vector<ZeroRestitutionPoint> points(f.size());
-  std::exception_ptr failure;
-#pragma omp parallel for schedule(dynamic)
-  for (std::size_t k = 0; k < f.size(); ++k) {
-    try {
-      points[k] = solve_zero_restitution(m.device, f[k], settings);
-    } catch (...) {
-#pragma omp critical
-      failure = std::current_exception();
-    }
-  }
-  if (failure) std::rethrow_exception(failure);
+  parallel_for(f.size(), [&](std::size_t k) { points[k] = solve_zero_restitution(m.device, f[k], settings); });
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& p : points) rows.push_back(model_point_json(p));
   nlohmann::json model_meta = meta(o, s);

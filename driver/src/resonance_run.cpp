@@ -2,32 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <numeric>
 #include <omp.h>
 
 #include "model_output.hpp"
+#include "parallel_for.hpp"
 #include "output.hpp"
 #include "sdof.hpp"
 
 namespace pdem::damper {
 namespace {
-
-// Runs body(k) for k in [0, count) in parallel, rethrowing the first failure.
-template <class Body>
-void parallel_for(std::size_t count, const Body& body) {
-  std::exception_ptr failure;
-#pragma omp parallel for schedule(dynamic)
-  for (std::size_t k = 0; k < count; ++k) {
-    try {
-      body(k);
-    } catch (...) {
-#pragma omp critical
-      failure = std::current_exception();
-    }
-  }
-  if (failure) std::rethrow_exception(failure);
-}
 
 ResonanceSettings settings_for(const Scene& scene, const ResonanceOptions& o) {
   ResonanceSettings s;
