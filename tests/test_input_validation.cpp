@@ -134,4 +134,47 @@ TEST(InputValidation, ReportsADeepOverlapWithAWall) {
                  "overlap of grain 0 with the floor wall");
 }
 
+TEST(InputValidation, RefusesOutOfRangeEnumerations) {
+  SystemConfig c;
+  c.contact.torque_arm = static_cast<pdem::TorqueArm>(7);  // as a host casting an integer might
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "contact.torque_arm");
+  c = SystemConfig{};
+  c.instruction_set = static_cast<pdem::InstructionSet>(-3);
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "instruction_set");
+}
+
+TEST(InputValidation, ReportsAReserveBeyondMemoryAsAPdemError) {
+  System s{SystemConfig{}};
+  // std::length_error from std::vector before; now refused, and the System still usable.
+  expect_refused([&] { s.reserve(std::numeric_limits<std::size_t>::max()); }, ErrorKind::invalid_argument,
+                 "at most 2^31 - 1");
+  s.add_particle(grain_at(0.01, 0.01, 0.01));
+  s.step(1e-6);
+  EXPECT_EQ(s.size(), 1u);
+}
+
+TEST(InputValidation, ReportsCoincidentGrainsAsAnOverlapNotAsOutsideTheBox) {
+  System s{SystemConfig{}};
+  s.add_particle(grain_at(0.018, 0.018, 0.02));
+  s.add_particle(grain_at(0.018, 0.018, 0.02));
+  // Their normal was 0/0: NaN forces, reported as a grain "outside the box (or not finite)".
+  expect_refused([&] { s.step(1e-6); }, ErrorKind::unstable, "is 2 of the radius");
+  expect_refused([&] { s.step(1e-6); }, ErrorKind::unstable, "at the same position");
+}
+
+TEST(InputValidation, KeepsTheCellsOfAHugeBoxOfTheOrderOfItsGrains) {
+  // 1e6 m across with 6 mm cells would be 1.6e8 cells along x alone: the
+  // cell count overflowed an int (a read past the cells) or std::bad_alloc.
+  SystemConfig c;
+  c.box = {1e6, 1e6, 1e6};
+  c.gravity = 0.0;
+  System s(c);
+  s.add_particle(grain_at(10.0, 10.0, 10.0));
+  s.add_particle(grain_at(5e5, 5e5, 5e5));
+  s.add_particle(grain_at(5e5, 5e5, 5e5 + 0.0059));  // touching the second
+  EXPECT_EQ(s.contacts().size(), 1u);  // the touching pair, found through the coarse cells
+  for (int k = 0; k < 10; ++k) s.step(1e-6);
+  EXPECT_LT(s.memory_bytes(), 4u << 20) << s.memory_bytes() << " bytes";
+}
+
 }  // namespace

@@ -10,17 +10,32 @@ struct CellGrid {
   int nx, ny, nz;
   double inv_x, inv_y, inv_z;  // cells per metre
 
-  CellGrid(const BoxGeometry& box, double min_edge) {
-    nx = std::max(1, static_cast<int>(box.length_x / min_edge));
-    ny = std::max(1, static_cast<int>(box.length_y / min_edge));
-    nz = std::max(1, static_cast<int>(box.height / min_edge));
+  // Cells of at least min_edge (so that a grain's neighbours lie in its own
+  // and the 26 adjacent cells) and at most max_cells of them: in a box large
+  // against its grains the cells grow, so that the cell array stays of the
+  // order of the grain count, not of the box volume.
+  CellGrid(const BoxGeometry& box, double min_edge, std::size_t max_cells) {
+    // No grains (or only points) give no edge: one cell then, or as many as fit.
+    double edge = min_edge > 0.0 && std::isfinite(min_edge) ? min_edge : std::max({box.length_x, box.length_y, box.height});
+    auto cells_along = [&](double length) { return std::max(1.0, std::floor(length / edge)); };
+    for (;;) {
+      const double count = cells_along(box.length_x) * cells_along(box.length_y) * cells_along(box.height);
+      if (count <= static_cast<double>(max_cells)) break;
+      edge *= std::max(1.01, std::cbrt(count / static_cast<double>(max_cells)));
+    }
+    nx = static_cast<int>(cells_along(box.length_x));
+    ny = static_cast<int>(cells_along(box.length_y));
+    nz = static_cast<int>(cells_along(box.height));
     inv_x = nx / box.length_x;
     inv_y = ny / box.length_y;
     inv_z = nz / box.height;
   }
-  int count() const { return nx * ny * nz; }
+  int count() const { return nx * ny * nz; }  // at most max_cells, so no overflow
+  // Clamped in floating point, before the conversion: a coordinate far
+  // outside the box (or NaN, which lands in cell 0) has no int to convert to.
   static int clamp_index(double coordinate, double inv, int n) {
-    return std::clamp(static_cast<int>(coordinate * inv), 0, n - 1);
+    const double c = coordinate * inv;
+    return c >= static_cast<double>(n - 1) ? n - 1 : c > 0.0 ? static_cast<int>(c) : 0;
   }
   int cx(double x) const { return clamp_index(x, inv_x, nx); }
   int cy(double y) const { return clamp_index(y, inv_y, ny); }
@@ -36,7 +51,9 @@ void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor
   const std::size_t n = p.size();
   double max_radius = 0.0;
   for (std::size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, p.radius[i]);
-  const CellGrid grid(box, 2.0 * max_radius + skin);
+  // Up to 8 cells a grain (and 4096 for few grains): the cells of a dense
+  // bed, whose cell holds about one grain, are never coarsened.
+  const CellGrid grid(box, 2.0 * max_radius + skin, std::max<std::size_t>(4096, 8 * n));
 
   // Counting sort by cell; the particle arrays are then reordered so that each
   // cell's grains are contiguous (memory locality for the force loop).

@@ -23,7 +23,6 @@
 // own vector type, that type's inline functions, and the OpenMP runtime.
 
 #include <cstdint>
-#include <limits>
 
 #include "merged_contact_row.hpp"
 #include "pdem/contact_law.hpp"
@@ -193,7 +192,10 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
 #pragma omp barrier
     }
     const Real dt(in.dt), shift_x(in.shift_x), shift_y(in.shift_y), shift_z(in.shift_z);
-    const Real infinity(std::numeric_limits<double>::infinity());
+    // A builtin, not std::numeric_limits: an unoptimised build emits that
+    // inline function as a weak symbol the linker could take from this
+    // AVX object for every caller (tests/check_isa_symbols.sh).
+    const Real infinity(__builtin_huge_val());
     Real farthest(0.0), low_x = infinity, low_y = infinity, low_z = infinity;
     Real high_x = -infinity, high_y = -infinity, high_z = -infinity;
     const ContactParameters law = in.law;

@@ -11,6 +11,23 @@
 #include "validation.hpp"
 
 namespace pdem {
+namespace {
+
+// The library reports every failure as a pdem::Error, so that a host needs
+// one catch: a failed allocation (std::bad_alloc, or std::length_error from
+// a container) becomes ErrorKind::out_of_memory.
+template <class Call>
+auto reporting_allocation_failures(const char* what, Call&& call) -> decltype(call()) {
+  try {
+    return call();
+  } catch (const std::bad_alloc&) {
+    throw Error(ErrorKind::out_of_memory, std::string("out of memory in ") + what);
+  } catch (const std::length_error&) {
+    throw Error(ErrorKind::out_of_memory, std::string("out of memory in ") + what);
+  }
+}
+
+}  // namespace
 
 System::System(const SystemConfig& config) : config_(config) {
   validate_config(config_);
@@ -27,8 +44,16 @@ std::int32_t System::add_particle(const ParticleState& state) {
   if (particles_.size() >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw Error(ErrorKind::invalid_argument, "too many particles: at most 2^31 - 1");
   const std::size_t slot = particles_.size();
-  particles_.resize(slot + 1);
   const auto id = static_cast<std::int32_t>(slot);
+  reporting_allocation_failures("add_particle", [&] {
+    try {  // both grow, or neither (shrinking back never allocates)
+      if (slot_of_id_.size() == slot_of_id_.capacity()) slot_of_id_.reserve(2 * slot + 8);
+      particles_.resize(slot + 1);
+    } catch (...) {
+      particles_.resize(slot);
+      throw;
+    }
+  });
   particles_.id[slot] = id;
   slot_of_id_.push_back(id);
   write_particle(slot, state);
@@ -39,8 +64,12 @@ std::int32_t System::add_particle(const ParticleState& state) {
 }
 
 void System::reserve(std::size_t count) {
-  particles_.reserve(count);
-  slot_of_id_.reserve(count);
+  if (count > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw Error(ErrorKind::invalid_argument, "reserve: at most 2^31 - 1 particles (got " + std::to_string(count) + ")");
+  reporting_allocation_failures("reserve", [&] {
+    particles_.reserve(count);
+    slot_of_id_.reserve(count);
+  });
 }
 
 std::int32_t System::slot_of(std::int32_t id) const {
@@ -152,6 +181,13 @@ void System::refresh_forces() {
   if (!neighbors_current_) rebuild_neighbors();
   PassReport report;
   run_pass(std::isfinite(accepted_dt_) ? accepted_dt_ : 0.0, false, false, report);
+  // Grains placed (add_particle, set_particle) too deep in each other, or at
+  // one position, where their normal is 0/0 and the forces NaN.
+  const char* placed = "the grains were placed overlapping, or at the same position";
+  if (latest_.overlap_limit_slot >= 0) report_deep_overlap(latest_.overlap_limit_slot, placed);
+  const ParticleArrays& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!std::isfinite(p.fx[i] + p.fy[i] + p.fz[i])) report_deep_overlap(static_cast<std::int32_t>(i), placed);
   pending_ = {report.sums.velocity, report.sums.acceleration};
   forces_current_ = true;
   if (baseline_pending_) reset_ledger();
@@ -254,6 +290,20 @@ void System::book_transfers(double dt, const ChannelSums& sums, const ForceEvalu
 
 void System::step(double dt, double floor_height_end, double floor_velocity_end) {
   if (failed_) throw Error(ErrorKind::unstable, "the system failed earlier and cannot be stepped: " + failure_);
+  try {
+    advance(dt, floor_height_end, floor_velocity_end);
+  } catch (const std::bad_alloc&) {  // the list build ran out of memory half-way: the state is not a step's
+    failed_ = true;
+    failure_ = "out of memory in a step (the neighbour list)";
+    throw Error(ErrorKind::out_of_memory, failure_);
+  } catch (const std::length_error&) {
+    failed_ = true;
+    failure_ = "out of memory in a step (the neighbour list)";
+    throw Error(ErrorKind::out_of_memory, failure_);
+  }
+}
+
+void System::advance(double dt, double floor_height_end, double floor_velocity_end) {
   check_time_step(dt);
   require_in_range("floor height at the end of the step", floor_height_end, -std::numeric_limits<double>::max(),
                    std::numeric_limits<double>::max());
@@ -285,23 +335,26 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   }
   PassReport report;
   run_pass(dt, !drifted_here, true, report);
+  // A deep overlap first: it is the cause where a grain then leaves the box
+  // (or, where two coincide, its state becomes NaN).
+  if (latest_.overlap_limit_slot >= 0)
+    report_deep_overlap(latest_.overlap_limit_slot, "the time step is too large or the impact too fast");
   if (report.first_outside >= 0) report_outside(report.first_outside);
   if (config_.ledger) book_transfers(dt, report.sums, start, wall_height_start);
+}
 
-  if (latest_.overlap_limit_slot >= 0) {
-    std::ostringstream s;
-    s.precision(6);
-    const std::int32_t slot = latest_.overlap_limit_slot;
-    s << "overlap of grain " << particles_.id[slot] << " with ";
-    const DeepestOverlap deepest = deepest_overlap(slot);
-    if (deepest.partner >= 0)
-      s << "grain " << particles_.id[deepest.partner];
-    else
-      s << "the " << wall_name(static_cast<Wall>(-1 - deepest.partner)) << " wall";
-    s << " is " << deepest.fraction << " of the radius (limit max_overlap_fraction = "
-      << config_.max_overlap_fraction << "); the time step is too large or the impact too fast";
-    fail(s.str());
-  }
+void System::report_deep_overlap(std::int32_t slot, const char* cause) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "overlap of grain " << particles_.id[slot] << " with ";
+  const DeepestOverlap deepest = deepest_overlap(slot);
+  if (deepest.partner >= 0)
+    s << "grain " << particles_.id[deepest.partner];
+  else
+    s << "the " << wall_name(static_cast<Wall>(-1 - deepest.partner)) << " wall";
+  s << " is " << deepest.fraction << " of the radius (limit max_overlap_fraction = " << config_.max_overlap_fraction
+    << "); " << cause;
+  fail(s.str());
 }
 
 System::DeepestOverlap System::deepest_overlap(std::int32_t i) const {

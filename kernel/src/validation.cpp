@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <string>
 
 #include "pdem/error.hpp"
 
@@ -54,6 +55,15 @@ void validate_config(const SystemConfig& c) {
   require_in_range("max_overlap_fraction", c.max_overlap_fraction, 0.0, 1.0, true);
   require_in_range("max_impact_speed", c.max_impact_speed, 0.0, infinity, true);
   require_in_range("threads", c.threads, 1, 256);
+  // Enumerations a host may have cast from any integer.
+  if (c.contact.torque_arm != TorqueArm::radius && c.contact.torque_arm != TorqueArm::contact_point)
+    throw Error(ErrorKind::invalid_argument, "contact.torque_arm must be TorqueArm::radius or TorqueArm::contact_point (got " +
+                                                 std::to_string(static_cast<int>(c.contact.torque_arm)) + ")");
+  const InstructionSet set = c.instruction_set;
+  if (set != InstructionSet::automatic && set != InstructionSet::scalar && set != InstructionSet::avx2 &&
+      set != InstructionSet::avx512)
+    throw Error(ErrorKind::invalid_argument, "instruction_set must be automatic, scalar, avx2 or avx512 (got " +
+                                                 std::to_string(static_cast<int>(set)) + ")");
 }
 
 void validate_particle(const ParticleState& p, const SystemConfig& c, double floor_z) {

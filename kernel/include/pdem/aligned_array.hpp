@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <new>
 #include <utility>
 
@@ -41,6 +42,7 @@ class AlignedArray {
   // adding grains one by one stays linear); keeps the first min(n, size)
   // values, zero-fills the rest including the padding.
   void resize(std::size_t n) {
+    refuse_beyond_memory(n);
     const std::size_t capacity = n == 0 ? 0 : std::max(padded_length(n), n > capacity_ ? 2 * capacity_ : capacity_);
     if (capacity != capacity_) {
       reallocate(capacity, n < size_ ? n : size_);
@@ -53,6 +55,7 @@ class AlignedArray {
 
   // Room for n entries without reallocation (for a caller that knows the final size).
   void reserve(std::size_t n) {
+    refuse_beyond_memory(n);
     if (padded_length(n) > capacity_) reallocate(padded_length(n), size_);
   }
 
@@ -74,10 +77,18 @@ class AlignedArray {
   }
 
  private:
+  // More entries than bytes could address (padded_length would wrap around).
+  static void refuse_beyond_memory(std::size_t n) {
+    if (n > std::numeric_limits<std::size_t>::max() / sizeof(T) / 2) throw std::bad_alloc();
+  }
+
   // New zero-filled storage of `capacity` entries holding the first `keep` entries.
   void reallocate(std::size_t capacity, std::size_t keep) {
     T* fresh = nullptr;
     if (capacity > 0) {
+      // A size that does not fit size_t would wrap around to a small block.
+      if (capacity > (std::numeric_limits<std::size_t>::max() - simd_alignment_bytes) / sizeof(T))
+        throw std::bad_alloc();
       // aligned_alloc wants a size that is a multiple of the alignment.
       const std::size_t bytes =
           (capacity * sizeof(T) + simd_alignment_bytes - 1) / simd_alignment_bytes * simd_alignment_bytes;

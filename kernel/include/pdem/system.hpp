@@ -144,6 +144,7 @@ class System {
  private:
   std::int32_t slot_of(std::int32_t id) const;
   void write_particle(std::size_t slot, const ParticleState& state);
+  void advance(double dt, double floor_height_end, double floor_velocity_end);  // step() without its guard
   void update_limits();  // after a grain changed: skin, time-step check, lists and forces
   void refresh_forces();  // evaluates forces at the current state if anything changed since
   void rebuild_neighbors();
@@ -166,6 +167,7 @@ class System {
   };
   DeepestOverlap deepest_overlap(std::int32_t slot) const;
   [[noreturn]] void report_outside(std::int64_t slot);
+  [[noreturn]] void report_deep_overlap(std::int32_t slot, const char* cause);
   void check_time_step(double dt);
   [[noreturn]] void fail(const std::string& message);
 
