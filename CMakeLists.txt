@@ -13,6 +13,20 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(PDEM_NATIVE "Build for this machine's instruction set only (-march=native), for benchmarking" OFF)
 option(PDEM_BUILD_DRIVER "Build the damper driver and the pdem executable" ON)
 option(PDEM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# scripts/test's sanitizer and fuzz stages (clang): every target, the
+# per-instruction-set kernels included, gets the sanitizers; PDEM_FUZZ adds
+# libFuzzer's coverage instrumentation and the targets in tests/fuzz.
+option(PDEM_SANITIZE "Build every target with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PDEM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies PDEM_SANITIZE)" OFF)
+if(PDEM_SANITIZE OR PDEM_FUZZ)
+  set(PDEM_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_compile_options(${PDEM_SANITIZER_FLAGS})
+  add_link_options(${PDEM_SANITIZER_FLAGS})
+endif()
+if(PDEM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 include(CTest)
 include(GNUInstallDirs)
 

@@ -9,7 +9,10 @@ add_library(pdem_damper
   src/collision.cpp
   src/damper.cpp
   src/measurement.cpp
+  src/check.cpp
   src/output.cpp
+  src/output_folder.cpp
+  src/state_file.cpp
   src/sweep.cpp
   src/merge.cpp
   src/trace.cpp
@@ -25,9 +28,18 @@ add_library(pdem::damper ALIAS pdem_damper)
 target_include_directories(pdem_damper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pdem_damper PUBLIC pdem::kernel nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Eigen3::Eigen)
 target_compile_options(pdem_damper PRIVATE ${PDEM_WARNINGS})
-target_compile_definitions(pdem_damper PRIVATE PDEM_PLOT_SCRIPTS="${PROJECT_SOURCE_DIR}/perf")
+# The commit every output names (meta.commit), read when CMake configures;
+# "-dirty" when the tree had uncommitted changes then.
+execute_process(COMMAND git describe --always --dirty --abbrev=12 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE PDEM_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT PDEM_COMMIT)
+  set(PDEM_COMMIT "unknown")
+endif()
+target_compile_definitions(pdem_damper PRIVATE PDEM_PLOT_SCRIPTS="${PROJECT_SOURCE_DIR}/perf"
+  PDEM_VERSION="${PROJECT_VERSION}" PDEM_COMMIT="${PDEM_COMMIT}")
 
 add_executable(pdem src/main.cpp)
+target_compile_definitions(pdem PRIVATE PDEM_VERSION="${PROJECT_VERSION}" PDEM_COMMIT="${PDEM_COMMIT}")
 target_link_libraries(pdem PRIVATE pdem::damper CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pdem PRIVATE ${PDEM_WARNINGS})
 install(TARGETS pdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -15,6 +15,9 @@ packages=(
   nlohmann-json3-dev
   python3-matplotlib
   python3-scipy
+  # scripts/test's sanitizer and fuzz stages: clang++, its sanitizer and
+  # libFuzzer runtimes, and llvm-symbolizer for the reports' stacks.
+  clang libclang-rt-14-dev llvm
 )
 
 missing=()

@@ -25,9 +25,24 @@ pdem_test(test_allocation)
 pdem_test(test_sweep_cases)
 pdem_test(test_zero_restitution)
 pdem_test(test_resonance)
+pdem_test(test_portable_random)
+pdem_test(test_check)
+pdem_test(test_state_file)
+
+# parse_scene, the fuzz target's entry, against load_scene on the scenes and the fuzz corpus.
+add_executable(test_parse_scene fuzz/test_parse_scene.cpp)
+target_link_libraries(test_parse_scene PRIVATE pdem::damper GTest::gtest_main)
+target_compile_options(test_parse_scene PRIVATE ${PDEM_WARNINGS})
+target_compile_definitions(test_parse_scene PRIVATE PDEM_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  PDEM_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
+gtest_discover_tests(test_parse_scene DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_exit_codes.sh $<TARGET_FILE:pdem>)
 add_test(NAME cli_scene_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene_errors.sh $<TARGET_FILE:pdem>)
+add_test(NAME pdem_check_passes_unchanged_and_fails_perturbed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_pdem_check.sh
+  $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes)
+add_test(NAME cli_hostile_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_hostile_input.sh $<TARGET_FILE:pdem>
+  ${PROJECT_SOURCE_DIR}/scenes)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME sweep_csv_json_agree COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_outputs.py
   $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes/paper-empty.toml)
@@ -39,3 +54,13 @@ add_test(NAME vector_code_defines_no_shared_symbols
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_symbols.sh $<TARGET_FILE:pdem_kernel>)
 add_test(NAME resonance_search_on_the_analytic_oscillator COMMAND ${Python3_EXECUTABLE}
   ${CMAKE_CURRENT_SOURCE_DIR}/check_resonance_cli.py $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes/paper-empty.toml)
+
+# The longest tests start first under ctest -j (a fresh build folder has no
+# timings yet): sanitized, they take minutes.
+set_tests_properties(resonance_search_on_the_analytic_oscillator sweep_shards_merge_to_the_whole_sweep
+  PROPERTIES COST 1000)
+
+# With PDEM_FUZZ=ON (clang): the libFuzzer targets and their bounded run (label fuzz).
+if(PDEM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -66,7 +66,9 @@ with tempfile.TemporaryDirectory() as work:
         for key in a:
             check(a[key] == b[key], f"point {a['index']}'s {key}: {a[key]} against {b[key]}")
             compared += 1
-    check(whole["meta"] == merged["meta"], "meta")
+    # meta.threads.points, the points run side by side, is how one run went, not the sweep's.
+    whole_meta = dict(whole["meta"], threads={"kernel": whole["meta"]["threads"]["kernel"]})
+    check(whole_meta == merged["meta"], "meta (but meta.threads.points)")
     check(whole.keys() == merged.keys(), "the documents' fields")
 
     # CSV: equal text except the wall_s column.

@@ -107,7 +107,15 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
   double previous = 0.0, before_previous = 0.0, current = 0.0;
   double largest = 0.0;
   double t_end = std::numeric_limits<double>::quiet_NaN();
-  const auto max_steps = static_cast<std::int64_t>(200.0 * contact_time / dt) + 100;
+  // Counted in floating point first: a tiny run.dt gives more steps than an int64 holds.
+  const double step_limit = 200.0 * contact_time / dt + 100.0;
+  if (!(step_limit <= static_cast<double>(scene.run.max_steps))) {
+    std::ostringstream s;
+    s << "the collision may take " << step_limit << " time steps of " << dt << " s (200 contact times of "
+      << contact_time << " s), more than run.max_steps = " << scene.run.max_steps << ": raise run.dt or run.max_steps";
+    throw SceneError(s.str());
+  }
+  const auto max_steps = static_cast<std::int64_t>(step_limit);
   std::int64_t steps = 0;
   while (true) {
     system.step(dt);

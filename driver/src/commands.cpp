@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,25 +10,36 @@
 #include <filesystem>
 #include <iostream>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
+#include <optional>
 
+#include "damper.hpp"
 #include "measurement.hpp"
 #include "merge.hpp"
 #include "model_device.hpp"
 #include "model_output.hpp"
 #include "output.hpp"
+#include "output_folder.hpp"
 #include "parallel_for.hpp"
 #include "resonance_run.hpp"
 #include "resonance_sweep.hpp"
 #include "pdem/instruction_set.hpp"
 #include "scene.hpp"
 #include "sdof.hpp"
+#include "state_file.hpp"
 #include "sweep.hpp"
 #include "trace.hpp"
 
 #ifndef PDEM_PLOT_SCRIPTS
 #define PDEM_PLOT_SCRIPTS "perf"
+#endif
+#ifndef PDEM_VERSION
+#define PDEM_VERSION "unknown"
+#endif
+#ifndef PDEM_COMMIT
+#define PDEM_COMMIT "unknown"
 #endif
 
 namespace pdem::damper {
@@ -39,13 +51,20 @@ Scene scene_from(const CommonOptions& o) {
   return scene;
 }
 
+// Every JSON document's meta (docs/output.md): what a program reading it needs
+// to know what it holds and to rerun it (pdem check does).
 nlohmann::json meta(const CommonOptions& o, const Scene& s) {
   // The kernel's instruction set rounds differently: shards of one sweep run with different ones are not one sweep.
   const InstructionSet set = s.system_config().instruction_set;
-  return {{"pdem", "0.1.0"},
+  return {{"schema_version", output_schema_version},
+          {"pdem", PDEM_VERSION},
+          {"commit", PDEM_COMMIT},
           {"instruction_set", instruction_set_name(set == InstructionSet::automatic ? detect_instruction_set() : set)},
+          {"threads", {{"kernel", s.run.kernel_threads}}},
           {"scene", o.scene_path.empty() ? "built-in defaults (paper optimum)" : o.scene_path},
           {"overrides", o.overrides},
+          {"scene_resolved", resolved_scene_json(s)},
+          {"seed", s.grains.seed},
           {"drive_mode", s.drive.mode},
           {"grains", s.grains.count},
           {"grain_mass", s.grain_mass()},
@@ -78,6 +97,19 @@ void plot(const std::string& script, const std::vector<std::string>& arguments) 
   int status = 0;
   if (child < 0 || ::waitpid(child, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     std::cerr << "pdem: the plot script " << path << " failed\n";
+}
+
+// A sweep's points in parallel: --threads, else run.threads (0: all cores).
+int sweep_threads(int option, const Scene& scene) {
+  const std::int64_t threads = option > 0 ? option : scene.run.threads;
+  return threads > 0 ? static_cast<int>(threads) : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+// One point's kernel threads from run.threads (0: all cores).
+int kernel_threads(std::int64_t threads) {
+  // The kernel takes at most 256.
+  const auto cores = static_cast<std::int64_t>(std::thread::hardware_concurrency());
+  return static_cast<int>(std::clamp<std::int64_t>(threads > 0 ? threads : cores, 1, 256));
 }
 
 // This executable's path, for plot scripts that run pdem themselves.
@@ -120,11 +152,11 @@ std::vector<SweepPoint> sweep_with_progress(const std::vector<SweepCase>& cases,
   });
 }
 
-void write_points(const std::string& folder, const std::string& name, const nlohmann::json& document,
+std::vector<std::string> points_files(const std::string& name) { return {name + ".csv", name + ".json"}; }
+
+void write_points(OutputFolder& folder, const std::string& name, const nlohmann::json& document,
                   const std::vector<SweepPoint>& points) {
-  ensure_folder(folder);
-  write_atomically(folder + "/" + name + ".csv", points_csv(points));
-  write_atomically(folder + "/" + name + ".json", document.dump(2) + "\n");
+  folder.write({{name + ".csv", points_csv(points)}, {name + ".json", document.dump(2) + "\n"}});
 }
 
 nlohmann::json points_document(const CommonOptions& o, const Scene& s, const std::vector<SweepPoint>& points) {
@@ -157,17 +189,31 @@ ResonanceOptions resonance_options(const ResonanceCommandOptions& c) {
 
 }  // namespace
 
-int run_command(const CommonOptions& o, double frequency) {
-  const Scene scene = scene_from(o);
+int run_command(const CommonOptions& o, double frequency, const StateFiles& state) {
+  Scene scene = scene_from(o);
+  scene.run.kernel_threads = kernel_threads(scene.run.threads);
+  OutputFolder out(o.out, points_files("run"));
+  // --write-state's file, checked (and its folder created) before the run.
+  const std::filesystem::path end_path(state.end);
+  OutputFolder end_folder(state.end.empty() ? std::string() : end_path.parent_path().empty() ? std::string(".")
+                                                                                              : end_path.parent_path().string(),
+                          {end_path.filename().string()});
+  std::optional<GrainsState> start;
+  if (!state.start.empty()) start = read_extended_xyz(state.start);
   const double f = std::isfinite(frequency) ? frequency : scene.drive.frequency;
   if (!(f > 0.0)) throw SceneError("--f must be > 0 Hz");
-  const PointResult r = run_point(scene, f, [](std::int64_t cycles, double quantity, double change) {
-    std::fprintf(stderr, "pdem: %lld cycles: measured mean %.6g, uncertainty %.3g\n",
-                 static_cast<long long>(cycles), quantity, change);
-  });
+  GrainsState end;
+  const PointResult r = run_point(
+      scene, f,
+      [](std::int64_t cycles, double quantity, double change) {
+        std::fprintf(stderr, "pdem: %lld cycles: measured mean %.6g, uncertainty %.3g\n",
+                     static_cast<long long>(cycles), quantity, change);
+      },
+      start ? &*start : nullptr, &end);
+  end_folder.write({{end_path.filename().string(), extended_xyz(end)}});
   const std::vector<SweepPoint> points{{{}, r}};
   const nlohmann::json document = points_document(o, scene, points);
-  if (!o.out.empty()) write_points(o.out, "run", document, points);
+  write_points(out, "run", document, points);
   if (o.json) std::cout << document.dump(2) << "\n";
   else print_points(points);
   return 0;
@@ -180,8 +226,9 @@ int resonance_sweep_command(const CommonOptions& o, const SweepOptions& options,
                             const std::vector<SweepCase>& cases, const Shard& shard) {
   ResonanceCommandOptions search = options.search;
   search.range = options.frequencies;
-  search.threads = options.threads;
+  search.threads = sweep_threads(options.threads, scene);
   const ResonanceOptions resonance = resonance_options(search);
+  OutputFolder out(o.out, {"resonance.csv", "resonance.json"});
   const auto started = std::chrono::steady_clock::now();
   nlohmann::json document = points_document(o, scene, {});
   document.erase("points");
@@ -198,11 +245,7 @@ int resonance_sweep_command(const CommonOptions& o, const SweepOptions& options,
                  c.at("evaluations").get<std::size_t>(),
                  format_duration(elapsed / static_cast<double>(done) * static_cast<double>(total - done)).c_str());
   });
-  if (!o.out.empty()) {
-    ensure_folder(o.out);
-    write_atomically(o.out + "/resonance.csv", resonance_csv(document));
-    write_atomically(o.out + "/resonance.json", document.dump(2) + "\n");
-  }
+  out.write({{"resonance.csv", resonance_csv(document)}, {"resonance.json", document.dump(2) + "\n"}});
   if (o.json) std::cout << document.dump(2) << "\n";
   else std::cout << resonance_csv(document);
   return 0;
@@ -222,13 +265,18 @@ int sweep_command(const CommonOptions& o, const SweepOptions& options) {
     throw SceneError("--model, --grid-points and --clearance belong to a resonance sweep: add --resonance");
   if (options.frequencies.empty()) throw SceneError("pdem sweep needs --f (or --resonance)");
   const std::vector<double> f = parse_list(options.frequencies, "--f");
-  const std::vector<SweepPoint> points = sweep_with_progress(cases, f, options.threads, shard);
+  for (const SweepCase& c : cases)  // every point's budget before the first is run
+    for (const double x : f) check_point_budget(c.scene, x);
+  OutputFolder out(o.out, points_files("sweep"));
+  const int threads = sweep_threads(options.threads, scene);
+  const std::vector<SweepPoint> points = sweep_with_progress(cases, f, threads, shard);
   nlohmann::json document = points_document(o, scene, points);
+  document["meta"]["threads"]["points"] = threads;
   document["meta"]["sweep"] = sweep_meta(f, grid, zip, cases);
   if (!options.shard.empty())
     document["meta"]["shard"] = {{"K", shard.index}, {"N", shard.count}, {"points_total", cases.size() * f.size()}};
-  if (!o.out.empty()) {
-    write_points(o.out, "sweep", document, points);
+  if (!out.empty()) {
+    write_points(out, "sweep", document, points);
     if (o.plot) plot("plot_sweep.py", {o.out + "/sweep.json", o.out + "/sweep", own_executable()});
   }
   if (o.json) std::cout << document.dump(2) << "\n";
@@ -239,28 +287,29 @@ int sweep_command(const CommonOptions& o, const SweepOptions& options) {
 int merge_command(const std::vector<std::string>& folders, const std::string& out) {
   // A resonance sweep's shards hold resonance.json, a sweep's sweep.json.
   if (!folders.empty() && std::filesystem::exists(folders.front() + "/resonance.json")) {
+    OutputFolder folder(out, {"resonance.csv", "resonance.json"});
     const nlohmann::json merged = merge_resonance_shards(folders);
-    ensure_folder(out);
-    write_atomically(out + "/resonance.csv", resonance_csv(merged));
-    write_atomically(out + "/resonance.json", merged.dump(2) + "\n");
+    folder.write({{"resonance.csv", resonance_csv(merged)}, {"resonance.json", merged.dump(2) + "\n"}});
     std::printf("merged %zu shards, %zu cases, into %s/resonance.json and resonance.csv\n", folders.size(),
                 merged.at("cases").size(), out.c_str());
     return 0;
   }
+  OutputFolder folder(out, points_files("sweep"));
   const MergedSweep merged = merge_shards(folders);
-  write_points(out, "sweep", merged.document, merged.points);
+  write_points(folder, "sweep", merged.document, merged.points);
   std::printf("merged %zu shards, %zu points, into %s/sweep.json and sweep.csv\n", folders.size(),
               merged.points.size(), out.c_str());
   return 0;
 }
 
 int trace_command(const CommonOptions& o, double frequency, int cycles) {
-  const Scene scene = scene_from(o);
+  Scene scene = scene_from(o);
+  scene.run.kernel_threads = kernel_threads(scene.run.threads);
   if (!(frequency > 0.0)) throw SceneError("--f must be > 0 Hz");
+  OutputFolder out(o.out, {"trace.csv"});
   const Trace trace = record_trace(scene, frequency, cycles);
-  if (!o.out.empty()) {
-    ensure_folder(o.out);
-    write_atomically(o.out + "/trace.csv", trace_csv(trace));
+  if (!out.empty()) {
+    out.write({{"trace.csv", trace_csv(trace)}});
     if (o.plot) plot("plot_trace.py", {o.out + "/trace.csv", o.out + "/trace"});
   }
   if (o.json) {
@@ -288,6 +337,7 @@ namespace {
 
 // The empty enclosure (M) and the primary-mass-corrected (M + m_p) oscillators, exact.
 int sdof_model(const CommonOptions& o, const Scene& s, const std::vector<double>& f) {
+  OutputFolder out(o.out, {"model.csv", "model.json"});
   const double grains = static_cast<double>(s.grains.count) * s.grain_mass();
   nlohmann::json rows = nlohmann::json::array();
   std::string csv = "f,ratio_empty,z_amp_empty,ratio_mass_corrected,z_amp_mass_corrected\n";
@@ -306,11 +356,7 @@ int sdof_model(const CommonOptions& o, const Scene& s, const std::vector<double>
                                 {"natural_frequency_mass_corrected",
                                  sdof_natural_frequency(s.enclosure.mass + grains, s.enclosure.spring)},
                                 {"points", rows}};
-  if (!o.out.empty()) {
-    ensure_folder(o.out);
-    write_atomically(o.out + "/model.csv", csv);
-    write_atomically(o.out + "/model.json", document.dump(2) + "\n");
-  }
+  out.write({{"model.csv", csv}, {"model.json", document.dump(2) + "\n"}});
   if (o.json) std::cout << document.dump(2) << "\n";
   else std::cout << csv;
   return 0;
@@ -324,6 +370,7 @@ int zero_restitution_model(const CommonOptions& o, const Scene& s, const std::ve
     throw SceneError("--cycles must be in [1, 10000000]");
   if (options.transient_cycles < 0 || options.transient_cycles > 10000000)
     throw SceneError("--transient must be in [0, 10000000] (0: automatic)");
+  OutputFolder out(o.out, {"model.csv", "model.json"});
   const ModelDevice m = model_device(s, options.clearance);
   ZeroRestitutionSettings settings;
   settings.measured_cycles = options.measured_cycles;
@@ -340,11 +387,7 @@ int zero_restitution_model(const CommonOptions& o, const Scene& s, const std::ve
   model_meta["particle_mass"] = m.device.particle_mass;
   const nlohmann::json document{{"meta", model_meta}, {"points", rows}};
   const std::string csv = model_points_csv(points);
-  if (!o.out.empty()) {
-    ensure_folder(o.out);
-    write_atomically(o.out + "/model.csv", csv);
-    write_atomically(o.out + "/model.json", document.dump(2) + "\n");
-  }
+  out.write({{"model.csv", csv}, {"model.json", document.dump(2) + "\n"}});
   if (o.json) {
     std::cout << document.dump(2) << "\n";
   } else {
@@ -376,6 +419,7 @@ int model_command(const CommonOptions& o, const std::string& model, const std::s
 int resonance_command(const CommonOptions& o, const ResonanceCommandOptions& c) {
   const Scene scene = scene_from(o);
   const ResonanceOptions options = resonance_options(c);
+  OutputFolder out(o.out, {"resonance.json"});
   const SceneResonance r = scene_resonance(scene, options, [](const ResonanceSample& s) {
     std::fprintf(stderr, "pdem: resonance search: f = %.6g Hz: z_amp = %.6g m\n", s.f, s.z);
   });
@@ -383,10 +427,7 @@ int resonance_command(const CommonOptions& o, const ResonanceCommandOptions& c) 
   document["meta"] = meta(o, scene);
   document["meta"]["model"] = c.model;
   document["meta"]["tolerance"] = c.tolerance;
-  if (!o.out.empty()) {
-    ensure_folder(o.out);
-    write_atomically(o.out + "/resonance.json", document.dump(2) + "\n");
-  }
+  out.write({{"resonance.json", document.dump(2) + "\n"}});
   if (o.json) {
     std::cout << document.dump(2) << "\n";
   } else {
@@ -412,6 +453,7 @@ int demo_command(const std::string& out, int threads) {
   }
   CommonOptions o;
   o.out = folder;
+  OutputFolder output(folder, points_files("sweep"));
   const Scene scene;  // the paper's optimum device
   std::printf("pdem demo: the paper's optimum particle damper (N = %lld, L_z = %g m, gamma_n = %g, gamma_t = %g)\n",
               static_cast<long long>(scene.grains.count), scene.enclosure.height, scene.contact.gamma_n,
@@ -421,7 +463,7 @@ int demo_command(const std::string& out, int threads) {
   std::fflush(stdout);
   const std::vector<double> f{10, 12, 13, 14, 15, 16, 17, 19};
   const std::vector<SweepPoint> points = sweep_with_progress(sweep_cases(scene, {}, {}), f, threads, {});
-  write_points(folder, "sweep", points_document(o, scene, points), points);
+  write_points(output, "sweep", points_document(o, scene, points), points);
   plot("plot_sweep.py", {folder + "/sweep.json", folder + "/sweep", own_executable()});
 
   std::printf("\n%8s %14s %18s %14s\n", "f (Hz)", "z_amp DEM (mm)", "z_amp empty (mm)", "attenuation");

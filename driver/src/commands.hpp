@@ -17,7 +17,12 @@ struct CommonOptions {
   bool plot = false;                  // PNG plots (needs /usr/bin/python3 with matplotlib)
 };
 
-int run_command(const CommonOptions& options, double frequency);
+// `pdem run`'s state files (extended XYZ): the grains to start from, and
+// the file for the grains at the end; empty: none.
+struct StateFiles {
+  std::string start, end;
+};
+int run_command(const CommonOptions& options, double frequency, const StateFiles& state = {});
 // `pdem resonance`: f_r and z_r of the DEM or of the zero-restitution model.
 struct ResonanceCommandOptions {
   std::string model = "dem";  // dem or zero-restitution

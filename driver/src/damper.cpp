@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <random>
 #include <sstream>
 #include <vector>
 
 #include "linear_oscillator.hpp"
+#include "portable_random.hpp"
 #include "pdem/hertz.hpp"
 
 namespace pdem::damper {
@@ -20,15 +20,71 @@ double automatic_time_step(const Scene& s) {
   return hertz_contact_time(0.5 * s.grain_mass(), s.hertz_stiffness(), 1.0) / 25.0;
 }
 
+// The time step the drive at this period is run with: the largest whole
+// fraction of the period (at least 20 steps) not above the target. N = 0: no
+// contact sets the step; 20000 steps per period keep velocity Verlet's
+// amplitude error near 1e-7.
+double drive_steps_per_cycle(double period, double target) {
+  if (!std::isfinite(target)) target = period / 20000.0;
+  return std::max(20.0, std::ceil(period / target));
+}
+
+double target_time_step(const Scene& s) { return s.run.dt > 0 ? s.run.dt : automatic_time_step(s); }
+
 }  // namespace
 
-Damper::Damper(const Scene& scene)
-    : scene_(scene), system_(scene.system_config()), dt_target_(scene.run.dt > 0 ? scene.run.dt : automatic_time_step(scene)) {
+void check_point_budget(const Scene& scene, double frequency) {
+  if (!(frequency > 0.0 && frequency <= 10000.0)) throw SceneError("drive frequency must be in (0, 10000] Hz");
+  const double period = 1.0 / frequency, target = target_time_step(scene);
+  if (scene.run.dt > 0.0 && scene.run.dt > period / 200.0) {
+    std::ostringstream s;
+    s << "scene key run.dt = " << scene.run.dt << " s is coarser than 1/200 of the drive period (" << period
+      << " s at " << frequency << " Hz), which it would not resolve: at most " << period / 200.0
+      << " s, or \"auto\"";
+    throw SceneError(s.str());
+  }
+  const double steps_per_cycle = drive_steps_per_cycle(period, target), dt = period / steps_per_cycle;
+  if (scene.drive.mode == "spring") {
+    // Velocity Verlet on the enclosure: resolved (and stable, which needs w dt < 2) with w dt and C dt / M below 0.05.
+    const Scene::Enclosure& e = scene.enclosure;
+    const double rate = std::max(std::sqrt(e.spring / e.mass), e.dashpot / e.mass);
+    if (rate * dt > 0.05) {
+      std::ostringstream s;
+      s << "scene keys enclosure.mass = " << e.mass << " kg, enclosure.spring = " << e.spring
+        << " N/m and enclosure.dashpot = " << e.dashpot << " N s/m give the enclosure a rate of " << rate
+        << " 1/s, too fast for the time step " << dt << " s (rate times step " << rate * dt
+        << ", at most 0.05): raise enclosure.mass or lower run.dt";
+      throw SceneError(s.str());
+    }
+  }
+  const double settle_steps = scene.grains.count > 0 ? std::ceil(scene.run.settle_max_time / target) : 0.0;
+  const double cycles = static_cast<double>(std::max(scene.run.max_cycles, 3 * scene.run.block_cycles));
+  const double steps = settle_steps + cycles * steps_per_cycle;
+  if (steps > static_cast<double>(scene.run.max_steps)) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "the point at " << frequency << " Hz may take " << steps << " time steps of " << dt
+      << " s (run.settle_max_time = " << scene.run.settle_max_time << " s, run.max_cycles = " << scene.run.max_cycles
+      << "), more than run.max_steps = " << static_cast<double>(scene.run.max_steps)
+      << ": raise run.max_steps, or lower run.max_cycles or the grains' stiffness (contact.kn) and lightness";
+    throw SceneError(s.str());
+  }
+}
+
+Damper::Damper(const Scene& scene, const GrainsState* start)
+    : scene_(scene), system_(scene.system_config()), dt_target_(target_time_step(scene)) {
   dt_ = dt_target_;
+  if (start != nullptr) {
+    place_from(*start);
+    return;
+  }
   // A jittered lattice, just wider than a grain, filled layer by layer from
   // the floor; the last layer's sites in random order.
   const double d = scene_.grain_diameter();
   const double pitch = 1.002 * d;
+  if (scene_.grains.count > 0 && scene_.enclosure.side / pitch > 1e4)
+    throw SceneError("scene keys enclosure.side and grains.diameter: at most 10^4 grains across the enclosure (the "
+                     "lattice the grains start on; got " + std::to_string(scene_.enclosure.side / pitch) + ")");
   const auto per_row = static_cast<std::int64_t>(scene_.enclosure.side / pitch);
   const std::int64_t per_layer = per_row * per_row;
   const std::int64_t count = scene_.grains.count;
@@ -44,7 +100,7 @@ Damper::Damper(const Scene& scene)
   }
   system_.set_floor(static_height(), 0.0);
   std::mt19937_64 rng(static_cast<std::uint64_t>(scene_.grains.seed));
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto unit = [&rng] { return uniform_real(rng, -1.0, 1.0); };  // the same on every platform
   const double margin = 0.5 * (scene_.enclosure.side - static_cast<double>(per_row) * pitch);
   const double play = 0.45 * (pitch - d);
   std::vector<std::int64_t> sites;
@@ -53,19 +109,42 @@ Damper::Damper(const Scene& scene)
     if (k % per_layer == 0) {  // the sites of this layer, shuffled
       sites.resize(per_layer);
       for (std::int64_t s = 0; s < per_layer; ++s) sites[s] = s;
-      std::shuffle(sites.begin(), sites.end(), rng);
+      shuffle(sites, rng);
     }
     const std::int64_t site = sites[k % per_layer];
     ParticleState p;
     p.radius = 0.5 * d;
     p.mass = scene_.grain_mass();
-    p.position = {margin + (static_cast<double>(site % per_row) + 0.5) * pitch + play * unit(rng),
-                  margin + (static_cast<double>(site / per_row) + 0.5) * pitch + play * unit(rng),
-                  system_.floor_height() + (static_cast<double>(layer) + 0.5) * pitch + play * unit(rng)};
-    p.velocity = {0.05 * unit(rng), 0.05 * unit(rng), 0.05 * unit(rng)};
+    p.position = {margin + (static_cast<double>(site % per_row) + 0.5) * pitch + play * unit(),
+                  margin + (static_cast<double>(site / per_row) + 0.5) * pitch + play * unit(),
+                  system_.floor_height() + (static_cast<double>(layer) + 0.5) * pitch + play * unit()};
+    p.velocity = {0.05 * unit(), 0.05 * unit(), 0.05 * unit()};
     system_.add_particle(p);
   }
   z_ = system_.floor_height();
+}
+
+void Damper::place_from(const GrainsState& start) {
+  if (static_cast<std::int64_t>(start.grains.size()) != scene_.grains.count)
+    throw SceneError("--state holds " + std::to_string(start.grains.size()) + " grains and scene key grains.count is " +
+                     std::to_string(scene_.grains.count) + ": set grains.count to the state's");
+  system_.set_floor(static_height(), 0.0);
+  z_ = system_.floor_height();
+  system_.reserve(start.grains.size());
+  for (ParticleState g : start.grains) {
+    g.position.z += z_ - start.floor;  // the same height above this floor
+    system_.add_particle(g);
+  }
+}
+
+GrainsState Damper::grains_state() {
+  GrainsState s;
+  s.floor = z_;
+  s.time = time();
+  s.box = {scene_.enclosure.side, scene_.enclosure.side, scene_.enclosure.height};
+  s.grains.reserve(system_.size());
+  for (std::int32_t id = 0; id < static_cast<std::int32_t>(system_.size()); ++id) s.grains.push_back(system_.particle(id));
+  return s;
 }
 
 double Damper::grain_mass_total() const { return static_cast<double>(scene_.grains.count) * scene_.grain_mass(); }
@@ -127,11 +206,9 @@ void Damper::start_drive(double frequency) {
     throw SceneError("drive frequency must be finite and > 0 Hz");
   frequency_ = frequency;
   omega_ = 2.0 * std::numbers::pi * frequency;
+  check_point_budget(scene_, frequency);
   const double period = 1.0 / frequency;
-  // N = 0: no contact sets the step; 20000 steps per period keep velocity
-  // Verlet's amplitude error near 1e-7.
-  const double target = std::isfinite(dt_target_) ? dt_target_ : period / 20000.0;
-  steps_per_cycle_ = std::max<std::int64_t>(20, static_cast<std::int64_t>(std::ceil(period / target)));
+  steps_per_cycle_ = static_cast<std::int64_t>(drive_steps_per_cycle(period, dt_target_));
   dt_ = period / static_cast<double>(steps_per_cycle_);
   drive_steps_ = 0;
   const double amplitude = scene_.drive.amplitude;

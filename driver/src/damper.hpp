@@ -10,6 +10,7 @@
 #include "pdem/compensated_sum.hpp"
 #include "pdem/system.hpp"
 #include "scene.hpp"
+#include "state_file.hpp"
 
 namespace pdem::damper {
 
@@ -38,12 +39,21 @@ struct SettleResult {
   double bed_surface;
 };
 
+// Refuses up front, with a SceneError naming the keys, a point at this
+// drive frequency whose time step would not resolve the drive (a run.dt
+// coarser than 1/200 of its period) or the enclosure's own motion on its
+// spring and dashpot, or whose steps, counted at their limits
+// (run.settle_max_time, run.max_cycles), would exceed run.max_steps.
+void check_point_budget(const Scene& scene, double frequency);
+
 class Damper {
  public:
   // Builds the system and inserts the grains without overlap on a jittered
   // lattice from the scene's seed (deterministic). Throws SceneError if they
   // do not fit.
-  explicit Damper(const Scene& scene);
+  // With `start`, the grains are those of a state file instead (as many as
+  // grains.count, moved with the floor to where this damper's floor is).
+  explicit Damper(const Scene& scene, const GrainsState* start = nullptr);
 
   // Lets the grains settle under gravity with the enclosure held at its
   // static equilibrium (spring mode) or at z = A (prescribed mode), until the
@@ -73,10 +83,13 @@ class Damper {
   System& grains() { return system_; }
   const Scene& scene() const { return scene_; }
   double grain_mass_total() const;
+  // The grains now, in id order, with the floor and the drive's time.
+  GrainsState grains_state();
 
  private:
   bool prescribed() const { return scene_.drive.mode == "prescribed"; }
   double static_height() const;
+  void place_from(const GrainsState& start);
   void update_wall_force();
   // Gives the enclosure the velocity v and adds its change to every grain's.
   void carry_bed(double velocity);

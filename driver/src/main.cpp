@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <csignal>
+#include <sstream>
 #include <numbers>
 #include <cstdio>
 #include <iostream>
@@ -10,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "check.hpp"
 #include "collision.hpp"
 #include "commands.hpp"
 #include "pdem/error.hpp"
@@ -22,6 +25,27 @@ using pdem::damper::Scene;
 
 constexpr int exit_bad_input = 2;
 constexpr int exit_run_failed = 1;
+
+// A number option's check. CLI::Range lets NaN through (every comparison with
+// NaN is false), so each number is required finite and in its range here.
+CLI::Validator finite_in(double low, double high, bool low_open = false, bool high_open = false) {
+  std::ostringstream range;
+  range << (low_open ? "(" : "[") << low << ", " << high << (high_open ? ")" : "]");
+  return CLI::Validator(
+      [=, text = range.str()](std::string& input) -> std::string {
+        double v = 0.0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(input, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        const bool ok = used == input.size() && std::isfinite(v) && (low_open ? v > low : v >= low) &&
+                        (high_open ? v < high : v <= high);
+        return ok ? std::string() : "must be a number in " + text + " (got " + input.substr(0, 64) + ")";
+      },
+      "NUMBER in " + range.str());
+}
 
 Scene scene_with_overrides(const std::string& path, const std::vector<std::string>& overrides) {
   Scene scene = path.empty() ? Scene{} : pdem::damper::load_scene(path);
@@ -67,8 +91,13 @@ void print_collision(const pdem::damper::CollisionSetup& s, const pdem::damper::
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file-size limit a write raises SIGXFSZ, and into a closed pipe
+  // SIGPIPE, either of which would end pdem by a signal; ignored, the write
+  // fails with EFBIG or EPIPE and the command reports it (exit 1).
+  std::signal(SIGXFSZ, SIG_IGN);
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App app{"pdem: discrete element simulation of particle dampers"};
-  app.set_version_flag("--version", std::string("pdem 0.1.0; force kernel: ") +
+  app.set_version_flag("--version", std::string("pdem " PDEM_VERSION " (commit " PDEM_COMMIT "); force kernel: ") +
                                         pdem::instruction_set_name(pdem::detect_instruction_set()) +
                                         " (the widest of scalar, avx2, avx512 this processor supports)");
   app.require_subcommand(1);
@@ -81,16 +110,19 @@ int main(int argc, char** argv) {
   std::vector<std::string> collide_sets;
   bool collide_json = false;
   collide->add_flag("--wall", setup.wall, "a sphere on the fixed floor instead of two spheres");
-  collide->add_option("--v0", setup.normal_speed, "normal approach speed, m/s (> 0); with --angle, the impact speed")
-      ->required();
-  auto* vt_option = collide->add_option("--vt", setup.tangential_speed, "tangential relative velocity of the centres, m/s");
-  collide->add_option("--angle", angle, "impact angle from the normal, degrees in [0, 90): v_n = v0 cos, v_t = v0 sin")
+  collide->add_option("--v0", setup.normal_speed, "normal approach speed, m/s; with --angle, the impact speed")
+      ->required()
+      ->check(finite_in(0.0, 1000.0, true));
+  auto* vt_option = collide->add_option("--vt", setup.tangential_speed, "tangential relative velocity of the centres, m/s")
+                        ->check(finite_in(-1000.0, 1000.0));
+  collide->add_option("--angle", angle, "impact angle from the normal, degrees: v_n = v0 cos, v_t = v0 sin")
       ->excludes(vt_option)
-      ->check(CLI::Range(0.0, 89.999));
-  collide->add_option("--w1", setup.spin_1, "spin of sphere 1 about y, rad/s");
-  collide->add_option("--w2", setup.spin_2, "spin of sphere 2 about y, rad/s");
+      ->check(finite_in(0.0, 90.0, false, true));
+  collide->add_option("--w1", setup.spin_1, "spin of sphere 1 about y, rad/s")->check(finite_in(-1e6, 1e6));
+  collide->add_option("--w2", setup.spin_2, "spin of sphere 2 about y, rad/s")->check(finite_in(-1e6, 1e6));
   collide->add_option("--steps-per-contact", setup.steps_per_contact,
-                      "time steps per elastic contact time when run.dt is auto (>= 10)");
+                      "time steps per elastic contact time when run.dt is auto")
+      ->check(finite_in(10.0, 1e5));
   collide->add_option("--scene", collide_scene, "scene file for the contact parameters (default: the paper's)");
   collide->add_option("--set", collide_sets, "override a scene key, section.key=value");
   collide->add_flag("--json", collide_json, "print the result as one JSON document");
@@ -112,7 +144,16 @@ int main(int argc, char** argv) {
 
   auto* run = app.add_subcommand("run", "One drive frequency, run to its stationary state");
   add_common(run, run_options, true);
-  run->add_option("--f", run_frequency, "drive frequency, Hz (default: the scene's drive.frequency)");
+  run->add_option("--f", run_frequency, "drive frequency, Hz (default: the scene's drive.frequency)")
+      ->check(finite_in(0.0, 10000.0, true));
+  pdem::damper::StateFiles run_state;
+  run->add_option("--state", run_state.start,
+                  "start from the grains of this extended XYZ file (as --write-state writes it) instead of the "
+                  "scene's lattice")
+      ->check(CLI::ExistingFile);
+  run->add_option("--write-state", run_state.end,
+                  "write the grains at the end (positions, velocities, spins, radii, masses) to this extended XYZ "
+                  "file, which OVITO and ASE read");
 
   auto* sweep =
       app.add_subcommand("sweep", "A frequency list times cases of scene keys (--grid, --zip), points in parallel");
@@ -126,7 +167,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--grid-points", sweep_request.search.grid_points,
                     "with --resonance: points of the bracketing grid (default 9 for dem, 81 for zero-restitution)");
   double sweep_clearance = std::nan("");
-  sweep->add_option("--clearance", sweep_clearance, "with --resonance --model zero-restitution: the clearance G, m");
+  sweep->add_option("--clearance", sweep_clearance, "with --resonance --model zero-restitution: the clearance G, m")
+      ->check(finite_in(0.0, 100.0));
   sweep->add_option("--grid", sweep_request.grid,
                     "a scene key and its values, section.key=v1,v2,...; repeated: every combination");
   sweep->add_option("--zip", sweep_request.zip,
@@ -156,8 +198,8 @@ int main(int argc, char** argv) {
 
   auto* trace = app.add_subcommand("trace", "Time series in the stationary state (paper Fig. 2b-d)");
   add_common(trace, trace_options, true);
-  trace->add_option("--f", trace_frequency, "drive frequency, Hz")->required();
-  trace->add_option("--cycles", trace_cycles, "cycles to record (1 to 1000)");
+  trace->add_option("--f", trace_frequency, "drive frequency, Hz")->required()->check(finite_in(0.0, 10000.0, true));
+  trace->add_option("--cycles", trace_cycles, "cycles to record")->check(CLI::Range(1, 1000));
   trace->add_flag("--plot", trace_options.plot, "write a PNG of the trace (with --out)");
 
   auto* model = app.add_subcommand(
@@ -172,7 +214,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   model->add_option("--f", model_frequencies, "frequencies, a:b:step or v1,v2,... (Hz)")->required();
   model->add_option("--clearance", clearance,
-                    "zero-restitution: the mass's travel G, m (default: L_z minus pdem's settled bed)");
+                    "zero-restitution: the mass's travel G, m (default: L_z minus pdem's settled bed)")
+      ->check(finite_in(0.0, 100.0));
   model->add_option("--cycles", zero_restitution_options.measured_cycles,
                     "zero-restitution: drive cycles measured after the transient (default 1000)");
   model->add_option("--transient", zero_restitution_options.transient_cycles,
@@ -190,8 +233,18 @@ int main(int argc, char** argv) {
   resonance->add_option("--grid-points", resonance_options.grid_points,
                         "points of the bracketing grid over the range (default 9 for dem, 81 for zero-restitution)");
   resonance->add_option("--clearance", resonance_clearance,
-                        "zero-restitution: the mass's travel G, m (default: L_z minus pdem's settled bed)");
+                        "zero-restitution: the mass's travel G, m (default: L_z minus pdem's settled bed)")
+      ->check(finite_in(0.0, 100.0));
   resonance->add_option("--threads", resonance_options.threads, "threads (0: all cores)")->check(CLI::Range(0, 4096));
+
+  auto* check = app.add_subcommand(
+      "check", "Energy-balance regression: reruns the points of a pdem result and compares every field within "
+               "tolerances from its uncertainties (exit 0: all agree, 1: some differ)");
+  pdem::damper::CheckOptions check_options;
+  check->add_option("REF", check_options.reference, "a pdem result: run.json or sweep.json")->required();
+  check->add_option("--points", check_options.points, "the points to rerun, by index (default: all)");
+  check->add_option("--threads", check_options.threads, "points in parallel (0: all cores)")->check(CLI::Range(0, 4096));
+  check->add_flag("--json", check_options.json, "print the comparison as one JSON document");
 
   auto* demo = app.add_subcommand("demo", "The README's main job: the paper's optimum damper around resonance");
   std::string demo_out;
@@ -205,6 +258,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : exit_bad_input;
   }
 
+  int code = 0;
   try {
     if (collide->parsed()) {
       const Scene scene = scene_with_overrides(collide_scene, collide_sets);
@@ -219,14 +273,14 @@ int main(int argc, char** argv) {
       else
         print_collision(setup, result);
     } else if (run->parsed()) {
-      return pdem::damper::run_command(run_options, run_frequency);
+      code = pdem::damper::run_command(run_options, run_frequency, run_state);
     } else if (sweep->parsed()) {
       if (!std::isnan(sweep_clearance)) sweep_request.search.clearance = sweep_clearance;
-      return pdem::damper::sweep_command(sweep_options, sweep_request);
+      code = pdem::damper::sweep_command(sweep_options, sweep_request);
     } else if (merge->parsed()) {
-      return pdem::damper::merge_command(merge_folders, merge_out);
+      code = pdem::damper::merge_command(merge_folders, merge_out);
     } else if (trace->parsed()) {
-      return pdem::damper::trace_command(trace_options, trace_frequency, trace_cycles);
+      code = pdem::damper::trace_command(trace_options, trace_frequency, trace_cycles);
     } else if (model->parsed()) {
       if (!model_scene.empty()) {
         if (!model_options.scene_path.empty())
@@ -234,12 +288,14 @@ int main(int argc, char** argv) {
         model_options.scene_path = model_scene;
       }
       if (!std::isnan(clearance)) zero_restitution_options.clearance = clearance;
-      return pdem::damper::model_command(model_options, model_name, model_frequencies, zero_restitution_options);
+      code = pdem::damper::model_command(model_options, model_name, model_frequencies, zero_restitution_options);
     } else if (resonance->parsed()) {
       if (!std::isnan(resonance_clearance)) resonance_options.clearance = resonance_clearance;
-      return pdem::damper::resonance_command(resonance_common, resonance_options);
+      code = pdem::damper::resonance_command(resonance_common, resonance_options);
+    } else if (check->parsed()) {
+      code = pdem::damper::check_command(check_options);
     } else if (demo->parsed()) {
-      return pdem::damper::demo_command(demo_out, threads);
+      code = pdem::damper::demo_command(demo_out, threads);
     }
   } catch (const pdem::damper::SceneError& e) {
     std::cerr << "pdem: error: " << e.what() << "\n";
@@ -251,5 +307,11 @@ int main(int argc, char** argv) {
     std::cerr << "pdem: error: " << e.what() << "\n";
     return exit_run_failed;
   }
-  return 0;
+  // A result that could not be printed (a full disk, a closed pipe) is a failed run, not a success.
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::cerr << "pdem: error: cannot write the result to standard output\n";
+    return exit_run_failed;
+  }
+  return code;
 }

@@ -149,6 +149,7 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
     r.M_eff = r.M_loss = std::nan("");
   }
   r.ledger_residual = end.residual();
+  r.ledger_residual_ratio = end.base_work != 0.0 ? r.ledger_residual / std::abs(end.base_work) : 0.0;
   r.steps = n * damper.steps_per_cycle();
   r.dt = damper.dt();
   const double grains_mass = damper.grain_mass_total();
@@ -172,14 +173,17 @@ PointResult measure_from_settled(const Damper& settled, const SettleResult& sett
   return r;
 }
 
-PointResult run_point(const Scene& scene, double frequency, const BlockReport& report) {
+PointResult run_point(const Scene& scene, double frequency, const BlockReport& report, const GrainsState* start,
+                      GrainsState* end) {
   const auto started = std::chrono::steady_clock::now();
-  Damper damper(scene);
+  check_point_budget(scene, frequency);
+  Damper damper(scene, start);
   const SettleResult settled = damper.settle();
   PointResult r = measure_stationary(damper, frequency, report);
   r.bed_height = settled.bed_height;
   r.bed_surface = settled.bed_surface;
   r.settled = settled.settled;
+  if (end != nullptr) *end = damper.grains_state();
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return r;
 }

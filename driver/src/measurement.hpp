@@ -12,6 +12,7 @@
 #include <string>
 
 #include "damper.hpp"
+#include "state_file.hpp"
 
 namespace pdem::damper {
 
@@ -33,6 +34,8 @@ struct PointResult {
   // part and loss part (>= 0 when the grains absorb energy), kg.
   double M_eff = 0, M_loss = 0;
   double ledger_residual = 0;  // J, the whole driven run
+  // ledger_residual over the energy put in over the same run (|W_base| in all): the ledger's closure, relative.
+  double ledger_residual_ratio = 0;
   std::int64_t steps = 0;      // driven steps
   double dt = 0;
   double wall_s = 0;
@@ -54,7 +57,10 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
 // searches settle a case once), with the settling's bed height and flag.
 PointResult measure_from_settled(const Damper& settled, const SettleResult& settle, double frequency);
 
-// Builds, settles and measures one point of a scene.
-PointResult run_point(const Scene& scene, double frequency, const BlockReport& report = {});
+// Builds, settles and measures one point of a scene: from the scene's own
+// lattice, or from the grains of `start` (--state); the grains' state at the
+// end goes to `end` if given (--write-state).
+PointResult run_point(const Scene& scene, double frequency, const BlockReport& report = {},
+                      const GrainsState* start = nullptr, GrainsState* end = nullptr);
 
 }  // namespace pdem::damper

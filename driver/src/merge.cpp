@@ -48,10 +48,13 @@ Share read_share(const std::string& folder, const ShareKind& kind) {
 }
 
 // What all shares of one sweep have in common: the document without its
-// items, and its meta without the shard.
+// items, and its meta without the shard and without the number of points
+// each share ran side by side (which changes no result).
 nlohmann::json common_part(nlohmann::json document, const ShareKind& kind) {
   document.erase(kind.items);
-  document["meta"].erase("shard");
+  nlohmann::json& meta = document["meta"];
+  meta.erase("shard");
+  if (meta.contains("threads") && meta["threads"].is_object()) meta["threads"].erase("points");
   return document;
 }
 

@@ -2,12 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
-#include <stdexcept>
 #include <type_traits>
-#include <unistd.h>
 #include <variant>
 
 namespace pdem::damper {
@@ -49,6 +45,7 @@ const std::vector<Column>& columns() {
       {"bed_height", &PointResult::bed_height},
       {"bed_surface", &PointResult::bed_surface},
       {"settled", &PointResult::settled},
+      {"ledger_residual_ratio", &PointResult::ledger_residual_ratio},
   };
   return c;
 }
@@ -80,6 +77,24 @@ nlohmann::json point_json(const SweepPoint& point) {
         },
         c.field);
   return j;
+}
+
+nlohmann::json resolved_scene_json(const Scene& s) {
+  return {{"grains", {{"count", s.grains.count}, {"diameter", s.grains.diameter}, {"mass", s.grains.mass},
+                      {"density", s.grains.density}, {"total_mass", s.grains.total_mass}, {"seed", s.grains.seed}}},
+          {"contact", {{"kn", s.contact.kn}, {"young", s.contact.young}, {"poisson", s.contact.poisson},
+                       {"kn_scaling", s.contact.kn_scaling}, {"gamma_n", s.contact.gamma_n},
+                       {"gamma_t", s.contact.gamma_t}, {"mu", s.contact.mu}, {"clamp", s.contact.clamp},
+                       {"torque_arm", s.contact.torque_arm == TorqueArm::radius ? "radius" : "contact_point"}}},
+          {"enclosure", {{"mass", s.enclosure.mass}, {"side", s.enclosure.side}, {"height", s.enclosure.height},
+                         {"spring", s.enclosure.spring}, {"dashpot", s.enclosure.dashpot}}},
+          {"drive", {{"mode", s.drive.mode}, {"amplitude", s.drive.amplitude}, {"frequency", s.drive.frequency}}},
+          {"world", {{"gravity", s.world.gravity}}},
+          {"run", {{"dt", s.run.dt > 0.0 ? nlohmann::json(s.run.dt) : nlohmann::json("auto")},
+                   {"settle_energy", s.run.settle_energy}, {"settle_max_time", s.run.settle_max_time},
+                   {"tolerance", s.run.tolerance}, {"block_cycles", s.run.block_cycles},
+                   {"max_cycles", s.run.max_cycles}, {"max_steps", s.run.max_steps}, {"ledger", s.run.ledger},
+                   {"threads", s.run.threads}, {"instruction_set", s.run.instruction_set}}}};
 }
 
 nlohmann::json grains_json(const Scene& scene) {
@@ -129,32 +144,6 @@ std::string points_csv(const std::vector<SweepPoint>& points) {
     s << "\n";
   }
   return s.str();
-}
-
-void write_atomically(const std::string& path, const std::string& content) {
-  const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.flush();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw std::runtime_error("cannot write " + temporary);
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::remove(temporary.c_str());
-    throw std::runtime_error("cannot rename " + temporary + " to " + path + ": " + error.message());
-  }
-}
-
-void ensure_folder(const std::string& folder) {
-  std::error_code error;
-  std::filesystem::create_directories(folder, error);
-  if (error || !std::filesystem::is_directory(folder))
-    throw std::runtime_error("cannot create the output folder " + folder + (error ? ": " + error.message() : ""));
 }
 
 }  // namespace pdem::damper

@@ -1,6 +1,6 @@
 #pragma once
-// Results as CSV and JSON with the field names of DESIGN.md, written
-// atomically (a temporary name, renamed when complete).
+// Results as CSV and JSON with the field names of DESIGN.md (written by
+// output_folder.hpp).
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -19,7 +19,14 @@ struct SweepPoint {
   std::size_t index = 0;
 };
 
+// meta.schema_version of every JSON document: raised when a field changes
+// meaning or goes away (a new field does not raise it).
+inline constexpr int output_schema_version = 1;
+
 nlohmann::json point_json(const SweepPoint& point);
+// Every scene key's value as the run used it, {"section": {"key": value}}:
+// the scene file and overrides resolved (run.dt 0 as "auto").
+nlohmann::json resolved_scene_json(const Scene& scene);
 // The grains a scene resolves to (Scene::grain_diameter and the rest) and
 // the k_n rule, for the outputs' meta.
 nlohmann::json grains_json(const Scene& scene);
@@ -30,10 +37,5 @@ SweepPoint point_from_json(const nlohmann::json& j);
 // CSV with one header line and one row per point: the index, the keys of
 // SweepPoint::grid in their order, then the result fields.
 std::string points_csv(const std::vector<SweepPoint>& points);
-
-// Writes content to path via a temporary file in the same folder and a rename.
-void write_atomically(const std::string& path, const std::string& content);
-// Creates the output folder (and parents); throws std::runtime_error naming it if that fails.
-void ensure_folder(const std::string& folder);
 
 }  // namespace pdem::damper

@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <functional>
 #include <limits>
@@ -11,7 +13,7 @@
 namespace pdem::damper {
 namespace {
 
-constexpr double infinity = std::numeric_limits<double>::infinity();
+constexpr std::uintmax_t max_scene_bytes = 1 << 20;  // a scene is a few hundred bytes
 
 enum class ValueType { real, integer, boolean, choice, real_or_auto };
 
@@ -59,39 +61,40 @@ KeyDefinition choice(std::string name, std::vector<std::string> choices,
 const std::vector<KeyDefinition>& definitions() {
   static const std::vector<KeyDefinition> keys = {
       integer("grains.count", 0, 10000000, [](Scene& s, double v) { s.grains.count = static_cast<std::int64_t>(v); }),
-      real("grains.diameter", 0, 1, true, [](Scene& s, double v) { s.grains.diameter = v; }),
-      real("grains.mass", 0, infinity, true, [](Scene& s, double v) { s.grains.mass = v; }),
-      real("grains.density", 0, infinity, true, [](Scene& s, double v) { s.grains.density = v; }),
-      real("grains.total_mass", 0, infinity, true, [](Scene& s, double v) { s.grains.total_mass = v; }),
+      real("grains.diameter", 1e-6, 1, false, [](Scene& s, double v) { s.grains.diameter = v; }),
+      real("grains.mass", 0, 1e3, true, [](Scene& s, double v) { s.grains.mass = v; }),
+      real("grains.density", 0, 1e5, true, [](Scene& s, double v) { s.grains.density = v; }),
+      real("grains.total_mass", 0, 1e6, true, [](Scene& s, double v) { s.grains.total_mass = v; }),
       integer("grains.seed", 0, 9007199254740991.0, [](Scene& s, double v) { s.grains.seed = static_cast<std::int64_t>(v); }),
-      real("contact.kn", 0, infinity, true, [](Scene& s, double v) { s.contact.kn = v; }),
-      real("contact.young", 0, infinity, true, [](Scene& s, double v) { s.contact.young = v; }),
+      real("contact.kn", 0, 1e15, true, [](Scene& s, double v) { s.contact.kn = v; }),
+      real("contact.young", 0, 1e15, true, [](Scene& s, double v) { s.contact.young = v; }),
       real("contact.poisson", -1, 0.5, true, [](Scene& s, double v) { s.contact.poisson = v; }),
       choice("contact.kn_scaling", {"hertz", "fixed"},
              [](Scene& s, const std::string& v) { s.contact.kn_scaling = v; }),
-      real("contact.gamma_n", 0, infinity, false, [](Scene& s, double v) { s.contact.gamma_n = v; }),
-      real("contact.gamma_t", 0, infinity, false, [](Scene& s, double v) { s.contact.gamma_t = v; }),
-      real("contact.mu", 0, infinity, false, [](Scene& s, double v) { s.contact.mu = v; }),
+      real("contact.gamma_n", 0, 1e12, false, [](Scene& s, double v) { s.contact.gamma_n = v; }),
+      real("contact.gamma_t", 0, 1e12, false, [](Scene& s, double v) { s.contact.gamma_t = v; }),
+      real("contact.mu", 0, 100, false, [](Scene& s, double v) { s.contact.mu = v; }),
       boolean("contact.clamp", [](Scene& s, double v) { s.contact.clamp = v != 0; }),
       choice("contact.torque_arm", {"radius", "contact_point"},
              [](Scene& s, const std::string& v) {
                s.contact.torque_arm = v == "radius" ? TorqueArm::radius : TorqueArm::contact_point;
              }),
-      real("enclosure.mass", 0, infinity, true, [](Scene& s, double v) { s.enclosure.mass = v; }),
-      real("enclosure.side", 0, infinity, true, [](Scene& s, double v) { s.enclosure.side = v; }),
-      real("enclosure.height", 0, infinity, true, [](Scene& s, double v) { s.enclosure.height = v; }),
-      real("enclosure.spring", 0, infinity, true, [](Scene& s, double v) { s.enclosure.spring = v; }),
-      real("enclosure.dashpot", 0, infinity, false, [](Scene& s, double v) { s.enclosure.dashpot = v; }),
+      real("enclosure.mass", 0, 1e6, true, [](Scene& s, double v) { s.enclosure.mass = v; }),
+      real("enclosure.side", 0, 100, true, [](Scene& s, double v) { s.enclosure.side = v; }),
+      real("enclosure.height", 0, 100, true, [](Scene& s, double v) { s.enclosure.height = v; }),
+      real("enclosure.spring", 0, 1e12, true, [](Scene& s, double v) { s.enclosure.spring = v; }),
+      real("enclosure.dashpot", 0, 1e9, false, [](Scene& s, double v) { s.enclosure.dashpot = v; }),
       choice("drive.mode", {"spring", "prescribed"}, [](Scene& s, const std::string& v) { s.drive.mode = v; }),
-      real("drive.amplitude", 0, infinity, false, [](Scene& s, double v) { s.drive.amplitude = v; }),
+      real("drive.amplitude", 0, 10, false, [](Scene& s, double v) { s.drive.amplitude = v; }),
       real("drive.frequency", 0, 10000, true, [](Scene& s, double v) { s.drive.frequency = v; }),
       real("world.gravity", 0, 1000, false, [](Scene& s, double v) { s.world.gravity = v; }),
       {"run.dt", ValueType::real_or_auto, 0, 1, true, {}, [](Scene& s, double v) { s.run.dt = v; }, {}},
-      real("run.settle_energy", 0, infinity, true, [](Scene& s, double v) { s.run.settle_energy = v; }),
-      real("run.settle_max_time", 0, infinity, true, [](Scene& s, double v) { s.run.settle_max_time = v; }),
+      real("run.settle_energy", 0, 1e6, true, [](Scene& s, double v) { s.run.settle_energy = v; }),
+      real("run.settle_max_time", 0, 1e5, true, [](Scene& s, double v) { s.run.settle_max_time = v; }),
       real("run.tolerance", 0, 1, true, [](Scene& s, double v) { s.run.tolerance = v; }),
       integer("run.block_cycles", 1, 100000, [](Scene& s, double v) { s.run.block_cycles = static_cast<std::int64_t>(v); }),
       integer("run.max_cycles", 1, 10000000, [](Scene& s, double v) { s.run.max_cycles = static_cast<std::int64_t>(v); }),
+      integer("run.max_steps", 1, 1e15, [](Scene& s, double v) { s.run.max_steps = static_cast<std::int64_t>(v); }),
       boolean("run.ledger", [](Scene& s, double v) { s.run.ledger = v != 0; }),
       integer("run.threads", 0, 4096, [](Scene& s, double v) { s.run.threads = static_cast<std::int64_t>(v); }),
       choice("run.instruction_set", {"automatic", "scalar", "avx2", "avx512"},
@@ -100,11 +103,15 @@ const std::vector<KeyDefinition>& definitions() {
   return keys;
 }
 
+// At most 64 characters of text a user gave, for messages: a message echoes
+// what was wrong, not megabytes of it.
+std::string excerpt(const std::string& text) { return text.size() <= 64 ? text : text.substr(0, 61) + "..."; }
+
 const KeyDefinition& find_key(const std::string& name) {
   for (const auto& k : definitions())
     if (k.name == name) return k;
   std::ostringstream s;
-  s << "unknown scene key '" << name << "'; known keys:";
+  s << "unknown scene key '" << excerpt(name) << "'; known keys:";
   for (const auto& k : definitions()) s << ' ' << k.name;
   throw SceneError(s.str());
 }
@@ -120,7 +127,7 @@ void check_number(const KeyDefinition& key, double v, const std::string& text) {
 
 std::string describe(const toml::node& node) {
   std::ostringstream s;
-  if (node.is_string()) s << '"' << *node.value<std::string>() << '"';
+  if (node.is_string()) s << '"' << excerpt(*node.value<std::string>()) << '"';
   else if (node.is_table()) s << "a table";
   else if (node.is_array()) s << "an array";
   else if (node.is_boolean()) s << (*node.value<bool>() ? "true" : "false");
@@ -181,6 +188,12 @@ void check_consistency(const Scene& s, bool mass_set, bool density_set, bool kn_
   if (mass_set && density_set) throw SceneError("scene keys grains.mass and grains.density are exclusive: set one");
   if (kn_set && young_set) throw SceneError("scene keys contact.kn and contact.young are exclusive: set one");
   const double d = s.grain_diameter();
+  if (shares_total_mass(s) && !(d >= 1e-6)) {
+    std::ostringstream message;
+    message << "scene keys grains.total_mass = " << s.grains.total_mass << " kg and grains.count = " << s.grains.count
+            << " give grains of diameter " << d << " m; at least 1e-06 m (grains.diameter's range)";
+    throw SceneError(message.str());
+  }
   if (d < s.enclosure.side && d < s.enclosure.height) return;
   if (!shares_total_mass(s))
     throw SceneError("scene key grains.diameter must be smaller than enclosure.side and enclosure.height");
@@ -247,6 +260,7 @@ SystemConfig Scene::system_config() const {
   c.contact.torque_arm = contact.torque_arm;
   c.gravity = world.gravity;
   c.ledger = run.ledger;
+  c.threads = run.kernel_threads;
   const std::string& set = run.instruction_set;
   c.instruction_set = set == "scalar"   ? InstructionSet::scalar
                       : set == "avx2"   ? InstructionSet::avx2
@@ -256,37 +270,25 @@ SystemConfig Scene::system_config() const {
 }
 
 Scene load_scene(const std::string& path) {
-  toml::table table;
-  try {
-    table = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream s;
-    s << "scene file " << path << ": " << e.description() << " (line " << e.source().begin.line << ")";
-    throw SceneError(s.str());
-  }
-  Scene scene;
-  Presence presence;
-  for (auto&& [section, content] : table) {
-    const std::string section_name(section.str());
-    const toml::table* entries = content.as_table();
-    if (entries == nullptr)
-      throw SceneError("scene file " + path + ": '" + section_name +
-                       "' must be a section ([grains], [contact], [enclosure], [drive], [world], [run])");
-    for (auto&& [key, value] : *entries) {
-      const std::string name = section_name + "." + std::string(key.str());
-      const KeyDefinition& definition = find_key(name);
-      apply_node(scene, definition, value);
-      presence.note(name);
-    }
-  }
-  check_consistency(scene, presence.mass, presence.density, presence.kn, presence.young);
-  return scene;
+  // A scene is a regular file of text: a folder, a device (/dev/zero) or a
+  // FIFO (which would block for good) is refused before it is opened.
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (error || !std::filesystem::is_regular_file(status))
+    throw SceneError("scene file " + excerpt(path) + ": " + (error ? error.message() : "not a regular file"));
+  if (std::filesystem::file_size(path, error) > max_scene_bytes || error)
+    throw SceneError("scene file " + excerpt(path) + ": larger than 1 MiB, or unreadable");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw SceneError("scene file " + excerpt(path) + ": cannot be read");
+  return parse_scene(text.str(), path);
 }
 
 void apply_override(Scene& scene, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw SceneError("--set expects section.key=value (got '" + assignment + "')");
+    throw SceneError("--set expects section.key=value (got '" + excerpt(assignment) + "')");
   const std::string name = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
   const KeyDefinition& definition = find_key(name);
@@ -308,6 +310,37 @@ std::vector<std::string> scene_keys() {
   std::vector<std::string> out;
   for (const auto& k : definitions()) out.push_back(k.name + ": " + k.range());
   return out;
+}
+
+// load_scene's rules on text already in memory (the fuzz target's entry):
+// the same parse, key loop and checks; source_name stands for the path in
+// the messages. Throws SceneError.
+Scene parse_scene(std::string_view text, const std::string& source_name) {
+  toml::table table;
+  try {
+    table = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << "scene file " << excerpt(source_name) << ": " << e.description() << " (line " << e.source().begin.line << ")";
+    throw SceneError(s.str());
+  }
+  Scene scene;
+  Presence presence;
+  for (auto&& [section, content] : table) {
+    const std::string section_name(section.str());
+    const toml::table* entries = content.as_table();
+    if (entries == nullptr)
+      throw SceneError("scene file " + excerpt(source_name) + ": '" + excerpt(section_name) +
+                       "' must be a section ([grains], [contact], [enclosure], [drive], [world], [run])");
+    for (auto&& [key, value] : *entries) {
+      const std::string name = section_name + "." + std::string(key.str());
+      const KeyDefinition& definition = find_key(name);
+      apply_node(scene, definition, value);
+      presence.note(name);
+    }
+  }
+  check_consistency(scene, presence.mass, presence.density, presence.kn, presence.young);
+  return scene;
 }
 
 }  // namespace pdem::damper

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pdem/contact_law.hpp"
@@ -65,8 +66,16 @@ struct Scene {
     double tolerance = 0.02;       // relative uncertainty of the measured amplitude
     std::int64_t block_cycles = 5;
     std::int64_t max_cycles = 200;
+    // Time steps one point may take at most (settling, transient and
+    // measurement, counted at their limits): refused up front beyond it.
+    std::int64_t max_steps = 2000000000;
     bool ledger = true;
-    std::int64_t threads = 0;  // sweep points in parallel; 0: all cores
+    // Sweep points in parallel; for `pdem run` and `pdem trace`, the one
+    // point's kernel threads (which it uses from 4096 grains on). 0: all cores.
+    std::int64_t threads = 0;
+    // Not a key: the kernel threads of one point, set by the command from
+    // threads (a sweep's points run single-threaded, side by side).
+    int kernel_threads = 1;
     std::string instruction_set = "automatic";  // force kernel: automatic, scalar, avx2, avx512
   } run;
 
@@ -101,5 +110,9 @@ Scene load_scene(const std::string& path);
 void apply_override(Scene& scene, const std::string& assignment);
 // All keys with their allowed values, for --help and error messages.
 std::vector<std::string> scene_keys();
+
+// load_scene's rules on scene text in memory; source_name stands for the
+// file's path in the messages. Throws SceneError.
+Scene parse_scene(std::string_view text, const std::string& source_name);
 
 }  // namespace pdem::damper

@@ -11,6 +11,7 @@
 
 #include "damper.hpp"
 #include "measurement.hpp"
+#include "pdem/error.hpp"
 
 namespace pdem::damper {
 
@@ -24,7 +25,7 @@ std::vector<double> parse_list(const std::string& text, const std::string& what)
       used = 0;
     }
     if (used == 0 || used != item.size() || !std::isfinite(v))
-      throw SceneError(what + " must be a list a:b:step or v1,v2,... of numbers (got '" + text + "')");
+      throw SceneError(what + " must be a list a:b:step or v1,v2,... of numbers (got '" + text.substr(0, 64) + "')");
     return v;
   };
   std::vector<double> values;
@@ -33,9 +34,11 @@ std::vector<double> parse_list(const std::string& text, const std::string& what)
     std::stringstream s(text);
     for (std::string item; std::getline(s, item, ':');) parts.push_back(number(item));
     if (parts.size() != 3 || !(parts[2] > 0) || parts[1] < parts[0])
-      throw SceneError(what + " range a:b:step needs a <= b and step > 0 (got '" + text + "')");
-    const auto count = static_cast<long>(std::floor((parts[1] - parts[0]) / parts[2] * (1 + 1e-12))) + 1;
-    if (count > 100000) throw SceneError(what + " range '" + text + "' has more than 100000 values");
+      throw SceneError(what + " range a:b:step needs a <= b and step > 0 (got '" + text.substr(0, 64) + "')");
+    // Counted in floating point first: a tiny step gives more values than a long holds.
+    const double steps = std::floor((parts[1] - parts[0]) / parts[2] * (1 + 1e-12));
+    if (!(steps < 100000)) throw SceneError(what + " range '" + text.substr(0, 64) + "' has more than 100000 values");
+    const auto count = static_cast<long>(steps) + 1;
     for (long k = 0; k < count; ++k) values.push_back(parts[0] + static_cast<double>(k) * parts[2]);
   } else {
     std::stringstream s(text);
@@ -48,7 +51,7 @@ std::vector<double> parse_list(const std::string& text, const std::string& what)
 GridAxis parse_grid(const std::string& text, const std::string& option) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    throw SceneError(option + " expects section.key=v1,v2,... (got '" + text + "')");
+    throw SceneError(option + " expects section.key=v1,v2,... (got '" + text.substr(0, 64) + "')");
   GridAxis axis{text.substr(0, eq), {}};
   std::stringstream s(text.substr(eq + 1));
   for (std::string item; std::getline(s, item, ',');) axis.values.push_back(item);
@@ -66,7 +69,7 @@ Shard parse_shard(const std::string& text) {
   const std::size_t index = slash == std::string::npos ? 0 : whole(std::string_view(text).substr(0, slash));
   const std::size_t count = slash == std::string::npos ? 0 : whole(std::string_view(text).substr(slash + 1));
   if (index < 1 || count < 1 || index > count)
-    throw SceneError("--shard expects K/N with whole numbers 1 <= K <= N (got '" + text + "')");
+    throw SceneError("--shard expects K/N with whole numbers 1 <= K <= N (got '" + text.substr(0, 64) + "')");
   return {index, count};
 }
 
@@ -131,6 +134,30 @@ nlohmann::json sweep_meta(const std::vector<double>& frequencies, const std::vec
   return {{"frequencies", frequencies}, {"grid", axes(grid)}, {"zip", axes(zip)}, {"cases", case_list}};
 }
 
+namespace {
+
+// A point's failure, its message prefixed with the point (index, frequency
+// and case keys), of the same kind (bad input or a failed run).
+std::exception_ptr naming_the_point(std::exception_ptr failure, const SweepCase& c, std::size_t index, double f) {
+  std::ostringstream where;
+  where << "sweep point " << index << " (f = " << f << " Hz";
+  for (const auto& [key, value] : c.keys) where << ", " << key << " = " << value;
+  where << "): ";
+  try {
+    std::rethrow_exception(failure);
+  } catch (const SceneError& e) {
+    return std::make_exception_ptr(SceneError(where.str() + e.what()));
+  } catch (const pdem::Error& e) {
+    return std::make_exception_ptr(pdem::Error(e.kind(), where.str() + e.what()));
+  } catch (const std::exception& e) {
+    return std::make_exception_ptr(std::runtime_error(where.str() + e.what()));
+  } catch (...) {
+    return failure;
+  }
+}
+
+}  // namespace
+
 std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std::vector<double>& frequencies,
                                   int threads, const Shard& shard, const PointReport& report) {
   for (const double f : frequencies)
@@ -177,8 +204,11 @@ std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std
         if (report) report(done, total, points[i]);
       }
     } catch (...) {
+      const std::size_t k = indices[i];
+      std::exception_ptr named = naming_the_point(std::current_exception(), cases[k / frequencies.size()], k,
+                                                  frequencies[k % frequencies.size()]);
 #pragma omp critical
-      failure = std::current_exception();
+      if (!failure) failure = named;
     }
   }
   if (failure) std::rethrow_exception(failure);

@@ -12,6 +12,7 @@ namespace pdem::damper {
 
 Trace record_trace(const Scene& scene, double frequency, int cycles, int samples_per_cycle) {
   if (cycles < 1 || cycles > 1000) throw SceneError("--cycles must be in [1, 1000]");
+  check_point_budget(scene, frequency);
   Damper damper(scene);
   damper.settle();
   const PointResult stationary = measure_stationary(damper, frequency);

@@ -1,0 +1,175 @@
+#include "check.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <omp.h>
+
+#include "damper.hpp"
+#include "output.hpp"
+#include "parallel_for.hpp"
+
+namespace pdem::damper {
+namespace {
+
+// The order the sections are applied in: the enclosure before the grains, so
+// that no intermediate scene refuses a grain larger than the default box.
+constexpr const char* section_order[] = {"enclosure", "world", "drive", "run", "contact", "grains"};
+
+// Keys whose resolved value 0 means "not set" (their range excludes 0).
+bool unset(const std::string& key, const nlohmann::json& value) {
+  return (key == "grains.density" || key == "grains.total_mass" || key == "contact.young") && value.is_number() &&
+         value.get<double>() == 0.0;
+}
+
+std::string value_text(const nlohmann::json& value) {
+  return value.is_string() ? value.get<std::string>() : value.dump();
+}
+
+nlohmann::json read_reference(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+    throw SceneError("pdem check: " + path + " is not a regular file");
+  if (std::filesystem::file_size(path, error) > (std::uintmax_t{1} << 30) || error)
+    throw SceneError("pdem check: " + path + " is larger than 1 GiB, or unreadable");
+  std::ifstream in(path);
+  nlohmann::json document = nlohmann::json::parse(in, nullptr, false);
+  if (document.is_discarded() || !document.is_object() || !document.contains("meta") || !document.contains("points"))
+    throw SceneError("pdem check: " + path + " is not a pdem run or sweep result (JSON with meta and points)");
+  return document;
+}
+
+// The case keys of sweep point k (none for a run).
+std::vector<std::pair<std::string, std::string>> case_keys(const nlohmann::json& meta, std::size_t k) {
+  std::vector<std::pair<std::string, std::string>> keys;
+  if (!meta.contains("sweep")) return keys;
+  const nlohmann::json& sweep = meta.at("sweep");
+  const std::size_t frequencies = sweep.at("frequencies").size(), c = k / frequencies;
+  if (frequencies == 0 || c >= sweep.at("cases").size())
+    throw SceneError("pdem check: point index " + std::to_string(k) + " lies outside meta.sweep's cases");
+  for (const auto& pair : sweep.at("cases").at(c).at("keys")) keys.emplace_back(pair.at(0), pair.at(1));
+  return keys;
+}
+
+// Three combined uncertainties of a difference of two independent results.
+double three_sigma(double a, double b) { return 3.0 * std::hypot(a, b); }
+
+}  // namespace
+
+Scene scene_of_result(const nlohmann::json& meta) {
+  if (!meta.contains("scene_resolved") || !meta.at("scene_resolved").is_object())
+    throw SceneError("pdem check: the result has no meta.scene_resolved (written by pdem from schema 1 on)");
+  const nlohmann::json& resolved = meta.at("scene_resolved");
+  Scene scene;
+  for (const char* section : section_order) {
+    if (!resolved.contains(section)) continue;
+    for (const auto& [key, value] : resolved.at(section).items()) {
+      const std::string name = std::string(section) + "." + key;
+      if (!unset(name, value)) apply_override(scene, name + "=" + value_text(value));
+    }
+  }
+  return scene;
+}
+
+std::vector<FieldCheck> compare_points(std::size_t index, const PointResult& reference, const PointResult& rerun,
+                                       double tolerance) {
+  std::vector<FieldCheck> checks;
+  auto add = [&](const std::string& field, double a, double b, double allowed) {
+    checks.push_back({index, field, a, b, allowed, std::abs(b - a) <= allowed});
+  };
+  // A point's amplitude: its standard error, at least half the stationarity
+  // tolerance of it (successive cycles are correlated).
+  auto amplitude_error = [&](const PointResult& p) {
+    const double cycles = static_cast<double>(std::max<std::int64_t>(p.measured_cycles, 1));
+    return std::max(p.z_amp_std / std::sqrt(cycles), 0.5 * tolerance * p.z_amp);
+  };
+  add("z_amp", reference.z_amp, rerun.z_amp, three_sigma(amplitude_error(reference), amplitude_error(rerun)));
+  // An energy per cycle: half the stationarity tolerance of it, plus the
+  // stored energy's change per cycle, by which a window's energies may miss
+  // the stationary ones.
+  auto energy = [&](const std::string& field, double PointResult::*e) {
+    auto error = [&](const PointResult& p) { return 0.5 * tolerance * std::abs(p.*e) + std::abs(p.stored_change); };
+    add(field, reference.*e, rerun.*e, three_sigma(error(reference), error(rerun)) + 1e-12);
+  };
+  energy("E_coll", &PointResult::E_coll);
+  energy("E_fric", &PointResult::E_fric);
+  energy("E_coll_wall", &PointResult::E_coll_wall);
+  energy("E_fric_wall", &PointResult::E_fric_wall);
+  energy("E_dashpot", &PointResult::E_dashpot);
+  energy("W_base", &PointResult::W_base);
+  energy("W_grains", &PointResult::W_grains);
+  // The ledger must close as well as it did: a residual that grows is a regression.
+  const double closure = std::max(2.0 * std::abs(reference.ledger_residual_ratio), 1e-9);
+  checks.push_back({index, "|ledger_residual_ratio|", std::abs(reference.ledger_residual_ratio),
+                    std::abs(rerun.ledger_residual_ratio), closure,
+                    std::abs(rerun.ledger_residual_ratio) <= closure});
+  add("f", reference.f, rerun.f, 0.0);
+  add("dt", reference.dt, rerun.dt, 1e-12 * reference.dt);
+  add("converged", reference.converged, rerun.converged, 0.0);
+  return checks;
+}
+
+int check_command(const CheckOptions& options) {
+  const nlohmann::json document = read_reference(options.reference);
+  const nlohmann::json& meta = document.at("meta");
+  const Scene base = scene_of_result(meta);
+  std::vector<SweepPoint> references;
+  try {
+    for (const auto& j : document.at("points")) references.push_back(point_from_json(j));
+  } catch (const nlohmann::json::exception& e) {
+    throw SceneError("pdem check: " + options.reference + ": a point lacks a field or has a wrong one (" +
+                     std::string(e.what()) + ")");
+  }
+  std::vector<const SweepPoint*> chosen;
+  if (options.points.empty()) {
+    for (const SweepPoint& p : references) chosen.push_back(&p);
+  } else {
+    for (const std::size_t k : options.points) {
+      const SweepPoint* found = nullptr;
+      for (const SweepPoint& p : references) found = p.index == k ? &p : found;
+      if (found == nullptr) throw SceneError("--points: the reference has no point " + std::to_string(k));
+      chosen.push_back(found);
+    }
+  }
+  std::vector<Scene> scenes;
+  for (const SweepPoint* p : chosen) {
+    Scene scene = base;
+    for (const auto& [key, value] : case_keys(meta, p->index)) apply_override(scene, key + "=" + value);
+    check_point_budget(scene, p->result.f);
+    scenes.push_back(scene);
+  }
+  std::fprintf(stderr, "pdem check: rerunning %zu point%s of %s\n", chosen.size(), chosen.size() == 1 ? "" : "s",
+               options.reference.c_str());
+  std::vector<PointResult> reruns(chosen.size());
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  parallel_for(chosen.size(), [&](std::size_t k) { reruns[k] = run_point(scenes[k], chosen[k]->result.f); });
+
+  std::vector<FieldCheck> checks;
+  for (std::size_t k = 0; k < chosen.size(); ++k) {
+    const auto point = compare_points(chosen[k]->index, chosen[k]->result, reruns[k], scenes[k].run.tolerance);
+    checks.insert(checks.end(), point.begin(), point.end());
+  }
+  std::size_t failed = 0;
+  for (const FieldCheck& c : checks) failed += c.passed ? 0 : 1;
+  if (options.json) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (const FieldCheck& c : checks)
+      rows.push_back({{"point", c.point}, {"field", c.field}, {"reference", c.reference}, {"rerun", c.rerun},
+                      {"tolerance", c.tolerance}, {"passed", c.passed}});
+    std::cout << nlohmann::json{{"reference", options.reference}, {"checks", rows}, {"failed", failed}}.dump(2)
+              << "\n";
+  } else {
+    std::printf("%6s %-24s %16s %16s %12s %12s  %s\n", "point", "field", "reference", "rerun", "|difference|",
+                "tolerance", "verdict");
+    for (const FieldCheck& c : checks)
+      std::printf("%6zu %-24s %16.9g %16.9g %12.3g %12.3g  %s\n", c.point, c.field.c_str(), c.reference, c.rerun,
+                  std::abs(c.rerun - c.reference), c.tolerance, c.passed ? "ok" : "FAIL");
+    std::printf("%zu of %zu fields agree over %zu point%s; %s\n", checks.size() - failed, checks.size(), chosen.size(),
+                chosen.size() == 1 ? "" : "s", failed == 0 ? "the check passes" : "the check FAILS");
+  }
+  return failed == 0 ? 0 : 1;
+}
+
+}  // namespace pdem::damper

@@ -1,0 +1,106 @@
+#include "output_folder.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <utility>
+
+#include "scene.hpp"
+
+namespace pdem::damper {
+namespace {
+
+// A new file folder/.name.XXXXXX (mkstemp: a random name, O_CREAT | O_EXCL,
+// so an existing file or link of that name is never opened); its path is
+// returned through `path`, its descriptor as the result (-1 with errno set).
+int create_temporary(const std::string& folder, const std::string& name, std::string& path) {
+  std::string pattern = folder + "/." + name + ".XXXXXX";
+  const int fd = ::mkstemp(pattern.data());
+  path = pattern;
+  if (fd >= 0) {
+    // mkstemp creates the file for its owner only; an output is as readable as any file the user creates.
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(fd, 0666 & ~mask);
+  }
+  return fd;
+}
+
+bool write_all(int fd, const std::string& content) {
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t written = ::write(fd, data, left);
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    data += written, left -= static_cast<std::size_t>(written);
+  }
+  return true;
+}
+
+}  // namespace
+
+OutputFolder::OutputFolder(std::string path, const std::vector<std::string>& names) : folder_(std::move(path)) {
+  if (folder_.empty()) return;
+  const std::string& folder = folder_;
+  std::error_code error;
+  auto refuse = [&](const std::string& cause) {
+    if (created_) std::filesystem::remove(folder, error);
+    throw SceneError("--out " + folder + ": " + cause);
+  };
+  if (std::filesystem::exists(folder, error) && !std::filesystem::is_directory(folder, error))
+    refuse("exists and is not a folder");
+  created_ = std::filesystem::create_directories(folder, error);
+  if (error) refuse("cannot create the folder: " + error.message());
+  for (const std::string& name : names)
+    if (std::filesystem::is_directory(folder + "/" + name, error)) refuse(name + " there is a folder, not a file");
+  std::string probe;
+  const int fd = create_temporary(folder, "probe", probe);
+  if (fd < 0) refuse(std::string("cannot create files in it: ") + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+OutputFolder::~OutputFolder() {
+  std::error_code error;
+  if (created_ && !written_) std::filesystem::remove(folder_, error);  // only if still empty
+}
+
+void OutputFolder::write(const std::vector<OutputFile>& files) {
+  if (folder_.empty()) return;
+  const std::string& folder = folder_;
+  std::vector<std::string> temporaries;
+  auto fail = [&](const std::string& message) {
+    for (const std::string& t : temporaries) ::unlink(t.c_str());
+    throw std::runtime_error(message);
+  };
+  for (const OutputFile& file : files) {
+    std::string path;
+    const int fd = create_temporary(folder, file.name, path);
+    if (fd < 0) fail("cannot create a file in " + folder + ": " + std::strerror(errno));
+    temporaries.push_back(path);
+    const bool written = write_all(fd, file.content);
+    const int write_errno = errno;
+    // close() reports errors of delayed writes (NFS, quotas) that write() did not.
+    if (::close(fd) != 0 || !written)
+      fail("cannot write " + folder + "/" + file.name + ": " + std::strerror(written ? errno : write_errno) +
+           "; nothing was written");
+  }
+  for (std::size_t k = 0; k < files.size(); ++k)
+    if (std::rename(temporaries[k].c_str(), (folder + "/" + files[k].name).c_str()) != 0) {
+      const std::string cause = std::strerror(errno), failed = temporaries[k];
+      temporaries.erase(temporaries.begin(), temporaries.begin() + static_cast<std::ptrdiff_t>(k));  // in place
+      fail("cannot rename " + failed + " to " + folder + "/" + files[k].name + ": " + cause);
+    }
+  written_ = true;
+}
+
+}  // namespace pdem::damper

@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# Hostile and careless use of the pdem CLI (issue 14's cases): every command
+# ends within its timeout, never by a signal, with the exit code that means
+# its outcome (2: bad input naming the key or argument, 1: a failed run naming
+# the cause), and leaves no partial, unsafe or NaN output.
+#   cli_hostile_input.sh PDEM SCENES_DIR
+set -u
+pdem=$1
+scenes=$2
+optimum=$scenes/paper-optimum.toml
+empty=$scenes/paper-empty.toml
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+failures=0
+checks=0
+
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+# expect CODE WORDS ARGS...: pdem ARGS exits with CODE within 120 s and its
+# stderr mentions WORDS.
+expect() {
+  local code=$1 words=$2
+  shift 2
+  checks=$((checks + 1))
+  local err got
+  err=$(timeout 120 "$pdem" "$@" 2>&1 >/dev/null)
+  got=$?
+  if [ "$got" -ne "$code" ] || ! grep -q -- "$words" <<<"$err"; then
+    fail "pdem $* -> exit $got (expected $code mentioning '$words'): $(tail -c 400 <<<"$err")"
+  fi
+}
+
+# 1. The cell count of a box far larger than its grains overflowed an int and the list build read past the cells.
+expect 0 "" run "$optimum" --set grains.count=2 --set enclosure.side=13.52 --set enclosure.height=6.76 \
+  --set run.max_cycles=15
+
+# 2. --plot passes the output folder to the plot script as an argument, never through a shell.
+checks=$((checks + 1))
+timeout 120 "$pdem" sweep "$empty" --f 15 --set run.max_cycles=15 --plot --out "$work/inj'\$(touch PWNED)'x" \
+  >/dev/null 2>&1
+[ -e PWNED ] && fail "sweep --plot ran a command from the output folder's name"
+
+# 3. Output files are never written through a planted symbolic link, at the final name or a temporary one.
+checks=$((checks + 1))
+mkdir -p linked
+echo original >target
+ln -s "$work/target" linked/run.csv
+for pid in $(seq $$ $(($$ + 200))); do ln -sf "$work/target" "linked/run.csv.tmp-$pid"; done
+timeout 120 "$pdem" run "$empty" --f 15 --out linked >/dev/null 2>&1
+[ "$(cat target)" = original ] || fail "a symbolic link in the output folder had its target overwritten"
+[ -L linked/run.csv ] && fail "run.csv is still the planted link, not the result"
+
+# 4. Values that gave wrong or non-finite results with exit 0.
+expect 2 "run.dt" run "$empty" --set run.dt=1 --f 15
+expect 2 "--f" run "$empty" --f nan
+expect 2 "--f" run "$empty" --f inf
+expect 2 "--f" trace "$empty" --f nan
+expect 2 "drive.amplitude" run "$empty" --set drive.amplitude=1e300
+expect 2 "enclosure.mass" run "$empty" --set enclosure.mass=1e300
+expect 2 "run.settle_max_time" run "$optimum" --set run.settle_max_time=1e300
+expect 2 "given twice" sweep "$empty" --f 15 --grid grains.seed=1,2 --grid grains.seed=1,2
+expect 2 "--angle" collide --v0 1 --angle nan
+expect 2 "--vt" collide --v0 1 --vt inf
+expect 2 "not a regular file" run /dev/zero --f 15
+mkfifo fifo
+expect 2 "not a regular file" run fifo --f 15
+mkdir folder_scene
+expect 2 "directory" run folder_scene --f 15
+
+# 5. Under a file-size limit, rewriting an output folder leaves its old files as they were.
+checks=$((checks + 1))
+timeout 120 "$pdem" run "$empty" --f 15 --out limited >/dev/null 2>&1
+before=$(cat limited/run.csv limited/run.json | md5sum)
+(
+  ulimit -f 1
+  timeout 120 "$pdem" run "$empty" --f 14 --out limited >/dev/null 2>&1
+  echo $? >limited_code
+)
+[ "$(cat limited_code)" -eq 1 ] || fail "a write past the file-size limit exited $(cat limited_code), not 1"
+[ "$(cat limited/run.csv limited/run.json | md5sum)" = "$before" ] || fail "a failed write changed the old output"
+ls -A limited | grep -qv '^run\.\(csv\|json\)$' && fail "a failed write left a temporary file: $(ls -A limited)"
+
+# 6. A result that cannot be printed is a failed run.
+checks=$((checks + 1))
+timeout 60 "$pdem" collide --v0 1 --json >/dev/full 2>/dev/null
+code=$?
+[ "$code" -eq 1 ] || fail "collide --json > /dev/full exited $code, not 1"
+
+# 7. An unusable output folder is refused before the computation, and nothing is created.
+echo a file >a_file
+expect 2 "not a folder" run "$optimum" --out a_file
+expect 2 "--out" run "$optimum" --out /dev/full/x
+expect 2 "--out" run "$optimum" --out "$(printf 'x%.0s' $(seq 300))"
+expect 2 "--out" demo --out a_file
+if [ "$(id -u)" -ne 0 ]; then  # root writes into read-only folders
+  mkdir read_only && chmod 555 read_only
+  expect 2 "cannot create" run "$optimum" --out read_only/out
+fi
+
+# 8. Conversions to integers that overflowed gave nonsense step counts.
+expect 2 "run.max_steps" collide --v0 1 --set run.dt=1e-300
+expect 2 "100000 values" sweep "$empty" --f 1:10000:1e-300
+
+# 10. An enclosure too light for the time step is refused up front, naming its keys.
+expect 2 "enclosure.mass" run "$optimum" --set enclosure.mass=1e-9
+
+# 11. Requests without end: refused up front with the key named.
+expect 2 "--steps-per-contact" collide --v0 1 --steps-per-contact 1e9
+expect 2 "run.max_steps" run "$optimum" --set grains.mass=1e-30
+expect 2 "contact.kn" run "$optimum" --set contact.kn=1e20
+expect 2 "enclosure.side" run "$optimum" --set grains.count=20 --set enclosure.side=100
+
+# 13. A long key is not echoed in full.
+checks=$((checks + 1))
+long_key=$(printf 'k%.0s' $(seq 5000))
+err=$("$pdem" run "$empty" --set "grains.$long_key=1" 2>&1 >/dev/null)
+[ "${#err}" -lt 2000 ] || fail "an unknown key of 5000 characters gave a message of ${#err} characters"
+
+echo "$((checks - failures)) passed, $failures failed"
+[ "$failures" -eq 0 ]
