@@ -111,6 +111,8 @@ expect 2 "enclosure.mass" run "$optimum" --set enclosure.mass=1e-9
 # 11. Requests without end: refused up front with the key named.
 expect 2 "--steps-per-contact" collide --v0 1 --steps-per-contact 1e9
 expect 2 "run.max_steps" run "$optimum" --set grains.mass=1e-30
+expect 2 "run.max_steps" resonance "$optimum" --set grains.mass=1e-30
+expect 2 "run.max_steps" model zero-restitution "$optimum" --f 15 --set grains.mass=1e-30
 expect 2 "contact.kn" run "$optimum" --set contact.kn=1e20
 expect 2 "enclosure.side" run "$optimum" --set grains.count=20 --set enclosure.side=100
 

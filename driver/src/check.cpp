@@ -1,5 +1,6 @@
 #include "check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -65,7 +66,12 @@ Scene scene_of_result(const nlohmann::json& meta) {
   Scene scene;
   for (const char* section : section_order) {
     if (!resolved.contains(section)) continue;
-    for (const auto& [key, value] : resolved.at(section).items()) {
+    // An override of grains.mass (contact.kn) clears grains.density
+    // (contact.young): the first of each pair goes first.
+    std::vector<std::pair<std::string, nlohmann::json>> keys;
+    for (const auto& item : resolved.at(section).items()) keys.emplace_back(item.key(), item.value());
+    std::stable_partition(keys.begin(), keys.end(), [](const auto& k) { return k.first == "mass" || k.first == "kn"; });
+    for (const auto& [key, value] : keys) {
       const std::string name = std::string(section) + "." + key;
       if (!unset(name, value)) apply_override(scene, name + "=" + value_text(value));
     }

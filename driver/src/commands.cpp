@@ -197,7 +197,7 @@ int run_command(const CommonOptions& o, double frequency, const StateFiles& stat
   const std::filesystem::path end_path(state.end);
   OutputFolder end_folder(state.end.empty() ? std::string() : end_path.parent_path().empty() ? std::string(".")
                                                                                               : end_path.parent_path().string(),
-                          {end_path.filename().string()});
+                          {end_path.filename().string()}, "--write-state");
   std::optional<GrainsState> start;
   if (!state.start.empty()) start = read_extended_xyz(state.start);
   const double f = std::isfinite(frequency) ? frequency : scene.drive.frequency;

@@ -33,6 +33,19 @@ double target_time_step(const Scene& s) { return s.run.dt > 0 ? s.run.dt : autom
 
 }  // namespace
 
+void check_settle_budget(const Scene& scene) {
+  if (scene.grains.count == 0) return;
+  const double target = target_time_step(scene), steps = std::ceil(scene.run.settle_max_time / target);
+  if (steps > static_cast<double>(scene.run.max_steps)) {
+    std::ostringstream s;
+    s.precision(3);
+    s << "settling may take " << steps << " time steps of " << target << " s (run.settle_max_time = "
+      << scene.run.settle_max_time << " s), more than run.max_steps = " << static_cast<double>(scene.run.max_steps)
+      << ": raise run.max_steps or run.dt, or lower run.settle_max_time or the grains' stiffness and lightness";
+    throw SceneError(s.str());
+  }
+}
+
 void check_point_budget(const Scene& scene, double frequency) {
   if (!(frequency > 0.0 && frequency <= 10000.0)) throw SceneError("drive frequency must be in (0, 10000] Hz");
   const double period = 1.0 / frequency, target = target_time_step(scene);
@@ -57,6 +70,7 @@ void check_point_budget(const Scene& scene, double frequency) {
       throw SceneError(s.str());
     }
   }
+  check_settle_budget(scene);
   const double settle_steps = scene.grains.count > 0 ? std::ceil(scene.run.settle_max_time / target) : 0.0;
   const double cycles = static_cast<double>(std::max(scene.run.max_cycles, 3 * scene.run.block_cycles));
   const double steps = settle_steps + cycles * steps_per_cycle;

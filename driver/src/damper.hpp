@@ -45,6 +45,8 @@ struct SettleResult {
 // spring and dashpot, or whose steps, counted at their limits
 // (run.settle_max_time, run.max_cycles), would exceed run.max_steps.
 void check_point_budget(const Scene& scene, double frequency);
+// The same for settling alone (the zero-restitution model's bed).
+void check_settle_budget(const Scene& scene);
 
 class Damper {
  public:

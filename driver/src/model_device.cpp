@@ -38,6 +38,7 @@ ModelDevice model_device(const Scene& scene, double bed_surface, std::optional<d
 
 ModelDevice model_device(const Scene& scene, std::optional<double> clearance) {
   if (clearance || scene.grains.count == 0) return model_device(scene, std::nan(""), clearance);
+  check_settle_budget(scene);
   Damper damper(scene);
   return model_device(scene, damper.settle().bed_surface, clearance);
 }

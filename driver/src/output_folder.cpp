@@ -48,13 +48,14 @@ bool write_all(int fd, const std::string& content) {
 
 }  // namespace
 
-OutputFolder::OutputFolder(std::string path, const std::vector<std::string>& names) : folder_(std::move(path)) {
+OutputFolder::OutputFolder(std::string path, const std::vector<std::string>& names, std::string option)
+    : folder_(std::move(path)), option_(std::move(option)) {
   if (folder_.empty()) return;
   const std::string& folder = folder_;
   std::error_code error;
   auto refuse = [&](const std::string& cause) {
     if (created_) std::filesystem::remove(folder, error);
-    throw SceneError("--out " + folder + ": " + cause);
+    throw SceneError(option_ + " " + folder + ": " + cause);
   };
   if (std::filesystem::exists(folder, error) && !std::filesystem::is_directory(folder, error))
     refuse("exists and is not a folder");

@@ -21,7 +21,8 @@ class OutputFolder {
   // Creates the folder (and its parents) and checks that files can be
   // created in it and that none of `names` is a folder there; throws
   // SceneError (bad input: the --out argument) naming the folder and the cause.
-  OutputFolder(std::string path, const std::vector<std::string>& names);
+  // `option` names the argument in the messages.
+  OutputFolder(std::string path, const std::vector<std::string>& names, std::string option = "--out");
   // A folder this created and nothing was written to is removed again.
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
@@ -38,7 +39,7 @@ class OutputFolder {
   bool empty() const { return folder_.empty(); }
 
  private:
-  std::string folder_;
+  std::string folder_, option_;
   bool created_ = false, written_ = false;
 };
 

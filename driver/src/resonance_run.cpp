@@ -61,6 +61,9 @@ SceneResonance scene_resonance(const Scene& scene, const ResonanceOptions& o, co
         settings);
     return r;
   }
+  // The range's lowest frequency takes the most steps a cycle: its budget
+  // is checked before the bed is settled (each point checks its own).
+  check_point_budget(scene, settings.f_low);
   Damper settled(scene);
   const SettleResult settle = settled.settle();
   r.search = find_resonance(

@@ -45,7 +45,7 @@ std::string extended_xyz(const GrainsState& s) {
          " pdem_floor=" + number(s.floor) + " pbc=\"F F F\"\n";
   for (const ParticleState& g : s.grains) {
     char line[512];
-    std::snprintf(line, sizeof line, "G %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+    std::snprintf(line, sizeof line, "X %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
                   g.position.x, g.position.y, g.position.z, g.velocity.x, g.velocity.y, g.velocity.z,
                   g.angular_velocity.x, g.angular_velocity.y, g.angular_velocity.z, g.radius, g.mass);
     out += line;

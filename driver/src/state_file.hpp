@@ -20,8 +20,8 @@ struct GrainsState {
 
 // The extended XYZ text: the grain count, a comment line with
 // Lattice="Lx 0 0 0 Ly 0 0 0 Lz" Origin="0 0 floor" Properties=... Time=...
-// pdem_floor=..., and one line "G x y z vx vy vz wx wy wz radius mass" per
-// grain, each number with 17 significant digits (read back exactly).
+// pdem_floor=..., and one line "X x y z vx vy vz wx wy wz radius mass" per
+// grain (X: ASE's symbol for a particle that is no chemical element), each number with 17 significant digits (read back exactly).
 std::string extended_xyz(const GrainsState& state);
 
 // Reads what extended_xyz writes (the Properties it names, in that order);

@@ -30,7 +30,7 @@ std::string dump(const Scene& s) {
     << s.drive.mode << ' ' << s.drive.amplitude << ' ' << s.drive.frequency << ' ' << s.world.gravity << '\n'
     << s.run.dt << ' ' << s.run.settle_energy << ' ' << s.run.settle_max_time << ' ' << s.run.tolerance << ' '
     << s.run.block_cycles << ' ' << s.run.max_cycles << ' ' << s.run.ledger << ' ' << s.run.threads << ' '
-    << s.run.instruction_set;
+    << s.run.instruction_set << ' ' << s.run.max_steps;
   return o.str();
 }
 
