@@ -44,16 +44,22 @@ TALL = ROOT / "scenes" / "paper-tall.toml"
 REFERENCE_GAMMA_N, REFERENCE_GAMMA_T = 3660.0, 10980.0
 
 FULL = {
-    "frf_frequencies": "3:28:1",  # 26 frequencies a curve
+    # 26 frequencies a curve, 0.25 Hz apart near the resonance (13 to 16 Hz).
+    "frf_frequencies": "5,7,9,10,11,12,12.5,13,13.5,13.75,14,14.25,14.5,14.75,15,15.25,15.5,15.75,16,16.5,17,18,20,22,25,28",
     "model_frequencies": "3:28:0.05",
     "fig2a_heights": [0.057, 0.12255, 0.19],
-    "scan_heights": [0.06, 0.08, 0.10, 0.11, 0.12255, 0.14, 0.16, 0.19, 0.22, 0.25, 0.28],
+    "scan_heights": [0.06, 0.08, 0.10, 0.12255, 0.16, 0.22, 0.28],  # the model scans 16 heights
     "gamma_n": [0.0, 500.0, 1000.0, 2000.0, 3660.0, 5000.0, 7500.0, 10000.0],
     "gamma_t": [0.0, 1000.0, 2500.0, 5000.0, 7500.0, 10980.0, 15000.0, 20000.0],
-    "counts": [10, 25, 50, 100, 250],
-    "resonance": ["--df", "0.05"],
+    "counts": [10, 25, 50, 100],  # N = 250 is Fig. 3c's and 3d's runs
+    # Every case's peak lies between 14 and 16 Hz; the search widens the range where it does not.
+    "resonance": ["--df", "0.1", "--grid-points", "5", "--f", "13.5:16.5"],
     "points_per_shard": 2,
-    "settings": [],
+    # Stationary to 5 % (pdem's default, 2 %, costs 500 to 600 s of a core per
+    # resonance search: the full run would take 7 hours on 2 cores); Fig. 2a's
+    # three FRFs at pdem's default accuracy.
+    "settings": ["--set", "run.tolerance=0.05", "--set", "run.block_cycles=3", "--set", "run.max_cycles=60"],
+    "fig2a_settings": [],
 }
 QUICK = {
     "frf_frequencies": "6,11,13.5,14.5,15.5,17,21",  # 7 frequencies a curve, closer near resonance
@@ -67,6 +73,7 @@ QUICK = {
     "points_per_shard": 2,
     # Points that are not stationary (the elastic bed) stop at 60 cycles, not 200.
     "settings": ["--set", "run.tolerance=0.05", "--set", "run.block_cycles=3", "--set", "run.max_cycles=60"],
+    "fig2a_settings": ["--set", "run.tolerance=0.05", "--set", "run.block_cycles=3", "--set", "run.max_cycles=60"],
 }
 # Fig. 3a's (gamma_n, gamma_t) sets: the reference, friction only,
 # collisions only, both large, and none; Fig. 3b's energies use the first three.
@@ -346,7 +353,7 @@ def energy_at_resonance(out, name, resonance, key, title, fixed):
 
 def figure_4(out, name, resonance, key, title, fixed, grains_250=None):
     """z_r against gamma per N at m_p = 0.227 kg. Where N = 250 is not among the
-    counts run (--quick), its cases are Fig. 3c's or 3d's (grains_250): the
+    counts run, its cases are Fig. 3c's or 3d's (grains_250): the
     same grains, since 250 grains of 0.227 kg are the paper's."""
     cases = resonance_cases(resonance)
     if grains_250 is not None:
@@ -508,7 +515,7 @@ def main():
     if want("fig2a"):
         runs["fig2a"] = runner.add_sweep("fig2a", [str(OPTIMUM), "--f", frf, "--grid",
                                                    f"enclosure.height={number_list(CONFIG['fig2a_heights'])}"]
-                                         + settings, frf_count * len(CONFIG["fig2a_heights"]))
+                                         + CONFIG["fig2a_settings"], frf_count * len(CONFIG["fig2a_heights"]))
     if want("fig2a-scan"):
         runs["fig2a-scan"] = runner.add_sweep("fig2a-scan", [str(OPTIMUM), "--grid",
                                                              f"enclosure.height={number_list(CONFIG['scan_heights'])}"]
@@ -537,16 +544,16 @@ def main():
         if want(name) or (name in needed_by_fig4 and want(needed_by_fig4[name])):
             runs[name] = runner.add_sweep(name, [str(scene), "--grid", f"{key}={number_list(values)}"] + resonance
                                           + settings, len(values), resonance=True)
-    fixed_mass = ["--set", "grains.total_mass=0.227", "--grid", f"grains.count={number_list(counts)}"]
-    for name, key, values in (("fig4a", "contact.gamma_n", gamma_n), ("fig4b", "contact.gamma_t", gamma_t)):
-        if want(name):
-            runs[name] = runner.add_sweep(name, [str(OPTIMUM)] + fixed_mass + ["--grid", f"{key}={number_list(values)}"]
-                                          + resonance + settings, len(counts) * len(values), resonance=True)
     if (wanted is None and not QUICK_RUN) or (wanted and "claim6-seeds" in wanted):
         # Claim 6's check: the tall box at two gamma_n with three seeds each.
         runs["claim6-seeds"] = runner.add_sweep("claim6-seeds", [str(TALL), "--grid", "contact.gamma_n=3660,10000",
                                                                  "--grid", "grains.seed=1,2,3"] + resonance + settings,
                                                 6, resonance=True)
+    fixed_mass = ["--set", "grains.total_mass=0.227", "--grid", f"grains.count={number_list(counts)}"]
+    for name, key, values in (("fig4a", "contact.gamma_n", gamma_n), ("fig4b", "contact.gamma_t", gamma_t)):
+        if want(name):
+            runs[name] = runner.add_sweep(name, [str(OPTIMUM)] + fixed_mass + ["--grid", f"{key}={number_list(values)}"]
+                                          + resonance + settings, len(counts) * len(values), resonance=True)
     wall_s = runner.run()
 
     figures = out / "figures"
