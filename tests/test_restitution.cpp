@@ -70,4 +70,23 @@ TEST(NormalRestitution, ClampChangesRestitutionAtStrongDamping) {
   EXPECT_GT(std::fabs(with_clamp - without) / without, 0.01);
 }
 
+// The advice a damper run prints: measured at the scene's step against 1/16
+// of it. At the automatic t_c / 25 the restitution error is a few 1e-4. It
+// is one collision's: the error depends on where in a step the contact
+// begins, so a coarser step need not show a larger one.
+TEST(TimeStepAdvice, MeasuresTheErrorOfTheSceneStep) {
+  pdem::damper::Scene s;
+  const auto automatic = pdem::damper::time_step_advice(s);
+  EXPECT_NEAR(automatic.contact_time / automatic.dt, 25.0, 1.0);
+  EXPECT_GT(automatic.e_n_error, 1e-6);
+  EXPECT_LT(automatic.e_n_error, 1e-3);
+  EXPECT_LT(automatic.residual_fraction, 1e-3);
+  s.run.dt = 2.5 * automatic.dt;
+  const auto coarse = pdem::damper::time_step_advice(s);
+  EXPECT_EQ(coarse.dt, s.run.dt);
+  EXPECT_GT(coarse.e_n_error, 1e-6);
+  EXPECT_LT(coarse.e_n_error, 5e-3);
+  EXPECT_GT(coarse.residual_fraction, automatic.residual_fraction);
+}
+
 }  // namespace

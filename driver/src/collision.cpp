@@ -154,4 +154,16 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
   return r;
 }
 
+TimeStepAdvice time_step_advice(const Scene& scene) {
+  CollisionSetup head_on;
+  head_on.normal_speed = 1.0;
+  head_on.steps_per_contact = 25.0;  // the damper's automatic step when run.dt is "auto"
+  const CollisionResult at_step = run_collision(scene, head_on);
+  Scene fine = scene;
+  fine.run.dt = at_step.dt / 16.0;
+  const CollisionResult reference = run_collision(fine, head_on);
+  return {at_step.dt, at_step.t_contact, at_step.e_n, std::abs(at_step.e_n - reference.e_n),
+          std::abs(at_step.ledger_residual) / at_step.E_in};
+}
+
 }  // namespace pdem::damper

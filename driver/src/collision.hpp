@@ -38,4 +38,17 @@ struct CollisionResult {
 
 CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup);
 
+// The time-step advice a damper run prints first (DESIGN.md): a head-on
+// collision of two of the scene's grains at 1 m/s with its contact law, run
+// at the scene's time step (run.dt, or the automatic t_c / 25) and at 1/16 of
+// it, measured now rather than read from a table.
+struct TimeStepAdvice {
+  double dt;                 // s, the scene's step for the grains
+  double contact_time;       // s, the collision's
+  double e_n;                // its normal restitution at dt
+  double e_n_error;          // |e_n(dt) - e_n(dt / 16)|
+  double residual_fraction;  // |ledger residual| / kinetic energy in, at dt
+};
+TimeStepAdvice time_step_advice(const Scene& scene);
+
 }  // namespace pdem::damper

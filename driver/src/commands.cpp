@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "collision.hpp"
 #include "damper.hpp"
 #include "measurement.hpp"
 #include "merge.hpp"
@@ -103,6 +104,22 @@ void plot(const std::string& script, const std::vector<std::string>& arguments) 
 int sweep_threads(int option, const Scene& scene) {
   const std::int64_t threads = option > 0 ? option : scene.run.threads;
   return threads > 0 ? static_cast<int>(threads) : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+// The time step's accuracy (collision.hpp), on stderr before a run with grains.
+void print_time_step_advice(const Scene& scene) {
+  if (scene.grains.count == 0) return;
+  TimeStepAdvice a{};
+  try {
+    a = time_step_advice(scene);
+  } catch (const std::exception& e) {  // advice only: the run reports what fails in it
+    std::fprintf(stderr, "pdem: no time-step advice: the test collision failed (%s)\n", e.what());
+    return;
+  }
+  std::fprintf(stderr,
+               "pdem: time step %.3g s = t_c / %.3g: a head-on collision of two grains at 1 m/s has e_n = %.6f, "
+               "%.2g from its value at dt / 16 (one impact phase), and a ledger residual of %.2g of its energy\n",
+               a.dt, a.contact_time / a.dt, a.e_n, a.e_n_error, a.residual_fraction);
 }
 
 // One point's kernel threads from run.threads (0: all cores).
@@ -202,6 +219,8 @@ int run_command(const CommonOptions& o, double frequency, const StateFiles& stat
   if (!state.start.empty()) start = read_extended_xyz(state.start);
   const double f = std::isfinite(frequency) ? frequency : scene.drive.frequency;
   if (!(f > 0.0)) throw SceneError("--f must be > 0 Hz");
+  check_point_budget(scene, f);
+  print_time_step_advice(scene);
   GrainsState end;
   const PointResult r = run_point(
       scene, f,
@@ -267,6 +286,7 @@ int sweep_command(const CommonOptions& o, const SweepOptions& options) {
   const std::vector<double> f = parse_list(options.frequencies, "--f");
   for (const SweepCase& c : cases)  // every point's budget before the first is run
     for (const double x : f) check_point_budget(c.scene, x);
+  print_time_step_advice(scene);
   OutputFolder out(o.out, points_files("sweep"));
   const int threads = sweep_threads(options.threads, scene);
   const std::vector<SweepPoint> points = sweep_with_progress(cases, f, threads, shard);
