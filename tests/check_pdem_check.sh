@@ -62,5 +62,11 @@ expect_code 2 "a JSON that is no result" check "$work/bad.json"
 expect_code 2 "a missing file" check "$work/none.json"
 expect_code 2 "a point it lacks" check "$work/empty/run.json" --points 5
 
+# A run from a state file cannot be rerun from what the result holds.
+few=(--set grains.count=10 --set run.max_cycles=3 --set run.block_cycles=1 --f 15)
+"$pdem" run "$scenes/paper-optimum.toml" "${few[@]}" --write-state "$work/state.xyz" >/dev/null 2>&1
+"$pdem" run "$scenes/paper-optimum.toml" "${few[@]}" --state "$work/state.xyz" --out "$work/from_state" >/dev/null 2>&1
+expect_code 2 "a run from a state file" check "$work/from_state/run.json"
+
 echo "$((checks - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

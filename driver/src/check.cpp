@@ -47,9 +47,10 @@ std::vector<std::pair<std::string, std::string>> case_keys(const nlohmann::json&
   std::vector<std::pair<std::string, std::string>> keys;
   if (!meta.contains("sweep")) return keys;
   const nlohmann::json& sweep = meta.at("sweep");
-  const std::size_t frequencies = sweep.at("frequencies").size(), c = k / frequencies;
-  if (frequencies == 0 || c >= sweep.at("cases").size())
+  const std::size_t frequencies = sweep.at("frequencies").size();
+  if (frequencies == 0 || k / frequencies >= sweep.at("cases").size())
     throw SceneError("pdem check: point index " + std::to_string(k) + " lies outside meta.sweep's cases");
+  const std::size_t c = k / frequencies;
   for (const auto& pair : sweep.at("cases").at(c).at("keys")) keys.emplace_back(pair.at(0), pair.at(1));
   return keys;
 }
@@ -60,6 +61,9 @@ double three_sigma(double a, double b) { return 3.0 * std::hypot(a, b); }
 }  // namespace
 
 Scene scene_of_result(const nlohmann::json& meta) {
+  if (meta.contains("state"))
+    throw SceneError("pdem check: the result started from the state file " + meta.at("state").dump() +
+                     ", which the result does not hold: only runs from the scene's own grains can be rerun");
   if (!meta.contains("scene_resolved") || !meta.at("scene_resolved").is_object())
     throw SceneError("pdem check: the result has no meta.scene_resolved (written by pdem from schema 1 on)");
   const nlohmann::json& resolved = meta.at("scene_resolved");
@@ -120,31 +124,32 @@ std::vector<FieldCheck> compare_points(std::size_t index, const PointResult& ref
 int check_command(const CheckOptions& options) {
   const nlohmann::json document = read_reference(options.reference);
   const nlohmann::json& meta = document.at("meta");
-  const Scene base = scene_of_result(meta);
   std::vector<SweepPoint> references;
-  try {
-    for (const auto& j : document.at("points")) references.push_back(point_from_json(j));
-  } catch (const nlohmann::json::exception& e) {
-    throw SceneError("pdem check: " + options.reference + ": a point lacks a field or has a wrong one (" +
-                     std::string(e.what()) + ")");
-  }
   std::vector<const SweepPoint*> chosen;
-  if (options.points.empty()) {
-    for (const SweepPoint& p : references) chosen.push_back(&p);
-  } else {
-    for (const std::size_t k : options.points) {
-      const SweepPoint* found = nullptr;
-      for (const SweepPoint& p : references) found = p.index == k ? &p : found;
-      if (found == nullptr) throw SceneError("--points: the reference has no point " + std::to_string(k));
-      chosen.push_back(found);
-    }
-  }
   std::vector<Scene> scenes;
-  for (const SweepPoint* p : chosen) {
-    Scene scene = base;
-    for (const auto& [key, value] : case_keys(meta, p->index)) apply_override(scene, key + "=" + value);
-    check_point_budget(scene, p->result.f);
-    scenes.push_back(scene);
+  // Whatever of the reference is missing or mistyped is bad input (exit 2).
+  try {
+    const Scene base = scene_of_result(meta);
+    for (const auto& j : document.at("points")) references.push_back(point_from_json(j));
+    if (options.points.empty()) {
+      for (const SweepPoint& p : references) chosen.push_back(&p);
+    } else {
+      for (const std::size_t k : options.points) {
+        const SweepPoint* found = nullptr;
+        for (const SweepPoint& p : references) found = p.index == k ? &p : found;
+        if (found == nullptr) throw SceneError("--points: the reference has no point " + std::to_string(k));
+        chosen.push_back(found);
+      }
+    }
+    for (const SweepPoint* p : chosen) {
+      Scene scene = base;
+      for (const auto& [key, value] : case_keys(meta, p->index)) apply_override(scene, key + "=" + value);
+      check_point_budget(scene, p->result.f);
+      scenes.push_back(scene);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw SceneError("pdem check: " + options.reference + ": a field is missing or of the wrong type (" +
+                     std::string(e.what()) + ")");
   }
   std::fprintf(stderr, "pdem check: rerunning %zu point%s of %s\n", chosen.size(), chosen.size() == 1 ? "" : "s",
                options.reference.c_str());

@@ -229,10 +229,12 @@ int run_command(const CommonOptions& o, double frequency, const StateFiles& stat
                      static_cast<long long>(cycles), quantity, change);
       },
       start ? &*start : nullptr, &end);
-  end_folder.write({{end_path.filename().string(), extended_xyz(end)}});
   const std::vector<SweepPoint> points{{{}, r}};
-  const nlohmann::json document = points_document(o, scene, points);
+  nlohmann::json document = points_document(o, scene, points);
+  // A run from a state file is not the scene's own: pdem check refuses it.
+  if (!state.start.empty()) document["meta"]["state"] = state.start;
   write_points(out, "run", document, points);
+  end_folder.write({{end_path.filename().string(), extended_xyz(end)}});
   if (o.json) std::cout << document.dump(2) << "\n";
   else print_points(points);
   return 0;

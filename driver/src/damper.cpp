@@ -36,7 +36,7 @@ double target_time_step(const Scene& s) { return s.run.dt > 0 ? s.run.dt : autom
 void check_settle_budget(const Scene& scene) {
   if (scene.grains.count == 0) return;
   const double target = target_time_step(scene), steps = std::ceil(scene.run.settle_max_time / target);
-  if (steps > static_cast<double>(scene.run.max_steps)) {
+  if (!(steps <= static_cast<double>(scene.run.max_steps))) {  // NaN too
     std::ostringstream s;
     s.precision(3);
     s << "settling may take " << steps << " time steps of " << target << " s (run.settle_max_time = "
@@ -61,7 +61,7 @@ void check_point_budget(const Scene& scene, double frequency) {
     // Velocity Verlet on the enclosure: resolved (and stable, which needs w dt < 2) with w dt and C dt / M below 0.05.
     const Scene::Enclosure& e = scene.enclosure;
     const double rate = std::max(std::sqrt(e.spring / e.mass), e.dashpot / e.mass);
-    if (rate * dt > 0.05) {
+    if (!(rate * dt <= 0.05)) {
       std::ostringstream s;
       s << "scene keys enclosure.mass = " << e.mass << " kg, enclosure.spring = " << e.spring
         << " N/m and enclosure.dashpot = " << e.dashpot << " N s/m give the enclosure a rate of " << rate
@@ -74,7 +74,7 @@ void check_point_budget(const Scene& scene, double frequency) {
   const double settle_steps = scene.grains.count > 0 ? std::ceil(scene.run.settle_max_time / target) : 0.0;
   const double cycles = static_cast<double>(std::max(scene.run.max_cycles, 3 * scene.run.block_cycles));
   const double steps = settle_steps + cycles * steps_per_cycle;
-  if (steps > static_cast<double>(scene.run.max_steps)) {
+  if (!(steps <= static_cast<double>(scene.run.max_steps))) {  // NaN too
     std::ostringstream s;
     s.precision(3);
     s << "the point at " << frequency << " Hz may take " << steps << " time steps of " << dt

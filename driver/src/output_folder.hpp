@@ -30,9 +30,11 @@ class OutputFolder {
 
   // Writes every file under a temporary name that is created exclusively, so
   // that no planted file or symbolic link is ever written through, and
-  // renames them into place only once all are complete. On any failure the
-  // temporary files are removed, the existing files are left as they were,
-  // and std::runtime_error names the file and the cause.
+  // renames them into place only once all are complete. On a failure to
+  // write, the temporary files are removed, the existing files are left as
+  // they were, and std::runtime_error names the file and the cause. (The
+  // renames, within one folder, follow one another: were one of them to fail,
+  // the files renamed before it would stay.)
   void write(const std::vector<OutputFile>& files);
 
   const std::string& path() const { return folder_; }

@@ -1,5 +1,6 @@
 #include "state_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -82,7 +83,8 @@ GrainsState read_extended_xyz(const std::string& path) {
   } catch (const std::exception&) {
     refuse(2, "pdem_floor or Time is not a number");
   }
-  s.grains.reserve(count);
+  // Room for what the file can hold (a grain's line is at least 24 bytes), not what its first line claims.
+  s.grains.reserve(std::min<std::uintmax_t>(count, std::filesystem::file_size(path, error) / 24));
   for (std::size_t k = 0; k < count; ++k) {
     if (!std::getline(in, line)) refuse(k + 3, "the file ends before grain " + std::to_string(k));
     std::istringstream fields(line);

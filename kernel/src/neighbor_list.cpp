@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pdem {
 namespace {
@@ -53,7 +54,8 @@ void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor
   for (std::size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, p.radius[i]);
   // Up to 8 cells a grain (and 4096 for few grains): the cells of a dense
   // bed, whose cell holds about one grain, are never coarsened.
-  const CellGrid grid(box, 2.0 * max_radius + skin, std::max<std::size_t>(4096, 8 * n));
+  const CellGrid grid(box, 2.0 * max_radius + skin,
+                      std::min<std::size_t>(std::max<std::size_t>(4096, 8 * n), std::numeric_limits<int>::max()));
 
   // Counting sort by cell; the particle arrays are then reordered so that each
   // cell's grains are contiguous (memory locality for the force loop).

@@ -157,13 +157,13 @@ void System::check_time_step(double dt) {
   accepted_dt_ = dt;
 }
 
-void System::fail(const std::string& message) {
+void System::fail(const std::string& message, ErrorKind kind) {
   std::ostringstream s;
   s.precision(10);
   s << "step " << steps_ << " (t = " << time_ << " s): " << message;
   failed_ = true;
   failure_ = s.str();
-  throw Error(ErrorKind::unstable, failure_);
+  throw Error(kind, failure_);
 }
 
 void System::rebuild_neighbors() {
@@ -184,10 +184,13 @@ void System::refresh_forces() {
   // Grains placed (add_particle, set_particle) too deep in each other, or at
   // one position, where their normal is 0/0 and the forces NaN.
   const char* placed = "the grains were placed overlapping, or at the same position";
-  if (latest_.overlap_limit_slot >= 0) report_deep_overlap(latest_.overlap_limit_slot, placed);
+  // The host's placement is at fault, not a step: invalid_argument.
+  if (latest_.overlap_limit_slot >= 0)
+    report_deep_overlap(latest_.overlap_limit_slot, placed, ErrorKind::invalid_argument);
   const ParticleArrays& p = particles_;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (!std::isfinite(p.fx[i] + p.fy[i] + p.fz[i])) report_deep_overlap(static_cast<std::int32_t>(i), placed);
+    if (!std::isfinite(p.fx[i] + p.fy[i] + p.fz[i]))
+      report_deep_overlap(static_cast<std::int32_t>(i), placed, ErrorKind::invalid_argument);
   pending_ = {report.sums.velocity, report.sums.acceleration};
   forces_current_ = true;
   if (baseline_pending_) reset_ledger();
@@ -343,7 +346,7 @@ void System::advance(double dt, double floor_height_end, double floor_velocity_e
   if (config_.ledger) book_transfers(dt, report.sums, start, wall_height_start);
 }
 
-void System::report_deep_overlap(std::int32_t slot, const char* cause) {
+void System::report_deep_overlap(std::int32_t slot, const char* cause, ErrorKind kind) {
   std::ostringstream s;
   s.precision(6);
   s << "overlap of grain " << particles_.id[slot] << " with ";
@@ -354,7 +357,7 @@ void System::report_deep_overlap(std::int32_t slot, const char* cause) {
     s << "the " << wall_name(static_cast<Wall>(-1 - deepest.partner)) << " wall";
   s << " is " << deepest.fraction << " of the radius (limit max_overlap_fraction = " << config_.max_overlap_fraction
     << "); " << cause;
-  fail(s.str());
+  fail(s.str(), kind);
 }
 
 System::DeepestOverlap System::deepest_overlap(std::int32_t i) const {

@@ -15,6 +15,7 @@
 #include "pdem/box.hpp"
 #include "pdem/compensated_sum.hpp"
 #include "pdem/contact_law.hpp"
+#include "pdem/error.hpp"
 #include "pdem/force_evaluation.hpp"
 #include "pdem/instruction_set.hpp"
 #include "pdem/ledger.hpp"
@@ -167,9 +168,11 @@ class System {
   };
   DeepestOverlap deepest_overlap(std::int32_t slot) const;
   [[noreturn]] void report_outside(std::int64_t slot);
-  [[noreturn]] void report_deep_overlap(std::int32_t slot, const char* cause);
+  [[noreturn]] void report_deep_overlap(std::int32_t slot, const char* cause,
+                                        ErrorKind kind = ErrorKind::unstable);
   void check_time_step(double dt);
-  [[noreturn]] void fail(const std::string& message);
+  // Marks the system failed (it cannot be stepped again) and throws.
+  [[noreturn]] void fail(const std::string& message, ErrorKind kind = ErrorKind::unstable);
 
   SystemConfig config_;
   InstructionSet instruction_set_;
