@@ -294,15 +294,14 @@ void System::book_transfers(double dt, const ChannelSums& sums, const ForceEvalu
 void System::step(double dt, double floor_height_end, double floor_velocity_end) {
   if (failed_) throw Error(ErrorKind::unstable, "the system failed earlier and cannot be stepped: " + failure_);
   try {
-    advance(dt, floor_height_end, floor_velocity_end);
-  } catch (const std::bad_alloc&) {  // the list build ran out of memory half-way: the state is not a step's
-    failed_ = true;
-    failure_ = "out of memory in a step (the neighbour list)";
-    throw Error(ErrorKind::out_of_memory, failure_);
-  } catch (const std::length_error&) {
-    failed_ = true;
-    failure_ = "out of memory in a step (the neighbour list)";
-    throw Error(ErrorKind::out_of_memory, failure_);
+    reporting_allocation_failures("a step (the neighbour list)",
+                                  [&] { advance(dt, floor_height_end, floor_velocity_end); });
+  } catch (const Error& e) {
+    if (e.kind() == ErrorKind::out_of_memory) {  // the list build stopped half-way: the state is not a step's
+      failed_ = true;
+      failure_ = e.what();
+    }
+    throw;
   }
 }
 
