@@ -178,7 +178,15 @@ void System::refresh_forces() {
   if (forces_current_) return;
   if (failed_) throw Error(ErrorKind::unstable, failure_);
   check_inside_box();
-  if (!neighbors_current_) rebuild_neighbors();
+  if (!neighbors_current_) {
+    try {
+      reporting_allocation_failures("the neighbour list's build", [&] { rebuild_neighbors(); });
+    } catch (const Error& e) {  // the build stopped half-way: the grains' order is not a list's
+      failed_ = true;
+      failure_ = e.what();
+      throw;
+    }
+  }
   PassReport report;
   run_pass(std::isfinite(accepted_dt_) ? accepted_dt_ : 0.0, false, false, report);
   // Grains placed (add_particle, set_particle) too deep in each other, or at
@@ -407,6 +415,10 @@ void System::reset_ledger() {
 
 std::vector<Contact> System::contacts() {
   refresh_forces();
+  return reporting_allocation_failures("contacts", [&] { return touching_pairs(); });
+}
+
+std::vector<Contact> System::touching_pairs() const {
   const ParticleArrays& p = particles_;
   std::vector<Contact> found;
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -11,7 +11,8 @@ enum class ErrorKind {
   invalid_argument,  // a value outside its allowed range, refused before it is used
   unstable,          // a guard fired during a step: non-finite state, deep overlap, grain outside the box
   out_of_memory,     // an allocation failed (the arrays, the cells or the neighbour list); the System is unchanged
-                     // if it happened in add_particle or reserve, and cannot be stepped again if in a step
+                     // if it happened in add_particle, reserve or contacts' result, and cannot be used again
+                     // if in a neighbour-list build (in a step, or the first query after the grains changed)
 };
 
 class Error : public std::runtime_error {

@@ -149,6 +149,7 @@ class System {
   void update_limits();  // after a grain changed: skin, time-step check, lists and forces
   void refresh_forces();  // evaluates forces at the current state if anything changed since
   void rebuild_neighbors();
+  std::vector<Contact> touching_pairs() const;  // contacts() at forces already current
   // The pass at the current floor: drift by dt (or not), forces, kick (or not).
   void run_pass(double dt, bool drift, bool kick, PassReport& report);
   struct DriftBound {
