@@ -23,6 +23,8 @@ add_library(pdem_damper
   src/resonance_run.cpp
   src/resonance_sweep.cpp
   src/commands.cpp
+  src/wall_clock.cpp
+  src/csv_header.cpp
 )
 add_library(pdem::damper ALIAS pdem_damper)
 target_include_directories(pdem_damper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -246,7 +246,9 @@ def figure_2a_scan(out, resonance, model):
 
 def trace_rows(folder):
     with open(folder / "trace.csv") as handle:
-        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(handle)]
+        reader = csv.DictReader(handle)
+        next(reader)  # the units line
+        return [{k: float(v) for k, v in row.items()} for row in reader]
 
 
 def figure_trace(out, folder, panel, f):

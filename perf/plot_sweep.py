@@ -48,7 +48,8 @@ def model_curve(pdem, meta, keys, points, f_min, f_max):
 def main(path, prefix, pdem=None):
     with open(path) as handle:
         document = json.load(handle)
-    meta, points = document["meta"], document["points"]
+    meta = document["meta"]
+    points = [p for p in document["points"] if p.get("error") is None]  # a failed point has no result to plot
     enclosure = meta["enclosure"]
     amplitude = meta["amplitude"]
     grains_mass = meta["grains"] * meta["grain_mass"]

@@ -14,7 +14,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 def main(path, prefix):
     with open(path) as handle:
-        rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(handle)]
+        reader = csv.DictReader(handle)
+        next(reader)  # the units line
+        rows = [{k: float(v) for k, v in row.items()} for row in reader]
     t = [r["t"] for r in rows]
     fig, ax = plt.subplots(figsize=(7, 4.5))
     ax.plot(t, [r["floor"] for r in rows], "k-", lw=1.5, label="floor / ceiling")

@@ -1,5 +1,6 @@
 """A sweep's CSV and JSON agree: same points, same fields, same numbers to
-round-off of the CSV's 17 significant digits. Usage: check_sweep_outputs.py PDEM"""
+round-off of the CSV's 17 significant digits; the CSV's second header line
+gives every column's unit. Usage: check_sweep_outputs.py PDEM SCENE"""
 import csv
 import json
 import math
@@ -14,8 +15,16 @@ with tempfile.TemporaryDirectory() as out:
     with open(f"{out}/sweep.json") as handle:
         points = json.load(handle)["points"]
     with open(f"{out}/sweep.csv") as handle:
-        rows = list(csv.DictReader(handle))
+        reader = csv.DictReader(handle)
+        units = next(reader)
+        rows = list(reader)
 checked = 0
+expected_units = {"index": "-", "enclosure.dashpot": "N s/m", "f": "Hz", "z_amp": "m", "E_coll": "J/cycle",
+                  "ledger_residual": "J", "M_eff": "kg", "dt": "s", "converged": "-", "error": "-"}
+for key, unit in expected_units.items():
+    assert units[key] == unit, (key, units[key], unit)
+assert all(units.values()), [k for k, u in units.items() if not u]
+checked += len(expected_units)
 assert len(rows) == len(points) == 4, (len(rows), len(points))
 for row, point in zip(rows, points):
     assert set(row) == set(point), set(row) ^ set(point)
@@ -24,7 +33,7 @@ for row, point in zip(rows, points):
         if isinstance(value, bool):
             assert text == ("true" if value else "false"), (key, text, value)
         elif value is None:
-            assert text == "nan", (key, text)
+            assert text == ("" if key == "error" else "nan"), (key, text)
         else:
             assert math.isclose(float(text), float(value), rel_tol=1e-15, abs_tol=0.0), (key, text, value)
         checked += 1

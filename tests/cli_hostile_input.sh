@@ -116,6 +116,49 @@ expect 2 "run.max_steps" model zero-restitution "$optimum" --f 15 --set grains.m
 expect 2 "contact.kn" run "$optimum" --set contact.kn=1e20
 expect 2 "enclosure.side" run "$optimum" --set grains.count=20 --set enclosure.side=100
 
+# 11b. The wall-time bound: a run past run.max_wall_time stops as a failed run (exit 1), naming the key, and
+# writes nothing.
+expect 1 "run.max_wall_time" run "$optimum" --set run.max_wall_time=0.5 --set run.max_cycles=10000 \
+  --set run.tolerance=1e-9 --out wall
+expect 1 "run.max_wall_time" sweep "$optimum" --f 10,15 --set run.max_wall_time=0.5 --set run.max_cycles=10000 \
+  --set run.tolerance=1e-9 --out wall
+expect 1 "run.max_wall_time" collide --v0 1 --steps-per-contact 1e5 --set run.max_wall_time=1e-6
+checks=$((checks + 1))
+[ -e wall ] && fail "a run stopped at run.max_wall_time left its output folder"
+expect 2 "run.max_wall_time" run "$optimum" --set run.max_wall_time=-1
+
+# 13a. A sweep point that fails (here a case whose contact is so soft that its automatic time step
+# overlaps the grains too deeply) is named and flagged; the other points are kept and the exit code is 1.
+checks=$((checks + 1))
+err=$(timeout 120 "$pdem" sweep "$optimum" --f 15 --grid contact.kn=4.02e9,1e3 --set grains.count=20 \
+  --set run.max_cycles=15 --out failing 2>&1 >/dev/null)
+code=$?
+[ "$code" -eq 1 ] || fail "a sweep with a failed point exited $code (expected 1): $(tail -c 400 <<<"$err")"
+grep -q "sweep point 1 (f = 15 Hz, contact.kn = 1e3)" <<<"$err" || fail "the failed point is not named: $err"
+python3 - failing <<'PY' || fail "the failed point's outputs"
+import csv, json, sys
+points = json.load(open(sys.argv[1] + "/sweep.json"))["points"]
+assert [p["error"] is None for p in points] == [True, False], points
+assert points[0]["z_amp"] > 0 and points[1]["z_amp"] is None and "contact.kn = 1e3" in points[1]["error"], points
+rows = list(csv.DictReader(open(sys.argv[1] + "/sweep.csv")))[1:]  # after the units line
+assert [r["error"] == "" for r in rows] == [True, False] and rows[1]["z_amp"] == "" and float(rows[0]["z_amp"]) > 0
+PY
+# The same in a resonance sweep: the failed case is named and flagged, the other searched.
+expect 1 "sweep case 1 (contact.kn = 1e3)" sweep "$optimum" --resonance --grid contact.kn=4.02e9,1e3 \
+  --set grains.count=20 --set run.max_cycles=15 --grid-points 3 --df 1 --out failing_resonance
+checks=$((checks + 1))
+python3 - failing_resonance <<'PY' || fail "the failed case's outputs"
+import json, sys
+cases = json.load(open(sys.argv[1] + "/resonance.json"))["cases"]
+assert cases[0]["error"] is None and cases[0]["f_r"] > 0 and "contact.kn = 1e3" in cases[1]["error"], cases
+assert "f_r" not in cases[1]
+PY
+# Every point failed: nothing to write, exit 1.
+expect 1 "every point of the sweep failed" sweep "$optimum" --f 15 --grid contact.kn=1e3 --set grains.count=20 \
+  --out all_failed
+checks=$((checks + 1))
+[ -e all_failed ] && fail "a sweep whose every point failed left an output folder"
+
 # 13. A long key is not echoed in full.
 checks=$((checks + 1))
 long_key=$(printf 'k%.0s' $(seq 5000))

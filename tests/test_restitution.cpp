@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "collision.hpp"
+#include "pdem/error.hpp"
 #include "reference_collision.hpp"
 
 namespace {
@@ -70,23 +71,43 @@ TEST(NormalRestitution, ClampChangesRestitutionAtStrongDamping) {
   EXPECT_GT(std::fabs(with_clamp - without) / without, 0.01);
 }
 
-// The advice a damper run prints: measured at the scene's step against 1/16
-// of it. At the automatic t_c / 25 the restitution error is a few 1e-4. It
-// is one collision's: the error depends on where in a step the contact
-// begins, so a coarser step need not show a larger one.
-TEST(TimeStepAdvice, MeasuresTheErrorOfTheSceneStep) {
+// The advice a damper run prints: measured at the scene's step, the contact
+// starting at 8 phases within it, against 1/16 of the step. The error is
+// made where the force switches on inside a step and falls as dt^1.5 to
+// dt^2: measured 1.9e-3 at the automatic t_c / 25 and 1.0e-2 at 2.5 times
+// that step (AMD EPYC, g++ 12). The bounds allow a factor 2.5 around the
+// measured error and an order of convergence between 1 and 3.
+TEST(TimeStepAdvice, BoundsTheErrorOfTheSceneStepOverImpactPhases) {
   pdem::damper::Scene s;
   const auto automatic = pdem::damper::time_step_advice(s);
   EXPECT_NEAR(automatic.contact_time / automatic.dt, 25.0, 1.0);
-  EXPECT_GT(automatic.e_n_error, 1e-6);
-  EXPECT_LT(automatic.e_n_error, 1e-3);
-  EXPECT_LT(automatic.residual_fraction, 1e-3);
+  EXPECT_GT(automatic.e_n_error, 7.5e-4);
+  EXPECT_LT(automatic.e_n_error, 5e-3);
+  EXPECT_GT(automatic.residual_fraction, 4e-4);
+  EXPECT_LT(automatic.residual_fraction, 3e-3);
   s.run.dt = 2.5 * automatic.dt;
   const auto coarse = pdem::damper::time_step_advice(s);
   EXPECT_EQ(coarse.dt, s.run.dt);
-  EXPECT_GT(coarse.e_n_error, 1e-6);
-  EXPECT_LT(coarse.e_n_error, 5e-3);
+  EXPECT_GT(coarse.e_n_error / automatic.e_n_error, 2.5);
+  EXPECT_LT(coarse.e_n_error / automatic.e_n_error, std::pow(2.5, 3.0));
   EXPECT_GT(coarse.residual_fraction, automatic.residual_fraction);
+}
+
+// A contact that begins inside a step (start_phase) is the same collision:
+// its contact time is counted from its start, and a fine step gives the same
+// restitution whatever the phase: within 1e-5 at t_c / 2000, where the
+// switch-on error, scaled as dt^1.5 from 1.9e-3 at t_c / 25, is about 3e-6.
+TEST(TimeStepAdvice, StartPhaseShiftsOnlyTheContactsStart) {
+  pdem::damper::Scene s;
+  pdem::damper::CollisionSetup setup;
+  setup.steps_per_contact = 2000.0;
+  const auto at_zero = pdem::damper::run_collision(s, setup);
+  setup.start_phase = 0.5;
+  const auto at_half = pdem::damper::run_collision(s, setup);
+  EXPECT_NEAR(at_half.e_n, at_zero.e_n, 1e-5);
+  EXPECT_NEAR(at_half.t_contact, at_zero.t_contact, 2.0 * at_zero.dt);
+  setup.start_phase = 1.0;
+  EXPECT_THROW(pdem::damper::run_collision(s, setup), pdem::Error);
 }
 
 }  // namespace

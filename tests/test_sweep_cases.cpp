@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "csv_header.hpp"
 #include "damper.hpp"
 #include "output.hpp"
 #include "scene.hpp"
@@ -167,7 +168,7 @@ TEST(Shards, ComputeEachPointExactlyAsTheWholeSweep) {
 }
 
 TEST(PointOutput, JsonReadsBackToTheSameNumbersAndTheCsvStartsWithIndexAndKeys) {
-  pdem::damper::SweepPoint point{{{"enclosure.dashpot", "1e1"}}, {}, 7};
+  pdem::damper::SweepPoint point{{{"enclosure.dashpot", "1e1"}}, {}, 7, {}};
   point.result.f = 12.5;
   point.result.z_amp = 0.1 + 0.2;  // not a short decimal
   point.result.cycles = 40;
@@ -185,7 +186,41 @@ TEST(PointOutput, JsonReadsBackToTheSameNumbersAndTheCsvStartsWithIndexAndKeys) 
   EXPECT_EQ(pdem::damper::point_json(point)["enclosure.dashpot"], 10.0);
   const std::string csv = pdem::damper::points_csv({point});
   EXPECT_EQ(csv.substr(0, csv.find(",f,") + 3), "index,enclosure.dashpot,f,");
-  EXPECT_EQ(csv.substr(csv.find('\n') + 1, 14), "7,1e1,12.5,0.3");
+  const std::size_t units = csv.find('\n') + 1, row = csv.find('\n', units) + 1;
+  EXPECT_EQ(csv.substr(units, 20), "-,N s/m,Hz,m,m,-,-,J");  // the second header line: each column's unit
+  EXPECT_EQ(csv.substr(row, 14), "7,1e1,12.5,0.3");
+  EXPECT_EQ(csv.back(), '\n');
+  EXPECT_EQ(csv[csv.size() - 2], ',');  // the last column, error, empty for a measured point
+}
+
+// A failed point: its frequency and its error, nothing measured; the error
+// is quoted in CSV where it holds commas or quotes.
+TEST(PointOutput, AFailedPointHoldsItsErrorAndNoResult) {
+  pdem::damper::SweepPoint point{{{"contact.kn", "1e3"}}, {}, 3, "sweep point 3 (f = 15 Hz, contact.kn = 1e3): \"deep\""};
+  point.result.f = 15.0;
+  point.result.z_amp = 0.1;  // not measured: must not be written
+  const nlohmann::json j = pdem::damper::point_json(point);
+  EXPECT_EQ(j["f"], 15.0);
+  EXPECT_TRUE(j["z_amp"].is_null());
+  EXPECT_TRUE(j["converged"].is_null());
+  EXPECT_EQ(j["error"], point.error);
+  const pdem::damper::SweepPoint back = pdem::damper::point_from_json(nlohmann::json::parse(j.dump()));
+  EXPECT_EQ(back.error, point.error);
+  EXPECT_EQ(back.result.f, 15.0);
+  EXPECT_EQ(back.result.z_amp, 0.0);
+  const std::string csv = pdem::damper::points_csv({point});
+  const std::string row = csv.substr(csv.find('\n', csv.find('\n') + 1) + 1);
+  EXPECT_EQ(row.substr(0, 13), "3,1e3,15,,,,,");
+  EXPECT_NE(row.find(",\"sweep point 3 (f = 15 Hz, contact.kn = 1e3): \"\"deep\"\"\"\n"), std::string::npos) << row;
+}
+
+// Every column any CSV writes has its unit; a new one without it is an error.
+TEST(PointOutput, EveryFieldHasAUnit) {
+  EXPECT_EQ(pdem::damper::field_unit("E_coll"), "J/cycle");
+  EXPECT_EQ(pdem::damper::field_unit("enclosure.height"), "m");
+  EXPECT_EQ(pdem::damper::field_unit("contact.gamma_n"), "kg m^-1/2 s^-1");
+  EXPECT_THROW(pdem::damper::field_unit("no_such_field"), std::logic_error);
+  EXPECT_THROW(pdem::damper::field_unit("grains.no_such_key"), pdem::damper::SceneError);
 }
 
 // Fig. 4: m_p = 0.227 kg over N grains of the paper's steel (8028 kg/m^3):

@@ -131,13 +131,19 @@ int check_command(const CheckOptions& options) {
   try {
     const Scene base = scene_of_result(meta);
     for (const auto& j : document.at("points")) references.push_back(point_from_json(j));
+    // A point that failed in the reference has no result to compare with.
     if (options.points.empty()) {
-      for (const SweepPoint& p : references) chosen.push_back(&p);
+      for (const SweepPoint& p : references)
+        if (p.error.empty()) chosen.push_back(&p);
+        else std::fprintf(stderr, "pdem check: point %zu failed in the reference and is not rerun\n", p.index);
+      if (chosen.empty()) throw SceneError("pdem check: every point of " + options.reference + " failed: nothing to compare");
     } else {
       for (const std::size_t k : options.points) {
         const SweepPoint* found = nullptr;
         for (const SweepPoint& p : references) found = p.index == k ? &p : found;
         if (found == nullptr) throw SceneError("--points: the reference has no point " + std::to_string(k));
+        if (!found->error.empty())
+          throw SceneError("--points: point " + std::to_string(k) + " failed in the reference: nothing to compare");
         chosen.push_back(found);
       }
     }

@@ -7,6 +7,7 @@
 #include "pdem/error.hpp"
 #include "pdem/hertz.hpp"
 #include "pdem/system.hpp"
+#include "wall_clock.hpp"
 
 namespace pdem::damper {
 namespace {
@@ -29,6 +30,8 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
     throw pdem::Error(ErrorKind::invalid_argument, "--vt, --w1 and --w2 must be finite");
   if (!(setup.steps_per_contact >= 10.0))
     throw pdem::Error(ErrorKind::invalid_argument, "--steps-per-contact must be >= 10");
+  if (!(setup.start_phase >= 0.0 && setup.start_phase < 1.0))
+    throw pdem::Error(ErrorKind::invalid_argument, "the collision's start phase must be in [0, 1)");
 
   const double radius = 0.5 * scene.grain_diameter();
   const double mass = scene.grain_mass();
@@ -42,29 +45,30 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
 
   const double centre = 20.0 * radius;
   const double effective_mass = setup.wall ? mass : 0.5 * mass;
-  // Both bodies start exactly touching (zero overlap), so the collision starts at t = 0.
+  const double contact_time = hertz_contact_time(effective_mass, config.contact.kn, setup.normal_speed);
+  const double dt = scene.run.dt > 0.0 ? scene.run.dt : contact_time / setup.steps_per_contact;
+  // The bodies start this far apart, so that the contact begins at t_start
+  // (t = 0, exactly touching, when start_phase is 0).
+  const double t_start = setup.start_phase * dt, gap = setup.normal_speed * t_start;
   ParticleState first;
   first.radius = radius;
   first.mass = mass;
   if (setup.wall) {
-    first.position = {centre, centre, radius};
+    first.position = {centre, centre, radius + gap};
     first.velocity = {setup.tangential_speed, 0.0, -setup.normal_speed};
   } else {
-    first.position = {centre, centre, centre + radius};
+    first.position = {centre, centre, centre + radius + 0.5 * gap};
     first.velocity = {0.5 * setup.tangential_speed, 0.0, -0.5 * setup.normal_speed};
   }
   first.angular_velocity = {0.0, setup.spin_1, 0.0};
   system.add_particle(first);
   if (!setup.wall) {
     ParticleState second = first;
-    second.position = {centre, centre, centre - radius};
+    second.position = {centre, centre, centre - radius - 0.5 * gap};
     second.velocity = {-0.5 * setup.tangential_speed, 0.0, 0.5 * setup.normal_speed};
     second.angular_velocity = {0.0, setup.spin_2, 0.0};
     system.add_particle(second);
   }
-
-  const double contact_time = hertz_contact_time(effective_mass, config.contact.kn, setup.normal_speed);
-  const double dt = scene.run.dt > 0.0 ? scene.run.dt : contact_time / setup.steps_per_contact;
 
   // Normal overlap and the tangential velocity of the contact point (x), sphere 1 relative to the other body.
   auto overlap = [&] {
@@ -130,6 +134,7 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
       t_end = system.time() - dt * (-current) / (previous - current);
       break;
     }
+    if (steps % 4096 == 0) check_wall_time(scene.run.max_wall_time);
     if (steps > max_steps) {
       std::ostringstream s;
       s << "the bodies did not separate within " << max_steps << " steps (200 elastic contact times)";
@@ -145,7 +150,7 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
   r.e_t = r.vt_in != 0.0 ? -r.vt_out / r.vt_in : std::numeric_limits<double>::quiet_NaN();
   r.w_out = out.angular_velocity.y;
   r.w2_out = setup.wall ? std::numeric_limits<double>::quiet_NaN() : system.particle(1).angular_velocity.y;
-  r.t_contact = t_end;
+  r.t_contact = t_end - t_start;
   r.a_max = largest;
   r.E_coll = ledger.collision_grain + ledger.collision_wall;
   r.E_fric = ledger.friction_grain + ledger.friction_wall;
@@ -162,8 +167,14 @@ TimeStepAdvice time_step_advice(const Scene& scene) {
   Scene fine = scene;
   fine.run.dt = at_step.dt / 16.0;
   const CollisionResult reference = run_collision(fine, head_on);
-  return {at_step.dt, at_step.t_contact, at_step.e_n, std::abs(at_step.e_n - reference.e_n),
-          std::abs(at_step.ledger_residual) / at_step.E_in};
+  TimeStepAdvice advice{at_step.dt, at_step.t_contact, at_step.e_n, 0.0, 0.0};
+  for (int k = 0; k < advice_phases; ++k) {
+    head_on.start_phase = static_cast<double>(k) / advice_phases;
+    const CollisionResult r = k == 0 ? at_step : run_collision(scene, head_on);
+    advice.e_n_error = std::max(advice.e_n_error, std::abs(r.e_n - reference.e_n));
+    advice.residual_fraction = std::max(advice.residual_fraction, std::abs(r.ledger_residual) / r.E_in);
+  }
+  return advice;
 }
 
 }  // namespace pdem::damper

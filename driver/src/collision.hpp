@@ -19,6 +19,11 @@ struct CollisionSetup {
   // Time step as a fraction of the elastic Hertz contact time (used when the
   // scene's run.dt is "auto").
   double steps_per_contact = 10000.0;
+  // Where within a time step the contact begins, as a fraction in [0, 1):
+  // the bodies start normal_speed * start_phase * dt apart. In a bed, contacts
+  // begin at any phase, and the error of the step where the force switches on
+  // depends on it.
+  double start_phase = 0.0;
 };
 
 struct CollisionResult {
@@ -27,7 +32,7 @@ struct CollisionResult {
   double vt_in, vt_out; // tangential velocity of the contact point (sphere 1 relative to 2 or to the wall), m/s
   double w_out;         // spin of sphere 1 about y after the collision, rad/s
   double w2_out;        // spin of sphere 2 about y after the collision, rad/s (NaN for a wall)
-  double t_contact;     // time with positive overlap, s
+  double t_contact;     // time with positive overlap, s (from the contact's start)
   double a_max;         // largest overlap, m
   double E_coll, E_fric;  // dissipated, J
   double E_in;          // kinetic energy before, J
@@ -40,14 +45,16 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup);
 
 // The time-step advice a damper run prints first (DESIGN.md): a head-on
 // collision of two of the scene's grains at 1 m/s with its contact law, run
-// at the scene's time step (run.dt, or the automatic t_c / 25) and at 1/16 of
-// it, measured now rather than read from a table.
+// at the scene's time step (run.dt, or the automatic t_c / 25) starting at
+// advice_phases phases within the step, against one at 1/16 of the step;
+// the largest errors over the phases, measured now rather than read from a table.
+inline constexpr int advice_phases = 8;
 struct TimeStepAdvice {
   double dt;                 // s, the scene's step for the grains
   double contact_time;       // s, the collision's
   double e_n;                // its normal restitution at dt
-  double e_n_error;          // |e_n(dt) - e_n(dt / 16)|
-  double residual_fraction;  // |ledger residual| / kinetic energy in, at dt
+  double e_n_error;          // the largest |e_n(dt) - e_n(dt / 16)| over the phases
+  double residual_fraction;  // the largest |ledger residual| / kinetic energy in, at dt, over the phases
 };
 TimeStepAdvice time_step_advice(const Scene& scene);
 

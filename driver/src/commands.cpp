@@ -25,6 +25,7 @@
 #include "output_folder.hpp"
 #include "parallel_for.hpp"
 #include "resonance_run.hpp"
+#include "csv_header.hpp"
 #include "resonance_sweep.hpp"
 #include "pdem/instruction_set.hpp"
 #include "scene.hpp"
@@ -118,8 +119,9 @@ void print_time_step_advice(const Scene& scene) {
   }
   std::fprintf(stderr,
                "pdem: time step %.3g s = t_c / %.3g: a head-on collision of two grains at 1 m/s has e_n = %.6f, "
-               "%.2g from its value at dt / 16 (one impact phase), and a ledger residual of %.2g of its energy\n",
-               a.dt, a.contact_time / a.dt, a.e_n, a.e_n_error, a.residual_fraction);
+               "up to %.2g from its value at dt / 16 and a ledger residual of up to %.2g of its energy (over %d phases of "
+               "the step where the contact begins)\n",
+               a.dt, a.contact_time / a.dt, a.e_n, a.e_n_error, a.residual_fraction, advice_phases);
 }
 
 // One point's kernel threads from run.threads (0: all cores).
@@ -143,6 +145,10 @@ void print_points(const std::vector<SweepPoint>& points) {
     const PointResult& r = p.result;
     std::string grid;
     for (const auto& [k, v] : p.grid) grid += " " + k + "=" + v;
+    if (!p.error.empty()) {
+      std::printf("%10.4g   failed (see error in the output)%s\n", r.f, grid.c_str());
+      continue;
+    }
     std::printf("%10.4g %12.6g %12.6g %9.4f %5lld%s %10.4g %10.4g %10.4g %10.4g %10.3g%s\n", r.f, r.z_amp,
                 r.z_amp_empty, r.z_amp / r.z_amp_empty, static_cast<long long>(r.cycles), r.converged ? "  " : " !",
                 r.E_coll, r.E_fric, r.E_dashpot, r.W_base, r.ledger_residual, grid.c_str());
@@ -163,10 +169,31 @@ std::vector<SweepPoint> sweep_with_progress(const std::vector<SweepCase>& cases,
   return run_sweep(cases, f, threads, shard, [&](std::size_t done, std::size_t total, const SweepPoint& p) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const double left = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
+    if (!p.error.empty()) {
+      std::fprintf(stderr, "pdem: [%zu/%zu] f = %g Hz failed: %s; about %s left\n", done, total, p.result.f,
+                   p.error.c_str(), format_duration(left).c_str());
+      return;
+    }
     std::fprintf(stderr, "pdem: [%zu/%zu] f = %g Hz: z_amp = %.5g m after %lld cycles%s; about %s left\n", done,
                  total, p.result.f, p.result.z_amp, static_cast<long long>(p.result.cycles),
                  p.result.converged ? "" : " (not converged)", format_duration(left).c_str());
   });
+}
+
+// A sweep's outcome: 0 if every point was measured; 1 if some failed (each
+// named on stderr; the others are written, the failed ones flagged). If every
+// point failed there is nothing to write: the first failure is thrown.
+int sweep_outcome(const std::vector<SweepPoint>& points) {
+  std::size_t failed = 0;
+  for (const SweepPoint& p : points) failed += !p.error.empty();
+  if (failed == 0) return 0;
+  if (failed == points.size())
+    for (const SweepPoint& p : points) throw std::runtime_error("every point of the sweep failed; the first: " + p.error);
+  for (const SweepPoint& p : points)
+    if (!p.error.empty()) std::fprintf(stderr, "pdem: error: %s\n", p.error.c_str());
+  std::fprintf(stderr, "pdem: %zu of %zu points failed; the others are written, the failed ones with their error\n",
+               failed, points.size());
+  return 1;
 }
 
 std::vector<std::string> points_files(const std::string& name) { return {name + ".csv", name + ".json"}; }
@@ -229,7 +256,7 @@ int run_command(const CommonOptions& o, double frequency, const StateFiles& stat
                      static_cast<long long>(cycles), quantity, change);
       },
       start ? &*start : nullptr, &end);
-  const std::vector<SweepPoint> points{{{}, r}};
+  const std::vector<SweepPoint> points{{{}, r, 0, {}}};
   nlohmann::json document = points_document(o, scene, points);
   // A run from a state file is not the scene's own: pdem check refuses it.
   if (!state.start.empty()) document["meta"]["state"] = state.start;
@@ -261,15 +288,29 @@ int resonance_sweep_command(const CommonOptions& o, const SweepOptions& options,
   document["cases"] = run_resonance_sweep(cases, resonance, shard, [&](std::size_t done, std::size_t total,
                                                                        const nlohmann::json& c) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (!c.at("error").is_null()) {
+      std::fprintf(stderr, "pdem: [%zu/%zu] failed: %s\n", done, total, c.at("error").get<std::string>().c_str());
+      return;
+    }
     std::fprintf(stderr, "pdem: [%zu/%zu] case %zu: f_r = %.5g Hz, z_r = %.5g m from %zu points; about %s left\n", done,
                  total, c.at("index").get<std::size_t>(), c.at("f_r").get<double>(), c.at("z_r").get<double>(),
                  c.at("evaluations").get<std::size_t>(),
                  format_duration(elapsed / static_cast<double>(done) * static_cast<double>(total - done)).c_str());
   });
+  std::size_t failed = 0;
+  for (const nlohmann::json& c : document["cases"]) failed += c.at("error").is_null() ? 0 : 1;
+  if (failed > 0 && failed == document["cases"].size())
+    throw std::runtime_error("every case of the sweep failed; the first: " +
+                             document["cases"].front().at("error").get<std::string>());
   out.write({{"resonance.csv", resonance_csv(document)}, {"resonance.json", document.dump(2) + "\n"}});
   if (o.json) std::cout << document.dump(2) << "\n";
   else std::cout << resonance_csv(document);
-  return 0;
+  for (const nlohmann::json& c : document["cases"])
+    if (!c.at("error").is_null()) std::fprintf(stderr, "pdem: error: %s\n", c.at("error").get<std::string>().c_str());
+  if (failed > 0)
+    std::fprintf(stderr, "pdem: %zu of %zu cases failed; the others are written, the failed ones with their error\n",
+                 failed, document["cases"].size());
+  return failed > 0 ? 1 : 0;
 }
 
 }  // namespace
@@ -292,6 +333,7 @@ int sweep_command(const CommonOptions& o, const SweepOptions& options) {
   OutputFolder out(o.out, points_files("sweep"));
   const int threads = sweep_threads(options.threads, scene);
   const std::vector<SweepPoint> points = sweep_with_progress(cases, f, threads, shard);
+  const int outcome = sweep_outcome(points);
   nlohmann::json document = points_document(o, scene, points);
   document["meta"]["threads"]["points"] = threads;
   document["meta"]["sweep"] = sweep_meta(f, grid, zip, cases);
@@ -303,7 +345,7 @@ int sweep_command(const CommonOptions& o, const SweepOptions& options) {
   }
   if (o.json) std::cout << document.dump(2) << "\n";
   else print_points(points);
-  return 0;
+  return outcome;
 }
 
 int merge_command(const std::vector<std::string>& folders, const std::string& out) {
@@ -362,7 +404,7 @@ int sdof_model(const CommonOptions& o, const Scene& s, const std::vector<double>
   OutputFolder out(o.out, {"model.csv", "model.json"});
   const double grains = static_cast<double>(s.grains.count) * s.grain_mass();
   nlohmann::json rows = nlohmann::json::array();
-  std::string csv = "f,ratio_empty,z_amp_empty,ratio_mass_corrected,z_amp_mass_corrected\n";
+  std::string csv = csv_header({"f", "ratio_empty", "z_amp_empty", "ratio_mass_corrected", "z_amp_mass_corrected"});
   for (const double x : f) {
     const double empty = sdof_amplitude_ratio(s.enclosure.mass, s.enclosure.spring, s.enclosure.dashpot, x);
     const double corrected = sdof_amplitude_ratio(s.enclosure.mass + grains, s.enclosure.spring, s.enclosure.dashpot, x);
@@ -485,6 +527,7 @@ int demo_command(const std::string& out, int threads) {
   std::fflush(stdout);
   const std::vector<double> f{10, 12, 13, 14, 15, 16, 17, 19};
   const std::vector<SweepPoint> points = sweep_with_progress(sweep_cases(scene, {}, {}), f, threads, {});
+  const int outcome = sweep_outcome(points);
   write_points(output, "sweep", points_document(o, scene, points), points);
   plot("plot_sweep.py", {folder + "/sweep.json", folder + "/sweep", own_executable()});
 
@@ -492,6 +535,10 @@ int demo_command(const std::string& out, int threads) {
   double peak_dem = 0, peak_empty = 0;
   for (const SweepPoint& p : points) {
     const PointResult& r = p.result;
+    if (!p.error.empty()) {
+      std::printf("%8.4g   failed\n", r.f);
+      continue;
+    }
     std::printf("%8.4g %14.4f %18.4f %13.2fx%s\n", r.f, 1e3 * r.z_amp, 1e3 * r.z_amp_empty, r.z_amp_empty / r.z_amp,
                 r.converged ? "" : "  (not converged)");
     peak_dem = std::max(peak_dem, r.z_amp);
@@ -505,7 +552,7 @@ int demo_command(const std::string& out, int threads) {
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::printf("wrote %s/sweep.csv, sweep.json and plots; the demo took %s\n", folder.c_str(),
               format_duration(took).c_str());
-  return 0;
+  return outcome;
 }
 
 }  // namespace pdem::damper

@@ -8,6 +8,7 @@
 
 #include "linear_oscillator.hpp"
 #include "portable_random.hpp"
+#include "wall_clock.hpp"
 #include "pdem/hertz.hpp"
 
 namespace pdem::damper {
@@ -191,6 +192,7 @@ SettleResult Damper::settle() {
     for (std::int64_t k = 1; k <= max_steps; ++k) {
       system_.step(dt, z_, 0.0);
       if (k % check_every == 0) {
+        check_wall_time(scene_.run.max_wall_time);
         const EnergyLedger e = system_.ledger();
         r.kinetic_per_grain = (e.kinetic_translational + e.kinetic_rotational) / static_cast<double>(count);
         r.time = static_cast<double>(k) * dt;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sdof.hpp"
+#include "wall_clock.hpp"
 
 namespace pdem::damper {
 namespace {
@@ -58,6 +59,7 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
     return Statistics{m, count > 1 ? std::sqrt(squares / (count - 1) / count) : 0.0};
   };
   while (static_cast<std::int64_t>(cycles.size()) < max_cycles) {
+    check_wall_time(scene.run.max_wall_time);
     double z_min = damper.enclosure_height(), z_max = z_min;
     double force_cos = 0, force_sin = 0;
     for (std::int64_t s = 0; s < damper.steps_per_cycle(); ++s) {

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "csv_header.hpp"
+
 namespace pdem::damper {
 
 nlohmann::json model_point_json(const ZeroRestitutionPoint& p) {
@@ -23,8 +25,8 @@ nlohmann::json model_point_json(const ZeroRestitutionPoint& p) {
 
 std::string model_points_csv(const std::vector<ZeroRestitutionPoint>& points) {
   std::ostringstream s;
-  s << "f,z_amp,z_amp_cycle_mean,E_imp,E_dashpot,W_base,stored_change,energy_residual,impacts_floor,"
-       "impacts_ceiling,period,cycles,transient_cycles\n";
+  s << csv_header({"f", "z_amp", "z_amp_cycle_mean", "E_imp", "E_dashpot", "W_base", "stored_change",
+                   "energy_residual", "impacts_floor", "impacts_ceiling", "period", "cycles", "transient_cycles"});
   for (const ZeroRestitutionPoint& p : points) {
     char line[512];
     std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%lld,%lld\n", p.f,

@@ -3,8 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <string_view>
 #include <type_traits>
 #include <variant>
+
+#include "csv_header.hpp"
 
 namespace pdem::damper {
 namespace {
@@ -66,16 +69,20 @@ nlohmann::json point_json(const SweepPoint& point) {
   for (const auto& [key, value] : point.grid) j[key] = nlohmann::json::parse(value, nullptr, false).is_discarded()
                                                             ? nlohmann::json(value)
                                                             : nlohmann::json::parse(value);
+  const bool failed = !point.error.empty();
   for (const Column& c : columns())
     std::visit(
         [&](auto field) {
           const auto v = point.result.*field;
-          if constexpr (std::is_same_v<decltype(v), const double>)
+          if (failed && std::string_view(c.name) != "f")
+            j[c.name] = nullptr;  // not measured
+          else if constexpr (std::is_same_v<decltype(v), const double>)
             j[c.name] = std::isfinite(v) ? nlohmann::json(v) : nullptr;
           else
             j[c.name] = v;
         },
         c.field);
+  j["error"] = failed ? nlohmann::json(point.error) : nlohmann::json(nullptr);
   return j;
 }
 
@@ -93,7 +100,8 @@ nlohmann::json resolved_scene_json(const Scene& s) {
           {"run", {{"dt", s.run.dt > 0.0 ? nlohmann::json(s.run.dt) : nlohmann::json("auto")},
                    {"settle_energy", s.run.settle_energy}, {"settle_max_time", s.run.settle_max_time},
                    {"tolerance", s.run.tolerance}, {"block_cycles", s.run.block_cycles},
-                   {"max_cycles", s.run.max_cycles}, {"max_steps", s.run.max_steps}, {"ledger", s.run.ledger},
+                   {"max_cycles", s.run.max_cycles}, {"max_steps", s.run.max_steps},
+                   {"max_wall_time", s.run.max_wall_time}, {"ledger", s.run.ledger},
                    {"threads", s.run.threads}, {"instruction_set", s.run.instruction_set}}}};
 }
 
@@ -108,6 +116,13 @@ nlohmann::json grains_json(const Scene& scene) {
 SweepPoint point_from_json(const nlohmann::json& j) {
   SweepPoint point;
   point.index = j.at("index").get<std::size_t>();
+  // A failed point holds only its frequency. (Results written before the
+  // field existed have no "error": measured points.)
+  if (j.contains("error") && !j.at("error").is_null()) {
+    point.error = j.at("error").get<std::string>();
+    point.result.f = j.at("f").get<double>();
+    return point;
+  }
   for (const Column& c : columns())
     std::visit(
         [&](auto field) {
@@ -122,13 +137,15 @@ SweepPoint point_from_json(const nlohmann::json& j) {
 }
 
 std::string points_csv(const std::vector<SweepPoint>& points) {
-  std::ostringstream s;
-  s << "index";
+  std::vector<std::string> names{"index"};
   if (!points.empty())
-    for (const auto& [key, value] : points.front().grid) s << "," << key;
-  for (const Column& c : columns()) s << "," << c.name;
-  s << "\n";
+    for (const auto& [key, value] : points.front().grid) names.push_back(key);
+  for (const Column& c : columns()) names.push_back(c.name);
+  names.push_back("error");
+  std::ostringstream s;
+  s << csv_header(names);
   for (const SweepPoint& p : points) {
+    const bool failed = !p.error.empty();
     s << p.index;
     for (const auto& [key, value] : p.grid) s << "," << value;
     for (const Column& c : columns())
@@ -136,12 +153,13 @@ std::string points_csv(const std::vector<SweepPoint>& points) {
           [&](auto field) {
             const auto v = p.result.*field;
             s << ",";
+            if (failed && std::string_view(c.name) != "f") return;  // not measured: an empty field
             if constexpr (std::is_same_v<decltype(v), const double>) s << format_number(v);
             else if constexpr (std::is_same_v<decltype(v), const bool>) s << (v ? "true" : "false");
             else s << v;
           },
           c.field);
-    s << "\n";
+    s << "," << (failed ? csv_text(p.error) : std::string()) << "\n";
   }
   return s.str();
 }

@@ -17,6 +17,9 @@ struct SweepPoint {
   std::vector<std::pair<std::string, std::string>> grid;
   PointResult result;
   std::size_t index = 0;
+  // Empty for a measured point; for a point whose run failed (an
+  // instability), why, and then result holds only f.
+  std::string error;
 };
 
 // meta.schema_version of every JSON document: raised when a field changes

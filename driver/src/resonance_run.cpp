@@ -99,8 +99,9 @@ nlohmann::json resonance_json(const SceneResonance& r) {
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.points[a].f < s.points[b].f; });
   auto fields = [&](std::size_t k) {
     if (r.model_device) return model_point_json(r.model_points[k]);
-    nlohmann::json point = point_json(SweepPoint{{}, r.dem_points[k]});
+    nlohmann::json point = point_json(SweepPoint{{}, r.dem_points[k], 0, {}});
     point.erase("index");  // a sweep's numbering, meaningless here
+    point.erase("error");  // a search's point does not fail alone: a failure ends the search
     return point;
   };
   nlohmann::json points = nlohmann::json::array();

@@ -5,6 +5,9 @@
 #include <set>
 #include <sstream>
 
+#include "csv_header.hpp"
+#include "pdem/error.hpp"
+
 namespace pdem::damper {
 
 nlohmann::json run_resonance_sweep(const std::vector<SweepCase>& cases, const ResonanceOptions& options,
@@ -14,7 +17,20 @@ nlohmann::json run_resonance_sweep(const std::vector<SweepCase>& cases, const Re
     if (shard.holds(c)) mine.push_back(c);
   nlohmann::json out = nlohmann::json::array();
   for (const std::size_t c : mine) {
-    nlohmann::json j = resonance_json(scene_resonance(cases[c].scene, options));
+    nlohmann::json j;
+    try {
+      j = resonance_json(scene_resonance(cases[c].scene, options));
+      j["error"] = nullptr;
+    } catch (const pdem::Error& e) {
+      // A failed run fails its case alone; bad input (and anything else) ends the sweep.
+      if (e.kind() == ErrorKind::invalid_argument) throw;
+      std::ostringstream name;
+      name << "sweep case " << c << " (";
+      for (std::size_t k = 0; k < cases[c].keys.size(); ++k)
+        name << (k ? ", " : "") << cases[c].keys[k].first << " = " << cases[c].keys[k].second;
+      name << "): " << e.what();
+      j = {{"error", name.str()}};
+    }
     j["index"] = c;
     for (const auto& [key, value] : cases[c].keys) {
       const nlohmann::json parsed = nlohmann::json::parse(value, nullptr, false);
@@ -35,13 +51,20 @@ std::string resonance_csv(const nlohmann::json& document) {
     for (const auto& [key, value] : written.at(cases.front().at("index").get<std::size_t>()).at("keys").items())
       keys.push_back(value.at(0).get<std::string>());
     const std::set<std::string> skip(keys.begin(), keys.end());
-    for (const auto& [name, value] : cases.front().items())
+    // The fields of a searched case (a failed one holds only its error).
+    const nlohmann::json* searched = &cases.front();
+    for (const nlohmann::json& c : cases)
+      if (c.contains("f_r")) {
+        searched = &c;
+        break;
+      }
+    for (const auto& [name, value] : searched->items())
       if (name != "points" && name != "index" && !skip.contains(name) && !value.is_structured()) fields.push_back(name);
   }
-  s << "index";
-  for (const auto& k : keys) s << "," << k;
-  for (const auto& f : fields) s << "," << f;
-  s << "\n";
+  std::vector<std::string> names{"index"};
+  names.insert(names.end(), keys.begin(), keys.end());
+  names.insert(names.end(), fields.begin(), fields.end());
+  s << csv_header(names);
   for (const nlohmann::json& c : cases) {
     const std::size_t index = c.at("index").get<std::size_t>();
     s << index;
@@ -55,8 +78,8 @@ std::string resonance_csv(const nlohmann::json& document) {
         char b[32];
         std::snprintf(b, sizeof b, "%.17g", v.get<double>());
         s << b;
-      } else if (v.is_string()) s << '"' << v.get<std::string>() << '"';
-      else s << "nan";
+      } else if (v.is_string()) s << csv_text(v.get<std::string>());
+      else if (f != "error") s << "nan";  // null, or not searched; a searched case's error is empty
     }
     s << "\n";
   }

@@ -19,6 +19,7 @@ enum class ValueType { real, integer, boolean, choice, real_or_auto };
 
 struct KeyDefinition {
   std::string name;  // "section.key"
+  std::string unit;  // as docs/scene.md writes it; "-" for a pure number, a count, a flag or a choice
   ValueType type;
   double low, high;  // allowed range (real, integer)
   bool low_open;
@@ -40,64 +41,68 @@ struct KeyDefinition {
     else s << "a number in ";
     s << (low_open ? "(" : "[") << low << ", ";
     if (std::isinf(high)) s << "inf)"; else s << high << "]";
+    if (unit != "-") s << " " << unit;
     return s.str();
   }
 };
 
-KeyDefinition real(std::string name, double low, double high, bool low_open, std::function<void(Scene&, double)> set) {
-  return {std::move(name), ValueType::real, low, high, low_open, {}, std::move(set), {}};
+KeyDefinition real(std::string name, std::string unit, double low, double high, bool low_open,
+                   std::function<void(Scene&, double)> set) {
+  return {std::move(name), std::move(unit), ValueType::real, low, high, low_open, {}, std::move(set), {}};
 }
-KeyDefinition integer(std::string name, double low, double high, std::function<void(Scene&, double)> set) {
-  return {std::move(name), ValueType::integer, low, high, false, {}, std::move(set), {}};
+KeyDefinition integer(std::string name, std::string unit, double low, double high,
+                      std::function<void(Scene&, double)> set) {
+  return {std::move(name), std::move(unit), ValueType::integer, low, high, false, {}, std::move(set), {}};
 }
-KeyDefinition boolean(std::string name, std::function<void(Scene&, double)> set) {
-  return {std::move(name), ValueType::boolean, 0, 1, false, {}, std::move(set), {}};
+KeyDefinition boolean(std::string name, std::string unit, std::function<void(Scene&, double)> set) {
+  return {std::move(name), std::move(unit), ValueType::boolean, 0, 1, false, {}, std::move(set), {}};
 }
-KeyDefinition choice(std::string name, std::vector<std::string> choices,
+KeyDefinition choice(std::string name, std::string unit, std::vector<std::string> choices,
                      std::function<void(Scene&, const std::string&)> set) {
-  return {std::move(name), ValueType::choice, 0, 0, false, std::move(choices), {}, std::move(set)};
+  return {std::move(name), std::move(unit), ValueType::choice, 0, 0, false, std::move(choices), {}, std::move(set)};
 }
 
 const std::vector<KeyDefinition>& definitions() {
   static const std::vector<KeyDefinition> keys = {
-      integer("grains.count", 0, 10000000, [](Scene& s, double v) { s.grains.count = static_cast<std::int64_t>(v); }),
-      real("grains.diameter", 1e-6, 1, false, [](Scene& s, double v) { s.grains.diameter = v; }),
-      real("grains.mass", 0, 1e3, true, [](Scene& s, double v) { s.grains.mass = v; }),
-      real("grains.density", 0, 1e5, true, [](Scene& s, double v) { s.grains.density = v; }),
-      real("grains.total_mass", 0, 1e6, true, [](Scene& s, double v) { s.grains.total_mass = v; }),
-      integer("grains.seed", 0, 9007199254740991.0, [](Scene& s, double v) { s.grains.seed = static_cast<std::int64_t>(v); }),
-      real("contact.kn", 0, 1e15, true, [](Scene& s, double v) { s.contact.kn = v; }),
-      real("contact.young", 0, 1e15, true, [](Scene& s, double v) { s.contact.young = v; }),
-      real("contact.poisson", -1, 0.5, true, [](Scene& s, double v) { s.contact.poisson = v; }),
-      choice("contact.kn_scaling", {"hertz", "fixed"},
+      integer("grains.count", "-", 0, 10000000, [](Scene& s, double v) { s.grains.count = static_cast<std::int64_t>(v); }),
+      real("grains.diameter", "m", 1e-6, 1, false, [](Scene& s, double v) { s.grains.diameter = v; }),
+      real("grains.mass", "kg", 0, 1e3, true, [](Scene& s, double v) { s.grains.mass = v; }),
+      real("grains.density", "kg/m^3", 0, 1e5, true, [](Scene& s, double v) { s.grains.density = v; }),
+      real("grains.total_mass", "kg", 0, 1e6, true, [](Scene& s, double v) { s.grains.total_mass = v; }),
+      integer("grains.seed", "-", 0, 9007199254740991.0, [](Scene& s, double v) { s.grains.seed = static_cast<std::int64_t>(v); }),
+      real("contact.kn", "N m^-3/2", 0, 1e15, true, [](Scene& s, double v) { s.contact.kn = v; }),
+      real("contact.young", "Pa", 0, 1e15, true, [](Scene& s, double v) { s.contact.young = v; }),
+      real("contact.poisson", "-", -1, 0.5, true, [](Scene& s, double v) { s.contact.poisson = v; }),
+      choice("contact.kn_scaling", "-", {"hertz", "fixed"},
              [](Scene& s, const std::string& v) { s.contact.kn_scaling = v; }),
-      real("contact.gamma_n", 0, 1e12, false, [](Scene& s, double v) { s.contact.gamma_n = v; }),
-      real("contact.gamma_t", 0, 1e12, false, [](Scene& s, double v) { s.contact.gamma_t = v; }),
-      real("contact.mu", 0, 100, false, [](Scene& s, double v) { s.contact.mu = v; }),
-      boolean("contact.clamp", [](Scene& s, double v) { s.contact.clamp = v != 0; }),
-      choice("contact.torque_arm", {"radius", "contact_point"},
+      real("contact.gamma_n", "kg m^-1/2 s^-1", 0, 1e12, false, [](Scene& s, double v) { s.contact.gamma_n = v; }),
+      real("contact.gamma_t", "kg m^-1/2 s^-1", 0, 1e12, false, [](Scene& s, double v) { s.contact.gamma_t = v; }),
+      real("contact.mu", "-", 0, 100, false, [](Scene& s, double v) { s.contact.mu = v; }),
+      boolean("contact.clamp", "-", [](Scene& s, double v) { s.contact.clamp = v != 0; }),
+      choice("contact.torque_arm", "-", {"radius", "contact_point"},
              [](Scene& s, const std::string& v) {
                s.contact.torque_arm = v == "radius" ? TorqueArm::radius : TorqueArm::contact_point;
              }),
-      real("enclosure.mass", 0, 1e6, true, [](Scene& s, double v) { s.enclosure.mass = v; }),
-      real("enclosure.side", 0, 100, true, [](Scene& s, double v) { s.enclosure.side = v; }),
-      real("enclosure.height", 0, 100, true, [](Scene& s, double v) { s.enclosure.height = v; }),
-      real("enclosure.spring", 0, 1e12, true, [](Scene& s, double v) { s.enclosure.spring = v; }),
-      real("enclosure.dashpot", 0, 1e9, false, [](Scene& s, double v) { s.enclosure.dashpot = v; }),
-      choice("drive.mode", {"spring", "prescribed"}, [](Scene& s, const std::string& v) { s.drive.mode = v; }),
-      real("drive.amplitude", 0, 10, false, [](Scene& s, double v) { s.drive.amplitude = v; }),
-      real("drive.frequency", 0, 10000, true, [](Scene& s, double v) { s.drive.frequency = v; }),
-      real("world.gravity", 0, 1000, false, [](Scene& s, double v) { s.world.gravity = v; }),
-      {"run.dt", ValueType::real_or_auto, 0, 1, true, {}, [](Scene& s, double v) { s.run.dt = v; }, {}},
-      real("run.settle_energy", 0, 1e6, true, [](Scene& s, double v) { s.run.settle_energy = v; }),
-      real("run.settle_max_time", 0, 1e5, true, [](Scene& s, double v) { s.run.settle_max_time = v; }),
-      real("run.tolerance", 0, 1, true, [](Scene& s, double v) { s.run.tolerance = v; }),
-      integer("run.block_cycles", 1, 100000, [](Scene& s, double v) { s.run.block_cycles = static_cast<std::int64_t>(v); }),
-      integer("run.max_cycles", 1, 10000000, [](Scene& s, double v) { s.run.max_cycles = static_cast<std::int64_t>(v); }),
-      integer("run.max_steps", 1, 1e15, [](Scene& s, double v) { s.run.max_steps = static_cast<std::int64_t>(v); }),
-      boolean("run.ledger", [](Scene& s, double v) { s.run.ledger = v != 0; }),
-      integer("run.threads", 0, 4096, [](Scene& s, double v) { s.run.threads = static_cast<std::int64_t>(v); }),
-      choice("run.instruction_set", {"automatic", "scalar", "avx2", "avx512"},
+      real("enclosure.mass", "kg", 0, 1e6, true, [](Scene& s, double v) { s.enclosure.mass = v; }),
+      real("enclosure.side", "m", 0, 100, true, [](Scene& s, double v) { s.enclosure.side = v; }),
+      real("enclosure.height", "m", 0, 100, true, [](Scene& s, double v) { s.enclosure.height = v; }),
+      real("enclosure.spring", "N/m", 0, 1e12, true, [](Scene& s, double v) { s.enclosure.spring = v; }),
+      real("enclosure.dashpot", "N s/m", 0, 1e9, false, [](Scene& s, double v) { s.enclosure.dashpot = v; }),
+      choice("drive.mode", "-", {"spring", "prescribed"}, [](Scene& s, const std::string& v) { s.drive.mode = v; }),
+      real("drive.amplitude", "m", 0, 10, false, [](Scene& s, double v) { s.drive.amplitude = v; }),
+      real("drive.frequency", "Hz", 0, 10000, true, [](Scene& s, double v) { s.drive.frequency = v; }),
+      real("world.gravity", "m/s^2", 0, 1000, false, [](Scene& s, double v) { s.world.gravity = v; }),
+      {"run.dt", "s", ValueType::real_or_auto, 0, 1, true, {}, [](Scene& s, double v) { s.run.dt = v; }, {}},
+      real("run.settle_energy", "J", 0, 1e6, true, [](Scene& s, double v) { s.run.settle_energy = v; }),
+      real("run.settle_max_time", "s", 0, 1e5, true, [](Scene& s, double v) { s.run.settle_max_time = v; }),
+      real("run.tolerance", "-", 0, 1, true, [](Scene& s, double v) { s.run.tolerance = v; }),
+      integer("run.block_cycles", "cycles", 1, 100000, [](Scene& s, double v) { s.run.block_cycles = static_cast<std::int64_t>(v); }),
+      integer("run.max_cycles", "cycles", 1, 10000000, [](Scene& s, double v) { s.run.max_cycles = static_cast<std::int64_t>(v); }),
+      integer("run.max_steps", "steps", 1, 1e15, [](Scene& s, double v) { s.run.max_steps = static_cast<std::int64_t>(v); }),
+      real("run.max_wall_time", "s", 0, 1e9, false, [](Scene& s, double v) { s.run.max_wall_time = v; }),
+      boolean("run.ledger", "-", [](Scene& s, double v) { s.run.ledger = v != 0; }),
+      integer("run.threads", "-", 0, 4096, [](Scene& s, double v) { s.run.threads = static_cast<std::int64_t>(v); }),
+      choice("run.instruction_set", "-", {"automatic", "scalar", "avx2", "avx512"},
              [](Scene& s, const std::string& v) { s.run.instruction_set = v; }),
   };
   return keys;
@@ -305,6 +310,8 @@ void apply_override(Scene& scene, const std::string& assignment) {
   if (name == "contact.kn") scene.contact.young = 0.0;
   check_consistency(scene, false, false, false, false);
 }
+
+std::string scene_key_unit(const std::string& key) { return find_key(key).unit; }
 
 std::vector<std::string> scene_keys() {
   std::vector<std::string> out;

@@ -69,6 +69,9 @@ struct Scene {
     // Time steps one point may take at most (settling, transient and
     // measurement, counted at their limits): refused up front beyond it.
     std::int64_t max_steps = 2000000000;
+    // s of wall-clock time the command may take, counted from its start and
+    // checked as it runs (wall_clock.hpp); 0: no limit.
+    double max_wall_time = 0.0;
     bool ledger = true;
     // Sweep points in parallel; for `pdem run` and `pdem trace`, the one
     // point's kernel threads (which it uses from 4096 grains on). 0: all cores.
@@ -110,6 +113,9 @@ Scene load_scene(const std::string& path);
 void apply_override(Scene& scene, const std::string& assignment);
 // All keys with their allowed values, for --help and error messages.
 std::vector<std::string> scene_keys();
+// A key's unit as docs/scene.md writes it ("-" for a pure number, a count,
+// a flag or a choice); throws SceneError for an unknown key.
+std::string scene_key_unit(const std::string& key);
 
 // load_scene's rules on scene text in memory; source_name stands for the
 // file's path in the messages. Throws SceneError.

@@ -1,6 +1,7 @@
 #include "sweep.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "damper.hpp"
 #include "measurement.hpp"
 #include "pdem/error.hpp"
+#include "wall_clock.hpp"
 
 namespace pdem::damper {
 
@@ -136,23 +138,32 @@ nlohmann::json sweep_meta(const std::vector<double>& frequencies, const std::vec
 
 namespace {
 
-// A point's failure, its message prefixed with the point (index, frequency
-// and case keys), of the same kind (bad input or a failed run).
-std::exception_ptr naming_the_point(std::exception_ptr failure, const SweepCase& c, std::size_t index, double f) {
+// "sweep point K (f = F Hz, key = value, ...): ", to prefix a point's messages.
+std::string point_name(const SweepCase& c, std::size_t index, double f) {
   std::ostringstream where;
   where << "sweep point " << index << " (f = " << f << " Hz";
   for (const auto& [key, value] : c.keys) where << ", " << key << " = " << value;
   where << "): ";
+  return where.str();
+}
+
+// What a point's failure does to the sweep. A failed run (an instability
+// or an allocation the kernel refused) fails that point alone: its message
+// is returned and the other points go on. Anything else (bad input, the
+// wall-time limit, an error in pdem itself) ends the sweep: rethrown, its
+// message prefixed with the point, of the same kind.
+std::string point_failure(std::exception_ptr failure, const std::string& name) {
   try {
     std::rethrow_exception(failure);
+  } catch (const WallTimeExceeded&) {
+    throw;
   } catch (const SceneError& e) {
-    return std::make_exception_ptr(SceneError(where.str() + e.what()));
+    throw SceneError(name + e.what());
   } catch (const pdem::Error& e) {
-    return std::make_exception_ptr(pdem::Error(e.kind(), where.str() + e.what()));
+    if (e.kind() == ErrorKind::invalid_argument) throw pdem::Error(e.kind(), name + e.what());
+    return name + e.what();
   } catch (const std::exception& e) {
-    return std::make_exception_ptr(std::runtime_error(where.str() + e.what()));
-  } catch (...) {
-    return failure;
+    throw std::runtime_error(name + e.what());
   }
 }
 
@@ -176,42 +187,50 @@ std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std
   settled.reserve(needed.size());
   for (const std::size_t c : needed) settled.emplace_back(cases[c].scene);
   std::vector<SettleResult> settle_results(needed.size());
-  std::exception_ptr failure;
+  std::vector<std::exception_ptr> settle_failures(needed.size());
 #pragma omp parallel for schedule(dynamic)
   for (std::size_t n = 0; n < needed.size(); ++n) {
     try {
       settle_results[n] = settled[n].settle();
     } catch (...) {
-#pragma omp critical
-      failure = std::current_exception();
+      settle_failures[n] = std::current_exception();
     }
   }
-  if (failure) std::rethrow_exception(failure);
 
   const std::size_t total = indices.size();
   std::vector<SweepPoint> points(total);
   std::size_t done = 0;
+  std::exception_ptr fatal;
+  std::atomic<bool> stopping{false};  // after a fatal error the points not yet started are not run
 #pragma omp parallel for schedule(dynamic)
   for (std::size_t i = 0; i < total; ++i) {
+    if (stopping) continue;
+    const std::size_t k = indices[i], c = k / frequencies.size();
+    const double f = frequencies[k % frequencies.size()];
+    const auto n = static_cast<std::size_t>(std::lower_bound(needed.begin(), needed.end(), c) - needed.begin());
+    SweepPoint point{cases[c].keys, {}, k, {}};
     try {
-      const std::size_t k = indices[i], c = k / frequencies.size();
-      const auto n = static_cast<std::size_t>(std::lower_bound(needed.begin(), needed.end(), c) - needed.begin());
-      points[i] = {cases[c].keys, measure_from_settled(settled[n], settle_results[n], frequencies[k % frequencies.size()]),
-                   k};
-#pragma omp critical
-      {
-        ++done;
-        if (report) report(done, total, points[i]);
-      }
+      if (settle_failures[n]) std::rethrow_exception(settle_failures[n]);
+      point.result = measure_from_settled(settled[n], settle_results[n], f);
     } catch (...) {
-      const std::size_t k = indices[i];
-      std::exception_ptr named = naming_the_point(std::current_exception(), cases[k / frequencies.size()], k,
-                                                  frequencies[k % frequencies.size()]);
+      try {
+        point.result = PointResult{};
+        point.result.f = f;
+        point.error = point_failure(std::current_exception(), point_name(cases[c], k, f));
+      } catch (...) {
+        stopping = true;
 #pragma omp critical
-      if (!failure) failure = named;
+        if (!fatal) fatal = std::current_exception();
+      }
+    }
+    points[i] = point;
+#pragma omp critical
+    {
+      ++done;
+      if (report) report(done, total, points[i]);
     }
   }
-  if (failure) std::rethrow_exception(failure);
+  if (fatal) std::rethrow_exception(fatal);
   return points;
 }
 

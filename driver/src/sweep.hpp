@@ -61,7 +61,10 @@ using PointReport = std::function<void(std::size_t, std::size_t, const SweepPoin
 
 // The shard's points, in index order: point k is case k / F at frequency
 // k % F (F frequencies). Only the cases that hold one of them are settled.
-// threads = 0: all cores.
+// threads = 0: all cores. A point whose run fails (an instability, in its
+// case's settling or its own drive) comes back with SweepPoint::error set
+// and the others are measured; bad input, run.max_wall_time and any other
+// error end the sweep with an exception that names the point.
 std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std::vector<double>& frequencies,
                                   int threads, const Shard& shard = {}, const PointReport& report = {});
 

@@ -5,8 +5,10 @@
 #include <limits>
 #include <sstream>
 
+#include "csv_header.hpp"
 #include "damper.hpp"
 #include "measurement.hpp"
+#include "wall_clock.hpp"
 
 namespace pdem::damper {
 
@@ -23,6 +25,7 @@ Trace record_trace(const Scene& scene, double frequency, int cycles, int samples
   const double start = damper.time();
   for (std::int64_t k = 0; k <= steps; ++k) {
     if (k > 0) damper.step();
+    if (k % damper.steps_per_cycle() == 0) check_wall_time(scene.run.max_wall_time);
     if (k % every != 0) continue;
     TraceSample s{};
     s.t = damper.time() - start;
@@ -47,7 +50,7 @@ Trace record_trace(const Scene& scene, double frequency, int cycles, int samples
 
 std::string trace_csv(const Trace& trace) {
   std::ostringstream s;
-  s << "t,base,floor,ceiling,grain_top,grain_bottom,grain_centre_of_mass\n";
+  s << csv_header({"t", "base", "floor", "ceiling", "grain_top", "grain_bottom", "grain_centre_of_mass"});
   char line[256];
   for (const TraceSample& x : trace.samples) {
     std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", x.t, x.base, x.floor, x.ceiling,
