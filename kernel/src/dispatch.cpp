@@ -25,7 +25,7 @@ GroupArrays group_arrays(const NeighborList& list, ParticleArrays& p) {
           p.wx.data(), p.wy.data(), p.wz.data(), p.vx_kicked.data(), p.vy_kicked.data(), p.vz_kicked.data(),
           p.wx_kicked.data(), p.wy_kicked.data(), p.wz_kicked.data(),
           p.radius.data(), p.inv_mass.data(), p.inv_inertia.data(),
-          p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data()};
+          p.fx.data(), p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data(), p.position_records.data()};
 }
 
 template <InstructionSet Set, bool NormalDamping, bool Tangential, bool Ledger>

@@ -1,10 +1,15 @@
 #pragma once
 // The vector pass of a step, one lane per grain. It walks the neighbour
 // list's groups (neighbor_list.hpp): the grains of a group are loaded
-// contiguously, and row s of the group gives each lane its s-th neighbour,
-// whose data is gathered from the structure-of-arrays; lanes past their
-// grain's neighbour count, and non-contacts, are masked off (with AVX-512,
-// contact rows that touch in disjoint lanes are merged first). The contact law
+// contiguously, and row s of the group gives each lane its s-th neighbour.
+// The distance tests read the neighbours' positions and radii from packed
+// records, one 32-byte record (x, y, z, r) per slot, loaded whole and
+// transposed in registers instead of gathered from the structure-of-arrays:
+// gathers are slow on some processors (Zen 4), loads are fast on all. The
+// pass writes the records itself as it drifts the grains (or, without a
+// drift, first). Only rows that touch gather the velocities and spins.
+// Lanes past their grain's neighbour count, and non-contacts, are masked off
+// (with AVX-512, contact rows that touch in disjoint lanes are merged first). The contact law
 // is contact_law.hpp, the same expressions as the scalar kernel. Then, still
 // in registers, the six walls, the half-kick, the ledger's sums and the list
 // criterion for the next drift: no sum across lanes until the end of a
@@ -40,7 +45,22 @@ struct GroupArrays {
   double *vx_kicked, *vy_kicked, *vz_kicked, *wx_kicked, *wy_kicked, *wz_kicked;  // written by the kick
   const double *radius, *inv_mass, *inv_inertia;
   double *fx, *fy, *fz, *tx, *ty, *tz;
+  double* records;  // x, y, z, r of slot i at records[4 i .. 4 i + 3] (ParticleArrays::position_records)
 };
+
+// Writes the records of the grains of a group's vector at slot i from its
+// positions and radii, the valid lanes only.
+template <class Real>
+void store_records(const GroupArrays& a, std::int64_t i, Real x, Real y, Real z, Real r) {
+  if (a.count - i >= Real::width) {
+    Real::store_records(a.records + 4 * i, x, y, z, r);
+    return;
+  }
+  double lanes[4][Real::width];
+  x.store(lanes[0]), y.store(lanes[1]), z.store(lanes[2]), r.store(lanes[3]);
+  for (std::int64_t k = 0; k < a.count - i; ++k)
+    for (int c = 0; c < 4; ++c) a.records[4 * (i + k) + c] = lanes[c][k];
+}
 
 struct VectorInput {
   ContactParameters law;  // read as data only: its member functions are not this code's to call
@@ -129,6 +149,7 @@ struct Drift {
       const Real y = select(valid, Real::load(a.y + i) + dt * (vy + half_dt * ay), zero);
       const Real z = select(valid, Real::load(a.z + i) + dt * (vz + half_dt * az), zero);
       x.store(a.x + i), y.store(a.y + i), z.store(a.z + i);
+      store_records(a, i, x, y, z, Real::load(a.radius + i));
       select(valid, vx + dt * ax, zero).store(a.vx + i);
       select(valid, vy + dt * ay, zero).store(a.vy + i);
       select(valid, vz + dt * az, zero).store(a.vz + i);
@@ -157,6 +178,17 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
   const bool drift_ahead = in.drift && arrays.count >= drift_ahead_from_grains &&
                            in.lookahead_groups * arrays.group_width <= drift_ahead_window_grains;
   std::int64_t outside_before = 0;
+  if (!in.drift)  // the records of the grains where they are
+    over_group_ranges<int>(
+        arrays.groups, arrays.count, in.threads,
+        [&](std::int64_t first_group, std::int64_t last_group) {
+          const GroupArrays a = arrays;
+          const int span = group_span<Real>(a);
+          for (std::int64_t i = first_group * span; i < last_group * span && i < a.count; i += Real::width)
+            store_records(a, i, Real::load(a.x + i), Real::load(a.y + i), Real::load(a.z + i), Real::load(a.radius + i));
+          return 0;
+        },
+        [](int, int) { return 0; });
   if (in.drift && !drift_ahead)
     outside_before = over_group_ranges<std::int64_t>(
         arrays.groups, arrays.count, in.threads,
@@ -258,14 +290,13 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
           V separation{zero, zero, zero};
           Real distance_squared = zero, radius_j = zero;
           if (!last) {
-            const V rj{Real::gather(a.x, row), Real::gather(a.y, row), Real::gather(a.z, row)};
+            V rj;
+            Real::load_records(a.records, row, rj.x, rj.y, rj.z, radius_j);
             separation = ri - rj;
             distance_squared = dot(separation, separation);
-            // Most rows hold no contact: the largest radius rules them out
-            // before the radii are gathered.
+            // Most rows hold no contact: the largest radius rules them out cheaply.
             const auto near = (Real(static_cast<double>(s)) < neighbours) & (distance_squared < reach_squared);
             if (none(near)) continue;
-            radius_j = Real::gather(a.radius, row);
             const Real contact_distance = radius_i + radius_j;
             touching = near & (distance_squared < contact_distance * contact_distance);
             if (none(touching)) continue;

@@ -25,14 +25,19 @@ struct ParticleArrays {
   // later grains still need every grain's predicted velocity; then
   // swap_in_kicked() makes them current. Scratch between passes (not permuted).
   AlignedArray<double> vx_kicked, vy_kicked, vz_kicked, wx_kicked, wy_kicked, wz_kicked;
+  // Each slot's x, y, z and radius side by side, 32 bytes (4 n doubles), for
+  // the vector pass's distance tests, which load a neighbour's record whole
+  // (simd_kernels.hpp). Scratch too: each vector pass writes it before it
+  // reads it.
+  AlignedArray<double> position_records;
 
   std::size_t size() const { return x.size(); }
-  // Heap memory, bytes: 19 state arrays, 6 kicked velocities, the scratch of
-  // the reorder, and the ids. (A reorder swaps buffers between arrays, so each
+  // Heap memory, bytes: 19 state arrays, 6 kicked velocities, the position
+  // records, the scratch of the reorder, and the ids. (A reorder swaps buffers between arrays, so each
   // is counted by its own capacity.) The ledger needs no per-grain storage:
   // the force pass books it as it goes.
   std::size_t memory_bytes() const {
-    std::size_t doubles = scratch_.padded_size();
+    std::size_t doubles = scratch_.padded_size() + position_records.padded_size();
     for (const AlignedArray<double>* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz,
                                           &radius, &mass, &inv_mass, &inv_inertia, &vx_kicked, &vy_kicked,
                                           &vz_kicked, &wx_kicked, &wy_kicked, &wz_kicked})
@@ -51,6 +56,7 @@ struct ParticleArrays {
     for_each_real_array([n](AlignedArray<double>& a) { a.resize(n); });
     for (AlignedArray<double>* a : {&vx_kicked, &vy_kicked, &vz_kicked, &wx_kicked, &wy_kicked, &wz_kicked})
       a->resize(n);
+    position_records.resize(4 * n);
     id.resize(n);
   }
 
@@ -58,6 +64,7 @@ struct ParticleArrays {
     for_each_real_array([n](AlignedArray<double>& a) { a.reserve(n); });
     for (AlignedArray<double>* a : {&vx_kicked, &vy_kicked, &vz_kicked, &wx_kicked, &wy_kicked, &wz_kicked})
       a->reserve(n);
+    position_records.reserve(4 * n);
     id.reserve(n);
   }
 

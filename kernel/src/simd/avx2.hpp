@@ -38,6 +38,25 @@ struct Real {
     return _mm256_cvtepi32_pd(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)));
   }
   static Real lane_index() { return _mm256_set_pd(3.0, 2.0, 1.0, 0.0); }
+  // The records (4 doubles: x, y, z, r; simd_kernels.hpp) of slots index[0..3],
+  // as four vectors: four 256-bit loads transposed in registers, in place of four gathers.
+  static void load_records(const double* records, const std::int32_t* index, Real& x, Real& y, Real& z, Real& r) {
+    const __m256d r0 = _mm256_loadu_pd(records + 4 * index[0]), r1 = _mm256_loadu_pd(records + 4 * index[1]);
+    const __m256d r2 = _mm256_loadu_pd(records + 4 * index[2]), r3 = _mm256_loadu_pd(records + 4 * index[3]);
+    const __m256d xz_01 = _mm256_unpacklo_pd(r0, r1), yr_01 = _mm256_unpackhi_pd(r0, r1);
+    const __m256d xz_23 = _mm256_unpacklo_pd(r2, r3), yr_23 = _mm256_unpackhi_pd(r2, r3);
+    x = _mm256_permute2f128_pd(xz_01, xz_23, 0x20), z = _mm256_permute2f128_pd(xz_01, xz_23, 0x31);
+    y = _mm256_permute2f128_pd(yr_01, yr_23, 0x20), r = _mm256_permute2f128_pd(yr_01, yr_23, 0x31);
+  }
+  // The inverse: lanes 0..3 of x, y, z, r as the records at records[4 k] (all four lanes).
+  static void store_records(double* records, Real x, Real y, Real z, Real r) {
+    const __m256d xy_even = _mm256_unpacklo_pd(x.v, y.v), xy_odd = _mm256_unpackhi_pd(x.v, y.v);
+    const __m256d zr_even = _mm256_unpacklo_pd(z.v, r.v), zr_odd = _mm256_unpackhi_pd(z.v, r.v);
+    _mm256_storeu_pd(records + 0, _mm256_permute2f128_pd(xy_even, zr_even, 0x20));
+    _mm256_storeu_pd(records + 4, _mm256_permute2f128_pd(xy_odd, zr_odd, 0x20));
+    _mm256_storeu_pd(records + 8, _mm256_permute2f128_pd(xy_even, zr_even, 0x31));
+    _mm256_storeu_pd(records + 12, _mm256_permute2f128_pd(xy_odd, zr_odd, 0x31));
+  }
   // The first `lanes` lanes, 0 <= lanes <= width.
   static Mask first(int lanes) { return {_mm256_cmp_pd(lane_index().v, _mm256_set1_pd(lanes), _CMP_LT_OQ)}; }
   void store(double* p) const { _mm256_storeu_pd(p, v); }

@@ -48,6 +48,32 @@ struct Real {
     return _mm512_cvtepi32_pd(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)));
   }
   static Real lane_index() { return _mm512_set_pd(7, 6, 5, 4, 3, 2, 1, 0); }
+  // The records (4 doubles: x, y, z, r; simd_kernels.hpp) of slots index[0..7],
+  // as four vectors: eight 256-bit loads transposed in registers, in place of
+  // four gathers (which Zen 4 runs several times slower than loads).
+  static void load_records(const double* records, const std::int32_t* index, Real& x, Real& y, Real& z, Real& r) {
+    auto pair = [&](int low, int high) {  // [record low | record high]
+      return _mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_loadu_pd(records + 4 * index[low])),
+                                _mm256_loadu_pd(records + 4 * index[high]), 1);
+    };
+    const __m512d r02 = pair(0, 2), r13 = pair(1, 3), r46 = pair(4, 6), r57 = pair(5, 7);
+    const __m512d xz_0123 = _mm512_unpacklo_pd(r02, r13), yr_0123 = _mm512_unpackhi_pd(r02, r13);
+    const __m512d xz_4567 = _mm512_unpacklo_pd(r46, r57), yr_4567 = _mm512_unpackhi_pd(r46, r57);
+    x = _mm512_shuffle_f64x2(xz_0123, xz_4567, 0x88), z = _mm512_shuffle_f64x2(xz_0123, xz_4567, 0xdd);
+    y = _mm512_shuffle_f64x2(yr_0123, yr_4567, 0x88), r = _mm512_shuffle_f64x2(yr_0123, yr_4567, 0xdd);
+  }
+  // The inverse: lanes 0..7 of x, y, z, r as the records at records[4 k] (all eight lanes).
+  static void store_records(double* records, Real x, Real y, Real z, Real r) {
+    const __m512d xy_even = _mm512_unpacklo_pd(x.v, y.v), xy_odd = _mm512_unpackhi_pd(x.v, y.v);
+    const __m512d zr_even = _mm512_unpacklo_pd(z.v, r.v), zr_odd = _mm512_unpackhi_pd(z.v, r.v);
+    const __m512i first = _mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0), second = _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4);
+    const __m512d r02 = _mm512_permutex2var_pd(xy_even, first, zr_even), r46 = _mm512_permutex2var_pd(xy_even, second, zr_even);
+    const __m512d r13 = _mm512_permutex2var_pd(xy_odd, first, zr_odd), r57 = _mm512_permutex2var_pd(xy_odd, second, zr_odd);
+    _mm256_storeu_pd(records + 0, _mm512_castpd512_pd256(r02)), _mm256_storeu_pd(records + 8, _mm512_extractf64x4_pd(r02, 1));
+    _mm256_storeu_pd(records + 4, _mm512_castpd512_pd256(r13)), _mm256_storeu_pd(records + 12, _mm512_extractf64x4_pd(r13, 1));
+    _mm256_storeu_pd(records + 16, _mm512_castpd512_pd256(r46)), _mm256_storeu_pd(records + 24, _mm512_extractf64x4_pd(r46, 1));
+    _mm256_storeu_pd(records + 20, _mm512_castpd512_pd256(r57)), _mm256_storeu_pd(records + 28, _mm512_extractf64x4_pd(r57, 1));
+  }
   // The first `lanes` lanes, 0 <= lanes <= width.
   static Mask first(int lanes) { return {static_cast<__mmask8>((1u << lanes) - 1u)}; }
   void store(double* p) const { _mm512_storeu_pd(p, v); }
