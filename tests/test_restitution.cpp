@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "collision.hpp"
+#include "scene.hpp"
 #include "pdem/error.hpp"
 #include "reference_collision.hpp"
 
@@ -108,6 +109,51 @@ TEST(TimeStepAdvice, StartPhaseShiftsOnlyTheContactsStart) {
   EXPECT_NEAR(at_half.t_contact, at_zero.t_contact, 2.0 * at_zero.dt);
   setup.start_phase = 1.0;
   EXPECT_THROW(pdem::damper::run_collision(s, setup), pdem::Error);
+}
+
+// run.accuracy: the coarsest step whose collision errors stay within it.
+// The errors fall as dt^1.5 to dt^2, so ten times the accuracy buys a step
+// 10^(1/2) to 10^(2/3) times longer (measured 3.6x for the paper's grains);
+// the bounds allow orders 1 to 3. The advice at the chosen step, against
+// dt / 16 rather than the search's t_c / 4000, agrees within 20 %.
+TEST(AccuracyTimeStep, IsTheCoarsestStepWithinTheAccuracy) {
+  pdem::damper::Scene s;
+  s.run.accuracy = 1e-3;
+  const double coarse = pdem::damper::accuracy_time_step(s);
+  const auto advice = pdem::damper::time_step_advice(s);
+  EXPECT_EQ(advice.dt, coarse);
+  EXPECT_LE(advice.e_n_error, 1.2e-3);
+  EXPECT_LE(advice.residual_fraction, 1.2e-3);
+  s.run.accuracy = 1e-4;
+  const double fine = pdem::damper::accuracy_time_step(s);
+  EXPECT_GT(coarse / fine, std::pow(10.0, 1.0 / 3.0));
+  EXPECT_LT(coarse / fine, 10.0);
+  const auto fine_advice = pdem::damper::time_step_advice(s);
+  EXPECT_LE(fine_advice.e_n_error, 1.2e-4);
+  EXPECT_LE(fine_advice.residual_fraction, 1.2e-4);
+  // One step (5 %) coarser misses the accuracy, or the search would have taken it.
+  pdem::damper::Scene coarser = s;
+  coarser.run.accuracy = 0.0;
+  coarser.run.dt = 1.05 * fine;
+  const auto missed = pdem::damper::time_step_advice(coarser);
+  EXPECT_GT(std::max(missed.e_n_error, missed.residual_fraction), 0.8e-4);
+}
+
+TEST(AccuracyTimeStep, IsExclusiveWithRunDtAndBounded) {
+  using pdem::damper::SceneError;
+  EXPECT_THROW(pdem::damper::parse_scene("[run]\ndt = 1e-7\naccuracy = 1e-3\n", "scene"), SceneError);
+  EXPECT_THROW(pdem::damper::parse_scene("[run]\naccuracy = 1e-6\n", "scene"), SceneError);
+  EXPECT_THROW(pdem::damper::parse_scene("[run]\naccuracy = 0.2\n", "scene"), SceneError);
+  // An override of one replaces the other, as for grains.mass and grains.density.
+  pdem::damper::Scene s = pdem::damper::parse_scene("[run]\ndt = 1e-7\n", "scene");
+  pdem::damper::apply_override(s, "run.accuracy=1e-3");
+  EXPECT_EQ(s.run.dt, 0.0);
+  pdem::damper::apply_override(s, "run.dt=2e-7");
+  EXPECT_EQ(s.run.accuracy, 0.0);
+  // "auto" keeps the accuracy: pdem check re-applies every resolved key.
+  pdem::damper::apply_override(s, "run.accuracy=1e-3");
+  pdem::damper::apply_override(s, "run.dt=auto");
+  EXPECT_EQ(s.run.accuracy, 1e-3);
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
+#include <vector>
 #include <sstream>
 
 #include "pdem/error.hpp"
@@ -159,22 +162,93 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
   return r;
 }
 
-TimeStepAdvice time_step_advice(const Scene& scene) {
-  CollisionSetup head_on;
-  head_on.normal_speed = 1.0;
-  head_on.steps_per_contact = 25.0;  // the damper's automatic step when run.dt is "auto"
-  const CollisionResult at_step = run_collision(scene, head_on);
-  Scene fine = scene;
-  fine.run.dt = at_step.dt / 16.0;
-  const CollisionResult reference = run_collision(fine, head_on);
-  TimeStepAdvice advice{at_step.dt, at_step.t_contact, at_step.e_n, 0.0, 0.0};
+namespace {
+
+// The head-on collision of two grains at 1 m/s the advice and the accuracy
+// search measure.
+CollisionSetup head_on(double start_phase = 0.0) {
+  CollisionSetup c;
+  c.normal_speed = 1.0;
+  c.start_phase = start_phase;
+  return c;
+}
+
+// Its largest errors at time step dt over the advice_phases phases where the
+// contact can begin: of e_n against reference_e_n, and of the ledger as a
+// fraction of the energy. Also returns the collision that starts at phase 0.
+struct PhaseErrors {
+  double e_n_error = 0.0, residual_fraction = 0.0;
+  CollisionResult at_phase_zero{};
+};
+PhaseErrors phase_errors(const Scene& scene, double dt, double reference_e_n) {
+  Scene at_step = scene;
+  at_step.run.dt = dt;
+  PhaseErrors errors;
   for (int k = 0; k < advice_phases; ++k) {
-    head_on.start_phase = static_cast<double>(k) / advice_phases;
-    const CollisionResult r = k == 0 ? at_step : run_collision(scene, head_on);
-    advice.e_n_error = std::max(advice.e_n_error, std::abs(r.e_n - reference.e_n));
-    advice.residual_fraction = std::max(advice.residual_fraction, std::abs(r.ledger_residual) / r.E_in);
+    const CollisionResult r = run_collision(at_step, head_on(static_cast<double>(k) / advice_phases));
+    if (k == 0) errors.at_phase_zero = r;
+    errors.e_n_error = std::max(errors.e_n_error, std::abs(r.e_n - reference_e_n));
+    errors.residual_fraction = std::max(errors.residual_fraction, std::abs(r.ledger_residual) / r.E_in);
   }
-  return advice;
+  return errors;
+}
+
+double elastic_contact_time(const Scene& scene) {
+  return hertz_contact_time(0.5 * scene.grain_mass(), scene.hertz_stiffness(), 1.0);
+}
+
+}  // namespace
+
+double accuracy_time_step(const Scene& scene) {
+  // A sweep asks once per case and point: the search is kept per contact law and accuracy.
+  const std::vector<double> key{scene.grain_mass(), scene.grain_diameter(), scene.hertz_stiffness(),
+                                scene.contact.gamma_n, scene.contact.gamma_t, scene.contact.mu,
+                                static_cast<double>(scene.contact.clamp),
+                                static_cast<double>(scene.contact.torque_arm), scene.run.accuracy};
+  static std::mutex guard;
+  static std::map<std::vector<double>, double> found;
+  {
+    const std::lock_guard<std::mutex> lock(guard);
+    if (const auto known = found.find(key); known != found.end()) return known->second;
+  }
+  const double contact_time = elastic_contact_time(scene);
+  Scene fine = scene;
+  fine.run.dt = contact_time / 4000.0;  // the reference, within about 1e-6 of the exact restitution
+  const double reference_e_n = run_collision(fine, head_on()).e_n;
+  // From t_c / 1000 to t_c / 10 in steps of 5 %: the coarsest step whose
+  // errors, and those of every finer step tried, stay within the accuracy
+  // (the errors fall as dt^1.5 to dt^2, but not smoothly: the phases sample
+  // where in a step the force switches on).
+  double chosen = 0.0, finest_error = 0.0;
+  for (double per_contact = 1000.0; per_contact >= 10.0; per_contact /= 1.05) {
+    const PhaseErrors e = phase_errors(scene, contact_time / per_contact, reference_e_n);
+    const double error = std::max(e.e_n_error, e.residual_fraction);
+    if (chosen == 0.0) finest_error = error;
+    if (!(error <= scene.run.accuracy)) break;
+    chosen = contact_time / per_contact;
+  }
+  if (!(chosen > 0.0)) {
+    std::ostringstream s;
+    s << "scene key run.accuracy = " << scene.run.accuracy << " is finer than the error of the finest step tried, t_c / "
+      << "1000 (" << finest_error << " for these grains): raise run.accuracy or give run.dt";
+    throw SceneError(s.str());
+  }
+  const std::lock_guard<std::mutex> lock(guard);
+  found.emplace(key, chosen);
+  return chosen;
+}
+
+TimeStepAdvice time_step_advice(const Scene& scene) {
+  const double contact_time = elastic_contact_time(scene);
+  // The damper's step for the grains: run.dt, from run.accuracy, or t_c / 25.
+  const double dt = scene.run.dt > 0.0          ? scene.run.dt
+                    : scene.run.accuracy > 0.0 ? accuracy_time_step(scene)
+                                               : contact_time / 25.0;
+  Scene fine = scene;
+  fine.run.dt = dt / 16.0;
+  const double reference_e_n = run_collision(fine, head_on()).e_n;
+  const PhaseErrors e = phase_errors(scene, dt, reference_e_n);
+  return {dt, e.at_phase_zero.t_contact, e.at_phase_zero.e_n, e.e_n_error, e.residual_fraction};
 }
 
 }  // namespace pdem::damper

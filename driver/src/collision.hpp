@@ -43,12 +43,6 @@ struct CollisionResult {
 
 CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup);
 
-// The time-step advice a damper run prints first (DESIGN.md): a head-on
-// collision of two of the scene's grains at 1 m/s with its contact law, run
-// at the scene's time step (run.dt, or the automatic t_c / 25) starting at
-// advice_phases phases within the step, against one at 1/16 of the step;
-// the largest errors over the phases, measured now rather than read from a table.
-inline constexpr int advice_phases = 8;
 struct TimeStepAdvice {
   double dt;                 // s, the scene's step for the grains
   double contact_time;       // s, the collision's
@@ -56,6 +50,21 @@ struct TimeStepAdvice {
   double e_n_error;          // the largest |e_n(dt) - e_n(dt / 16)| over the phases
   double residual_fraction;  // the largest |ledger residual| / kinetic energy in, at dt, over the phases
 };
+
+// The time-step advice a damper run prints first (DESIGN.md): a head-on
+// collision of two of the scene's grains at 1 m/s with its contact law, run
+// at the scene's time step (run.dt, from run.accuracy, or t_c / 25) starting at
+// advice_phases phases within the step, against one at 1/16 of the step;
+// the largest errors over the phases, measured now rather than read from a table.
+inline constexpr int advice_phases = 8;
 TimeStepAdvice time_step_advice(const Scene& scene);
+
+// The time step run.accuracy asks for: the coarsest of t_c / 1000 to t_c / 10
+// (5 % apart) at which a head-on collision of two grains at 1 m/s, started at
+// each of advice_phases phases, stays within run.accuracy in restitution and
+// in its ledger residual over its energy, as does every finer step tried;
+// against the same collision at t_c / 4000. t_c: the elastic contact time of
+// that collision. Throws SceneError where even t_c / 1000 misses it.
+double accuracy_time_step(const Scene& scene);
 
 }  // namespace pdem::damper

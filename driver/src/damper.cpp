@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "collision.hpp"
 #include "linear_oscillator.hpp"
 #include "portable_random.hpp"
 #include "wall_clock.hpp"
@@ -14,10 +15,12 @@
 namespace pdem::damper {
 namespace {
 
-// Default time step: 1/25 of the elastic contact time of two grains at 1 m/s
-// (0.85 us for the paper's grains); see the README for what it buys.
+// The time step of run.dt "auto": the one run.accuracy asks for, or else
+// 1/25 of the elastic contact time of two grains at 1 m/s (0.85 us for the
+// paper's grains); docs/scene.md says what each buys.
 double automatic_time_step(const Scene& s) {
   if (s.grains.count == 0) return std::numeric_limits<double>::infinity();
+  if (s.run.accuracy > 0.0) return accuracy_time_step(s);
   return hertz_contact_time(0.5 * s.grain_mass(), s.hertz_stiffness(), 1.0) / 25.0;
 }
 

@@ -98,6 +98,7 @@ nlohmann::json resolved_scene_json(const Scene& s) {
           {"drive", {{"mode", s.drive.mode}, {"amplitude", s.drive.amplitude}, {"frequency", s.drive.frequency}}},
           {"world", {{"gravity", s.world.gravity}}},
           {"run", {{"dt", s.run.dt > 0.0 ? nlohmann::json(s.run.dt) : nlohmann::json("auto")},
+                   {"accuracy", s.run.accuracy},
                    {"settle_energy", s.run.settle_energy}, {"settle_max_time", s.run.settle_max_time},
                    {"tolerance", s.run.tolerance}, {"block_cycles", s.run.block_cycles},
                    {"max_cycles", s.run.max_cycles}, {"max_steps", s.run.max_steps},

@@ -14,6 +14,9 @@ namespace pdem::damper {
 namespace {
 
 constexpr std::uintmax_t max_scene_bytes = 1 << 20;  // a scene is a few hundred bytes
+// The finest run.accuracy: the collision's error at t_c / 1000, the finest step
+// the search tries, is about 7e-6 for the paper's grains.
+constexpr double min_accuracy = 1e-5;
 
 enum class ValueType { real, integer, boolean, choice, real_or_auto };
 
@@ -93,6 +96,7 @@ const std::vector<KeyDefinition>& definitions() {
       real("drive.frequency", "Hz", 0, 10000, true, [](Scene& s, double v) { s.drive.frequency = v; }),
       real("world.gravity", "m/s^2", 0, 1000, false, [](Scene& s, double v) { s.world.gravity = v; }),
       {"run.dt", "s", ValueType::real_or_auto, 0, 1, true, {}, [](Scene& s, double v) { s.run.dt = v; }, {}},
+      real("run.accuracy", "-", 0, 0.1, false, [](Scene& s, double v) { s.run.accuracy = v; }),
       real("run.settle_energy", "J", 0, 1e6, true, [](Scene& s, double v) { s.run.settle_energy = v; }),
       real("run.settle_max_time", "s", 0, 1e5, true, [](Scene& s, double v) { s.run.settle_max_time = v; }),
       real("run.tolerance", "-", 0, 1, true, [](Scene& s, double v) { s.run.tolerance = v; }),
@@ -192,6 +196,14 @@ std::string shortest(double v) {
 void check_consistency(const Scene& s, bool mass_set, bool density_set, bool kn_set, bool young_set) {
   if (mass_set && density_set) throw SceneError("scene keys grains.mass and grains.density are exclusive: set one");
   if (kn_set && young_set) throw SceneError("scene keys contact.kn and contact.young are exclusive: set one");
+  if (s.run.dt > 0.0 && s.run.accuracy > 0.0)
+    throw SceneError("scene keys run.dt and run.accuracy are exclusive: give the time step or the accuracy it must reach");
+  if (s.run.accuracy > 0.0 && s.run.accuracy < min_accuracy) {
+    std::ostringstream message;
+    message << "scene key run.accuracy must be 0 (off) or in [" << min_accuracy << ", 0.1] (got " << s.run.accuracy
+            << "): a finer accuracy needs a step below t_c / 1000";
+    throw SceneError(message.str());
+  }
   const double d = s.grain_diameter();
   if (shares_total_mass(s) && !(d >= 1e-6)) {
     std::ostringstream message;
@@ -308,6 +320,8 @@ void apply_override(Scene& scene, const std::string& assignment) {
   // An override of one of two exclusive keys replaces the other.
   if (name == "grains.mass") scene.grains.density = 0.0;
   if (name == "contact.kn") scene.contact.young = 0.0;
+  if (name == "run.dt" && scene.run.dt > 0.0) scene.run.accuracy = 0.0;
+  if (name == "run.accuracy" && scene.run.accuracy > 0.0) scene.run.dt = 0.0;
   check_consistency(scene, false, false, false, false);
 }
 

@@ -61,6 +61,11 @@ struct Scene {
   } world;
   struct Run {
     double dt = 0.0;  // s; 0 means "auto"
+    // With run.dt "auto": the largest error the time step may make in a
+    // head-on collision at 1 m/s (restitution, and the energy balance as a
+    // fraction of its energy, over impact phases); the step follows from it
+    // (collision.hpp, accuracy_time_step). 0: the fixed t_c / 25.
+    double accuracy = 0.0;
     double settle_energy = 1e-7;  // J per grain: settling ends below this kinetic energy
     double settle_max_time = 2.0;  // s
     double tolerance = 0.02;       // relative uncertainty of the measured amplitude
