@@ -60,7 +60,7 @@ bool run_failing_at(Call call, long n) {
       case Call::contact_force: s.contact_force(5); break;
       case Call::step: s.step(1e-6); break;
     }
-    reached_the_end = allocations_left.load() >= 0;  // the call made fewer than n + 1 allocations
+    reached_the_end = allocations_left.load() != -1 || n < 0;  // the call made fewer than n + 1 allocations
   } catch (const pdem::Error& e) {
     allocations_left = -1;
     EXPECT_EQ(e.kind(), pdem::ErrorKind::out_of_memory) << static_cast<int>(call) << " at allocation " << n;
@@ -80,10 +80,15 @@ bool run_failing_at(Call call, long n) {
 }
 
 TEST(AllocationFailure, EveryAllocatingCallReportsOutOfMemoryAsAPdemError) {
+  // One run of every call first, with nothing failing: what is allocated once
+  // per process (the OpenMP runtime's threads, whose own allocations are not
+  // pdem's to translate) is then in place.
+  for (const Call call : {Call::ledger, Call::contacts, Call::contact_force, Call::step}) run_failing_at(call, -1);
   for (const Call call : {Call::ledger, Call::contacts, Call::contact_force, Call::step}) {
     long n = 0;
-    while (!run_failing_at(call, n)) ++n;
+    while (n < 10000 && !run_failing_at(call, n)) ++n;
     EXPECT_GT(n, 0) << "call " << static_cast<int>(call) << " allocated nothing: the test tests nothing";
+    EXPECT_LT(n, 10000) << "call " << static_cast<int>(call) << " never completed";
   }
 }
 
