@@ -25,6 +25,7 @@ add_library(pdem_damper
   src/commands.cpp
   src/wall_clock.cpp
   src/csv_header.cpp
+  src/scene_bench.cpp
 )
 add_library(pdem::damper ALIAS pdem_damper)
 target_include_directories(pdem_damper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -49,6 +49,8 @@ add_test(NAME sweep_csv_json_agree COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT
   $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes/paper-empty.toml)
 add_test(NAME sweep_shards_merge_to_the_whole_sweep COMMAND ${Python3_EXECUTABLE}
   ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_shards.py $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes/paper-empty.toml)
+add_test(NAME pdem_bench_writes_google_benchmark_json COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_pdem_bench.py $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes/paper-optimum.toml)
 add_test(NAME consumer_links_installed_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CXX_COMPILER})
 add_test(NAME vector_code_defines_no_shared_symbols

@@ -8,6 +8,7 @@
 #include <exception>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sys/wait.h>
 #include <thread>
@@ -16,6 +17,7 @@
 #include <optional>
 
 #include "collision.hpp"
+#include "csv_header.hpp"
 #include "damper.hpp"
 #include "measurement.hpp"
 #include "merge.hpp"
@@ -25,10 +27,10 @@
 #include "output_folder.hpp"
 #include "parallel_for.hpp"
 #include "resonance_run.hpp"
-#include "csv_header.hpp"
 #include "resonance_sweep.hpp"
 #include "pdem/instruction_set.hpp"
 #include "scene.hpp"
+#include "scene_bench.hpp"
 #include "sdof.hpp"
 #include "state_file.hpp"
 #include "sweep.hpp"
@@ -363,6 +365,68 @@ int merge_command(const std::vector<std::string>& folders, const std::string& ou
   write_points(folder, "sweep", merged.document, merged.points);
   std::printf("merged %zu shards, %zu points, into %s/sweep.json and sweep.csv\n", folders.size(),
               merged.points.size(), out.c_str());
+  return 0;
+}
+
+namespace {
+
+// The first value of a /proc/cpuinfo field ("model name", "cpu MHz"); empty if absent.
+std::string cpu_info(const std::string& field) {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(field, 0) == 0 && line.find(':') != std::string::npos) {
+      const std::string value = line.substr(line.find(':') + 1);
+      return value.substr(std::min(value.size(), value.find_first_not_of(' ')));
+    }
+  return {};
+}
+
+// Google Benchmark's "context", with pdem's meta added.
+nlohmann::json bench_context(const CommonOptions& o, const Scene& scene, const SceneBench& b) {
+  char date[64], host[256] = "";
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S%z", std::localtime(&now));
+  ::gethostname(host, sizeof host - 1);
+  const std::string mhz = cpu_info("cpu MHz");
+  double load[3] = {0, 0, 0};
+  if (::getloadavg(load, 3) != 3) load[0] = load[1] = load[2] = 0;
+  return {{"date", date},
+          {"host_name", host},
+          {"executable", own_executable()},
+          {"num_cpus", std::thread::hardware_concurrency()},
+          {"mhz_per_cpu", mhz.empty() ? 0 : static_cast<int>(std::atof(mhz.c_str()))},
+          {"cpu_scaling_enabled", false},
+          {"caches", nlohmann::json::array()},
+          {"load_avg", {load[0], load[1], load[2]}},
+#ifdef NDEBUG
+          {"library_build_type", "release"},
+#else
+          {"library_build_type", "debug"},
+#endif
+          {"cpu_model", cpu_info("model name")},
+          {"drive_frequency", b.frequency},
+          {"warmup_steps", b.warmup_steps},
+          {"pdem", meta(o, scene)}};
+}
+
+}  // namespace
+
+int bench_command(const CommonOptions& o, double frequency, std::int64_t steps, int repetitions) {
+  Scene scene = scene_from(o);
+  scene.run.kernel_threads = kernel_threads(scene.run.threads);
+  OutputFolder out(o.out, {"bench.json"});
+  const double f = std::isfinite(frequency) ? frequency : scene.drive.frequency;
+  std::fprintf(stderr, "pdem bench: settling %lld grains, then %d repetitions of the drive at %g Hz\n",
+               static_cast<long long>(scene.grains.count), repetitions, f);
+  const SceneBench b = bench_scene(scene, f, steps, repetitions);
+  const nlohmann::json document{{"context", bench_context(o, scene, b)}, {"benchmarks", bench_benchmarks(scene, b)}};
+  out.write({{"bench.json", document.dump(2) + "\n"}});
+  std::cout << document.dump(2) << "\n";
+  for (const nlohmann::json& e : document["benchmarks"])
+    if (e.value("aggregate_name", "") == "median")
+      std::fprintf(stderr, "pdem bench: %s: %.4g ns a step (median of %d), %.4g ns a particle-step, %s kernel\n",
+                   e["run_name"].get<std::string>().c_str(), e["real_time"].get<double>(), repetitions,
+                   e["time_per_particle_step_ns"].get<double>(), b.instruction_set.c_str());
   return 0;
 }
 

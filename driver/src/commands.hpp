@@ -59,5 +59,8 @@ int model_command(const CommonOptions& options, const std::string& model, const 
                   const ModelOptions& model_options);
 int resonance_command(const CommonOptions& options, const ResonanceCommandOptions& resonance);
 int demo_command(const std::string& out, int threads);
+// `pdem bench`: Google Benchmark-format JSON of the scene's drive steps,
+// list builds and settling (scene_bench.hpp), on stdout and in --out/bench.json.
+int bench_command(const CommonOptions& options, double frequency, std::int64_t steps, int repetitions);
 
 }  // namespace pdem::damper

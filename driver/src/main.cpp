@@ -246,6 +246,23 @@ int main(int argc, char** argv) {
   check->add_option("--threads", check_options.threads, "points in parallel (0: all cores)")->check(CLI::Range(0, 4096));
   check->add_flag("--json", check_options.json, "print the comparison as one JSON document");
 
+  auto* bench = app.add_subcommand(
+      "bench", "The cost of a scene's time steps: drive, neighbour-list builds and settling apart, as Google "
+               "Benchmark JSON on stdout");
+  CommonOptions bench_options;
+  double bench_frequency = std::nan("");
+  std::int64_t bench_steps = 0;
+  int bench_repetitions = 5;
+  bench->add_option("SCENE", bench_options.scene_path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
+  bench->add_option("--set", bench_options.overrides, "override a scene key, section.key=value");
+  bench->add_option("--out", bench_options.out, "output folder (created) for bench.json; nothing is written on error");
+  bench->add_option("--f", bench_frequency, "drive frequency, Hz (default: the scene's drive.frequency)")
+      ->check(finite_in(0.0, 10000.0, true));
+  bench->add_option("--steps", bench_steps,
+                    "drive steps per repetition (default 0: one drive period's, at most 2e7 particle-steps, at least 100)")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000000}));
+  bench->add_option("--repetitions", bench_repetitions, "timed repetitions (default 5)")->check(CLI::Range(1, 1000));
+
   auto* demo = app.add_subcommand("demo", "The README's main job: the paper's optimum damper around resonance");
   std::string demo_out;
   demo->add_option("--out", demo_out, "output folder (default: pdem-demo-DATE-TIME)");
@@ -294,6 +311,8 @@ int main(int argc, char** argv) {
       code = pdem::damper::resonance_command(resonance_common, resonance_options);
     } else if (check->parsed()) {
       code = pdem::damper::check_command(check_options);
+    } else if (bench->parsed()) {
+      code = pdem::damper::bench_command(bench_options, bench_frequency, bench_steps, bench_repetitions);
     } else if (demo->parsed()) {
       code = pdem::damper::demo_command(demo_out, threads);
     }

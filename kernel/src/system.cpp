@@ -1,6 +1,7 @@
 #include "pdem/system.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -167,7 +168,9 @@ void System::fail(const std::string& message, ErrorKind kind) {
 }
 
 void System::rebuild_neighbors() {
+  const auto start = std::chrono::steady_clock::now();
   neighbors_.build(particles_, config_.box, floor_z_, skin_);
+  list_build_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   drift_shift_ = {0.0, 0.0, 0.0};
   predicted_dt_ = std::numeric_limits<double>::quiet_NaN();  // the criterion is measured from the new build
   for (std::size_t s = 0; s < particles_.size(); ++s) slot_of_id_[particles_.id[s]] = static_cast<std::int32_t>(s);

@@ -129,6 +129,8 @@ class System {
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
   std::size_t neighbor_list_builds() const { return neighbors_.builds(); }
+  // Wall-clock seconds spent in those builds (for pdem bench's breakdown).
+  double neighbor_list_build_seconds() const { return list_build_seconds_; }
   std::size_t neighbor_list_entries() const { return neighbors_.pair_count(); }
   // Entries as stored for the vector kernel, with each group's padding (>= neighbor_list_entries()).
   std::size_t neighbor_list_stored_entries() const { return neighbors_.stored_entries(); }
@@ -193,6 +195,7 @@ class System {
   double floor_z_ = 0.0;
   double floor_vz_ = 0.0;
   double time_ = 0.0;
+  double list_build_seconds_ = 0.0;
   std::int64_t steps_ = 0;
   double accepted_dt_ = std::numeric_limits<double>::quiet_NaN();  // the last time step check_time_step passed
   bool forces_current_ = false;
