@@ -153,6 +153,11 @@ cases = json.load(open(sys.argv[1] + "/resonance.json"))["cases"]
 assert cases[0]["error"] is None and cases[0]["f_r"] > 0 and "contact.kn = 1e3" in cases[1]["error"], cases
 assert "f_r" not in cases[1]
 PY
+# A shard writes its points even when every one failed: pdem merge needs every shard.
+expect 1 "sweep point 0" sweep "$optimum" --f 15 --grid contact.kn=1e3 --set grains.count=20 --shard 1/1 \
+  --out shard_failed
+checks=$((checks + 1))
+[ -s shard_failed/sweep.json ] || fail "a shard whose every point failed wrote no sweep.json"
 # Every point failed: nothing to write, exit 1.
 expect 1 "every point of the sweep failed" sweep "$optimum" --f 15 --grid contact.kn=1e3 --set grains.count=20 \
   --out all_failed

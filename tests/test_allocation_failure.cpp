@@ -67,7 +67,8 @@ bool run_failing_at(Call call, long n) {
     // Afterwards the System answers (unchanged) or refuses with an Error (its list build failed), never crashes.
     try {
       s.ledger();
-    } catch (const pdem::Error&) {
+    } catch (const pdem::Error& later) {
+      EXPECT_EQ(later.kind(), pdem::ErrorKind::out_of_memory) << "the refusal names the failure's kind";
     } catch (...) {
       ADD_FAILURE() << "a foreign exception after the failure of call " << static_cast<int>(call);
     }

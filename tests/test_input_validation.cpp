@@ -159,8 +159,8 @@ TEST(InputValidation, ReportsCoincidentGrainsAsAnOverlapNotAsOutsideTheBox) {
   s.add_particle(grain_at(0.018, 0.018, 0.02));
   // Their normal was 0/0: NaN forces, reported as a grain "outside the box (or not finite)".
   expect_refused([&] { s.step(1e-6); }, ErrorKind::invalid_argument, "is 2 of the radius");
-  // Then the system stays failed, naming the cause.
-  expect_refused([&] { s.step(1e-6); }, ErrorKind::unstable, "at the same position");
+  // Then the system stays failed, naming the cause, with the cause's kind.
+  expect_refused([&] { s.step(1e-6); }, ErrorKind::invalid_argument, "at the same position");
 }
 
 TEST(InputValidation, KeepsTheCellsOfAHugeBoxOfTheOrderOfItsGrains) {

@@ -139,6 +139,18 @@ TEST(AccuracyTimeStep, IsTheCoarsestStepWithinTheAccuracy) {
   EXPECT_GT(std::max(missed.e_n_error, missed.residual_fraction), 0.8e-4);
 }
 
+// The search's own collisions are pdem's work, not the run that
+// run.max_steps bounds: a small budget does not stop it.
+TEST(AccuracyTimeStep, IsNotBoundedByTheRunsStepBudget) {
+  pdem::damper::Scene s;
+  s.run.accuracy = 1e-3;
+  const double unbounded = pdem::damper::accuracy_time_step(s);
+  s.run.max_steps = 1000;
+  s.contact.mu = 0.31;  // another contact law: searched anew, not taken from the cache
+  EXPECT_NO_THROW(pdem::damper::accuracy_time_step(s));
+  EXPECT_NEAR(pdem::damper::accuracy_time_step(s) / unbounded, 1.0, 0.2);
+}
+
 TEST(AccuracyTimeStep, IsExclusiveWithRunDtAndBounded) {
   using pdem::damper::SceneError;
   EXPECT_THROW(pdem::damper::parse_scene("[run]\ndt = 1e-7\naccuracy = 1e-3\n", "scene"), SceneError);

@@ -180,9 +180,20 @@ struct PhaseErrors {
   double e_n_error = 0.0, residual_fraction = 0.0;
   CollisionResult at_phase_zero{};
 };
+// The scene for the advice's and the search's own collisions: at time step
+// dt, and with the default step budget, since these short runs (at most
+// 4000 steps a contact time) are pdem's work, not the user's run that
+// run.max_steps bounds.
+Scene collision_scene(const Scene& scene, double dt) {
+  Scene s = scene;
+  s.run.dt = dt;
+  s.run.accuracy = 0.0;
+  s.run.max_steps = Scene{}.run.max_steps;
+  return s;
+}
+
 PhaseErrors phase_errors(const Scene& scene, double dt, double reference_e_n) {
-  Scene at_step = scene;
-  at_step.run.dt = dt;
+  const Scene at_step = collision_scene(scene, dt);
   PhaseErrors errors;
   for (int k = 0; k < advice_phases; ++k) {
     const CollisionResult r = run_collision(at_step, head_on(static_cast<double>(k) / advice_phases));
@@ -212,9 +223,8 @@ double accuracy_time_step(const Scene& scene) {
     if (const auto known = found.find(key); known != found.end()) return known->second;
   }
   const double contact_time = elastic_contact_time(scene);
-  Scene fine = scene;
-  fine.run.dt = contact_time / 4000.0;  // the reference, within about 1e-6 of the exact restitution
-  const double reference_e_n = run_collision(fine, head_on()).e_n;
+  // The reference, within about 1e-6 of the exact restitution.
+  const double reference_e_n = run_collision(collision_scene(scene, contact_time / 4000.0), head_on()).e_n;
   // From t_c / 1000 to t_c / 10 in steps of 5 %: the coarsest step whose
   // errors, and those of every finer step tried, stay within the accuracy
   // (the errors fall as dt^1.5 to dt^2, but not smoothly: the phases sample
@@ -244,9 +254,7 @@ TimeStepAdvice time_step_advice(const Scene& scene) {
   const double dt = scene.run.dt > 0.0          ? scene.run.dt
                     : scene.run.accuracy > 0.0 ? accuracy_time_step(scene)
                                                : contact_time / 25.0;
-  Scene fine = scene;
-  fine.run.dt = dt / 16.0;
-  const double reference_e_n = run_collision(fine, head_on()).e_n;
+  const double reference_e_n = run_collision(collision_scene(scene, dt / 16.0), head_on()).e_n;
   const PhaseErrors e = phase_errors(scene, dt, reference_e_n);
   return {dt, e.at_phase_zero.t_contact, e.at_phase_zero.e_n, e.e_n_error, e.residual_fraction};
 }

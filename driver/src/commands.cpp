@@ -184,12 +184,13 @@ std::vector<SweepPoint> sweep_with_progress(const std::vector<SweepCase>& cases,
 
 // A sweep's outcome: 0 if every point was measured; 1 if some failed (each
 // named on stderr; the others are written, the failed ones flagged). If every
-// point failed there is nothing to write: the first failure is thrown.
-int sweep_outcome(const std::vector<SweepPoint>& points) {
+// point failed there is nothing to write: the first failure is thrown; but a
+// shard writes its failed points, which pdem merge needs for the whole sweep.
+int sweep_outcome(const std::vector<SweepPoint>& points, bool sharded) {
   std::size_t failed = 0;
   for (const SweepPoint& p : points) failed += !p.error.empty();
   if (failed == 0) return 0;
-  if (failed == points.size())
+  if (failed == points.size() && !sharded)
     for (const SweepPoint& p : points) throw std::runtime_error("every point of the sweep failed; the first: " + p.error);
   for (const SweepPoint& p : points)
     if (!p.error.empty()) std::fprintf(stderr, "pdem: error: %s\n", p.error.c_str());
@@ -301,7 +302,7 @@ int resonance_sweep_command(const CommonOptions& o, const SweepOptions& options,
   });
   std::size_t failed = 0;
   for (const nlohmann::json& c : document["cases"]) failed += c.at("error").is_null() ? 0 : 1;
-  if (failed > 0 && failed == document["cases"].size())
+  if (failed > 0 && failed == document["cases"].size() && options.shard.empty())  // a shard writes them for merge
     throw std::runtime_error("every case of the sweep failed; the first: " +
                              document["cases"].front().at("error").get<std::string>());
   out.write({{"resonance.csv", resonance_csv(document)}, {"resonance.json", document.dump(2) + "\n"}});
@@ -335,7 +336,7 @@ int sweep_command(const CommonOptions& o, const SweepOptions& options) {
   OutputFolder out(o.out, points_files("sweep"));
   const int threads = sweep_threads(options.threads, scene);
   const std::vector<SweepPoint> points = sweep_with_progress(cases, f, threads, shard);
-  const int outcome = sweep_outcome(points);
+  const int outcome = sweep_outcome(points, !options.shard.empty());
   nlohmann::json document = points_document(o, scene, points);
   document["meta"]["threads"]["points"] = threads;
   document["meta"]["sweep"] = sweep_meta(f, grid, zip, cases);
@@ -385,7 +386,12 @@ std::string cpu_info(const std::string& field) {
 nlohmann::json bench_context(const CommonOptions& o, const Scene& scene, const SceneBench& b) {
   char date[64], host[256] = "";
   const std::time_t now = std::time(nullptr);
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S%z", std::localtime(&now));
+  // Google Benchmark's form, 2026-12-18T06:19:59+00:00.
+  std::size_t length = std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S%z", std::localtime(&now));
+  if (length >= 5 && length + 1 < sizeof date) {
+    for (std::size_t k = length + 1; k > length - 2; --k) date[k] = date[k - 1];
+    date[length - 2] = ':';
+  }
   ::gethostname(host, sizeof host - 1);
   const std::string mhz = cpu_info("cpu MHz");
   double load[3] = {0, 0, 0};
@@ -395,7 +401,6 @@ nlohmann::json bench_context(const CommonOptions& o, const Scene& scene, const S
           {"executable", own_executable()},
           {"num_cpus", std::thread::hardware_concurrency()},
           {"mhz_per_cpu", mhz.empty() ? 0 : static_cast<int>(std::atof(mhz.c_str()))},
-          {"cpu_scaling_enabled", false},
           {"caches", nlohmann::json::array()},
           {"load_avg", {load[0], load[1], load[2]}},
 #ifdef NDEBUG
@@ -591,7 +596,7 @@ int demo_command(const std::string& out, int threads) {
   std::fflush(stdout);
   const std::vector<double> f{10, 12, 13, 14, 15, 16, 17, 19};
   const std::vector<SweepPoint> points = sweep_with_progress(sweep_cases(scene, {}, {}), f, threads, {});
-  const int outcome = sweep_outcome(points);
+  const int outcome = sweep_outcome(points, false);
   write_points(output, "sweep", points_document(o, scene, points), points);
   plot("plot_sweep.py", {folder + "/sweep.json", folder + "/sweep", own_executable()});
 

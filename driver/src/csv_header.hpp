@@ -11,7 +11,8 @@ namespace pdem::damper {
 
 // The unit of an output field ("f": "Hz") or of a scene key, a sweep's case
 // column ("enclosure.height": "m"), as docs/output.md and docs/scene.md give
-// it: "-" for a count, a flag, a pure number or text. Throws
+// it, in short ASCII form ("J/cycle" for "J per cycle"): "-" for a count, a
+// flag, a pure number or text. Throws
 // std::logic_error for a name no table holds (a column added without its unit).
 std::string field_unit(const std::string& name);
 

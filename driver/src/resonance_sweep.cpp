@@ -69,9 +69,11 @@ std::string resonance_csv(const nlohmann::json& document) {
     const std::size_t index = c.at("index").get<std::size_t>();
     s << index;
     for (const auto& pair : written.at(index).at("keys")) s << "," << pair.at(1).get<std::string>();
+    const bool failed = c.contains("error") && !c.at("error").is_null();
     for (const auto& f : fields) {
       const nlohmann::json& v = c.contains(f) ? c.at(f) : nlohmann::json(nullptr);
       s << ",";
+      if (failed && f != "error") continue;  // not searched: an empty field, as a failed sweep point's
       if (v.is_boolean()) s << (v.get<bool>() ? "true" : "false");
       else if (v.is_number_integer() || v.is_number_unsigned()) s << v.dump();
       else if (v.is_number()) {
@@ -79,7 +81,7 @@ std::string resonance_csv(const nlohmann::json& document) {
         std::snprintf(b, sizeof b, "%.17g", v.get<double>());
         s << b;
       } else if (v.is_string()) s << csv_text(v.get<std::string>());
-      else if (f != "error") s << "nan";  // null, or not searched; a searched case's error is empty
+      else if (f != "error") s << "nan";  // null; a searched case's error is empty
     }
     s << "\n";
   }

@@ -22,7 +22,7 @@ enum class ValueType { real, integer, boolean, choice, real_or_auto };
 
 struct KeyDefinition {
   std::string name;  // "section.key"
-  std::string unit;  // as docs/scene.md writes it; "-" for a pure number, a count, a flag or a choice
+  std::string unit;  // docs/scene.md's unit in short ASCII form; "-" for a pure number, a count, a flag or a choice
   ValueType type;
   double low, high;  // allowed range (real, integer)
   bool low_open;
@@ -97,7 +97,7 @@ const std::vector<KeyDefinition>& definitions() {
       real("world.gravity", "m/s^2", 0, 1000, false, [](Scene& s, double v) { s.world.gravity = v; }),
       {"run.dt", "s", ValueType::real_or_auto, 0, 1, true, {}, [](Scene& s, double v) { s.run.dt = v; }, {}},
       real("run.accuracy", "-", 0, 0.1, false, [](Scene& s, double v) { s.run.accuracy = v; }),
-      real("run.settle_energy", "J", 0, 1e6, true, [](Scene& s, double v) { s.run.settle_energy = v; }),
+      real("run.settle_energy", "J/grain", 0, 1e6, true, [](Scene& s, double v) { s.run.settle_energy = v; }),
       real("run.settle_max_time", "s", 0, 1e5, true, [](Scene& s, double v) { s.run.settle_max_time = v; }),
       real("run.tolerance", "-", 0, 1, true, [](Scene& s, double v) { s.run.tolerance = v; }),
       integer("run.block_cycles", "cycles", 1, 100000, [](Scene& s, double v) { s.run.block_cycles = static_cast<std::int64_t>(v); }),

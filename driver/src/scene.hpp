@@ -118,8 +118,9 @@ Scene load_scene(const std::string& path);
 void apply_override(Scene& scene, const std::string& assignment);
 // All keys with their allowed values, for --help and error messages.
 std::vector<std::string> scene_keys();
-// A key's unit as docs/scene.md writes it ("-" for a pure number, a count,
-// a flag or a choice); throws SceneError for an unknown key.
+// A key's unit, docs/scene.md's in short ASCII form ("J/grain", "cycles";
+// "-" for a pure number, a count, a flag or a choice); throws SceneError for
+// an unknown key.
 std::string scene_key_unit(const std::string& key);
 
 // load_scene's rules on scene text in memory; source_name stands for the

@@ -208,26 +208,28 @@ std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std
     const std::size_t k = indices[i], c = k / frequencies.size();
     const double f = frequencies[k % frequencies.size()];
     const auto n = static_cast<std::size_t>(std::lower_bound(needed.begin(), needed.end(), c) - needed.begin());
-    SweepPoint point{cases[c].keys, {}, k, {}};
+    // Nothing may leave the parallel region: whatever is not a point's own
+    // failure is kept in `fatal` and rethrown after it.
     try {
-      if (settle_failures[n]) std::rethrow_exception(settle_failures[n]);
-      point.result = measure_from_settled(settled[n], settle_results[n], f);
-    } catch (...) {
+      SweepPoint& point = points[i];
+      point = {cases[c].keys, {}, k, {}};
       try {
+        if (settle_failures[n]) std::rethrow_exception(settle_failures[n]);
+        point.result = measure_from_settled(settled[n], settle_results[n], f);
+      } catch (...) {
         point.result = PointResult{};
         point.result.f = f;
         point.error = point_failure(std::current_exception(), point_name(cases[c], k, f));
-      } catch (...) {
-        stopping = true;
-#pragma omp critical
-        if (!fatal) fatal = std::current_exception();
       }
-    }
-    points[i] = point;
 #pragma omp critical
-    {
-      ++done;
-      if (report) report(done, total, points[i]);
+      {
+        ++done;
+        if (report) report(done, total, point);
+      }
+    } catch (...) {
+      stopping = true;
+#pragma omp critical
+      if (!fatal) fatal = std::current_exception();
     }
   }
   if (fatal) std::rethrow_exception(fatal);

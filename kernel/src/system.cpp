@@ -164,6 +164,7 @@ void System::fail(const std::string& message, ErrorKind kind) {
   s << "step " << steps_ << " (t = " << time_ << " s): " << message;
   failed_ = true;
   failure_ = s.str();
+  failure_kind_ = kind;
   throw Error(kind, failure_);
 }
 
@@ -179,7 +180,7 @@ void System::rebuild_neighbors() {
 
 void System::refresh_forces() {
   if (forces_current_) return;
-  if (failed_) throw Error(ErrorKind::unstable, failure_);
+  if (failed_) throw Error(failure_kind_, failure_);
   check_inside_box();
   if (!neighbors_current_) {
     try {
@@ -187,6 +188,7 @@ void System::refresh_forces() {
     } catch (const Error& e) {  // the build stopped half-way: the grains' order is not a list's
       failed_ = true;
       failure_ = e.what();
+      failure_kind_ = e.kind();
       throw;
     }
   }
@@ -303,7 +305,7 @@ void System::book_transfers(double dt, const ChannelSums& sums, const ForceEvalu
 }
 
 void System::step(double dt, double floor_height_end, double floor_velocity_end) {
-  if (failed_) throw Error(ErrorKind::unstable, "the system failed earlier and cannot be stepped: " + failure_);
+  if (failed_) throw Error(failure_kind_, "the system failed earlier and cannot be stepped: " + failure_);
   try {
     reporting_allocation_failures("a step (the neighbour list)",
                                   [&] { advance(dt, floor_height_end, floor_velocity_end); });
@@ -311,6 +313,7 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
     if (e.kind() == ErrorKind::out_of_memory) {  // the list build stopped half-way: the state is not a step's
       failed_ = true;
       failure_ = e.what();
+      failure_kind_ = e.kind();
     }
     throw;
   }

@@ -25,10 +25,12 @@ struct ParticleArrays {
   // later grains still need every grain's predicted velocity; then
   // swap_in_kicked() makes them current. Scratch between passes (not permuted).
   AlignedArray<double> vx_kicked, vy_kicked, vz_kicked, wx_kicked, wy_kicked, wz_kicked;
-  // Each slot's x, y, z and radius side by side, 32 bytes (4 n doubles), for
-  // the vector pass's distance tests, which load a neighbour's record whole
-  // (simd_kernels.hpp). Scratch too: each vector pass writes it before it
-  // reads it.
+  // Each slot's x, y, z and radius side by side, 32 bytes, for the vector
+  // pass's distance tests, which load a neighbour's record whole
+  // (simd_kernels.hpp). Scratch too: each vector pass writes the grains'
+  // records before it reads them. Sized to the padded length, since the
+  // list's padding lanes of the last group hold slots past the last grain
+  // (their own), whose records are loaded and masked off: zero there.
   AlignedArray<double> position_records;
 
   std::size_t size() const { return x.size(); }
@@ -56,7 +58,8 @@ struct ParticleArrays {
     for_each_real_array([n](AlignedArray<double>& a) { a.resize(n); });
     for (AlignedArray<double>* a : {&vx_kicked, &vy_kicked, &vz_kicked, &wx_kicked, &wy_kicked, &wz_kicked})
       a->resize(n);
-    position_records.resize(4 * n);
+    // Every slot of the last group, padding lanes included, which the loads read (masked off).
+    position_records.resize(4 * padded_length(n));
     id.resize(n);
   }
 
@@ -64,7 +67,7 @@ struct ParticleArrays {
     for_each_real_array([n](AlignedArray<double>& a) { a.reserve(n); });
     for (AlignedArray<double>* a : {&vx_kicked, &vy_kicked, &vz_kicked, &wx_kicked, &wy_kicked, &wz_kicked})
       a->reserve(n);
-    position_records.reserve(4 * n);
+    position_records.reserve(4 * padded_length(n));
     id.reserve(n);
   }
 

@@ -202,6 +202,7 @@ class System {
   bool neighbors_current_ = false;
   bool failed_ = false;
   std::string failure_;
+  ErrorKind failure_kind_ = ErrorKind::unstable;  // what the failure was, for the calls that refuse after it
 
   ForceEvaluation latest_;  // results of the latest force evaluation
   ContactLawCounts law_counts_;  // summed over every evaluation
