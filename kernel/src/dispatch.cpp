@@ -2,6 +2,7 @@
 // compile-time instance for the features the scene uses; and the adapters
 // between the System's types and the vector code's plain ones.
 #include <string>
+#include <unistd.h>
 
 #include "pdem/error.hpp"
 #include "pdem/instruction_set.hpp"
@@ -16,6 +17,19 @@ VectorKernel select_avx2_kernel(bool damping, bool tangential, bool ledger);
 static_assert(group_width == NeighborList::group_width, "the vector pass's group width is the list's");
 
 namespace {
+
+// The vector pass drifts the grains just ahead of their forces while its
+// lookahead's grains stay in the second-level cache (simd_kernels.hpp):
+// the cache's size over 256 bytes a grain (their state, position records
+// and list), the window measured best on a 2 MB cache; 8192 grains where
+// the size is unknown.
+std::int64_t drift_ahead_window_grains() {
+  static const std::int64_t grains = [] {
+    const long bytes = ::sysconf(_SC_LEVEL2_CACHE_SIZE);
+    return bytes > 0 ? static_cast<std::int64_t>(bytes) / 256 : std::int64_t{8192};
+  }();
+  return grains;
+}
 
 GroupArrays group_arrays(const NeighborList& list, ParticleArrays& p) {
   return {static_cast<std::int64_t>(p.size()), static_cast<std::int64_t>(list.group_count()),
@@ -36,7 +50,8 @@ void pass_vector(const KernelInput& in, const NeighborList& list, ParticleArrays
                                          : select_avx2_kernel(NormalDamping, Tangential, Ledger);
   const VectorInput input{in.law, in.law.arm_overlap_fraction(), in.overlap_limit, in.largest_radius,
                           in.box.length_x, in.box.length_y, in.box.height, in.floor_z, in.floor_vz, in.gravity, in.dt,
-                          in.shift.x, in.shift.y, in.shift.z, list.lookahead_groups(), in.drift, in.kick, in.threads};
+                          in.shift.x, in.shift.y, in.shift.z, list.lookahead_groups(), drift_ahead_window_grains(),
+                          in.drift, in.kick, in.threads};
   const VectorTotals t = kernel(input, group_arrays(list, p));
   result = ForceEvaluation{};
   result.contact_energy = t.contact_energy;

@@ -70,6 +70,7 @@ struct VectorInput {
   double length_x, length_y, height, floor_z, floor_vz, gravity, dt;
   double shift_x, shift_y, shift_z;  // the common translation of the list criterion (step_kernels.hpp)
   std::int64_t lookahead_groups;     // NeighborList::lookahead_groups()
+  std::int64_t drift_ahead_window_grains;  // the farthest lookahead, in grains, at which to drift ahead
   bool drift, kick;
   int threads;
 };
@@ -97,16 +98,18 @@ struct VectorTotals {
 // forces, and drifting ahead cost more than it saved (damper 0.93x,
 // perf/results/fused-pass-*.md); tests/test_threads.cpp runs 9000 grains to
 // cover drifting ahead, so keep this below that. And it pays while the
-// lookahead spans at most drift_ahead_window_grains grains (about 1.8 MB of
-// state, within this machine's 2 MB second-level cache; on a machine with a
-// smaller one the window may be too wide): the dense bed at
-// N = 1e5, whose list reaches 4424 grains ahead, went from 3.57 to 3.37 ms
-// (5 alternating rounds, perf/results/drift-ahead-window-*.md). Beyond, the
-// drifted grains leave the cache before their forces are evaluated, and the
-// two interleaved streams measured slower (the bed at N = 1e6, a lookahead of
-// 2e4 grains: 90 against 50 ns per particle-step).
+// lookahead's grains stay in the second-level cache: at most
+// VectorInput::drift_ahead_window_grains grains ahead, the cache's size over
+// 256 bytes (dispatch.cpp). On the Intel Xeon of the first measurements
+// (2 MB, a window of 8192 grains) the dense bed at N = 1e5, whose list
+// reaches 4424 grains ahead, went from 3.57 to 3.37 ms (5 alternating
+// rounds, perf/results/drift-ahead-window-*.md); on the AMD EPYC (Zen 4,
+// 1 MB: 4096 grains) the same bed drifts first, 4.34 against 4.73 ms with
+// the Intel window (docs/performance.md). Beyond, the drifted grains leave
+// the cache before their forces are evaluated, and the two interleaved
+// streams measured slower (the bed at N = 1e6, a lookahead of 2e4 grains:
+// 90 against 50 ns per particle-step).
 inline constexpr std::int64_t drift_ahead_from_grains = 8192;
-inline constexpr std::int64_t drift_ahead_window_grains = 8192;
 
 // The neighbour list's group width (NeighborList::group_width; dispatch.cpp
 // checks that they agree).
@@ -176,7 +179,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
 
   // Drift just ahead of the forces only where it pays (above).
   const bool drift_ahead = in.drift && arrays.count >= drift_ahead_from_grains &&
-                           in.lookahead_groups * arrays.group_width <= drift_ahead_window_grains;
+                           in.lookahead_groups * arrays.group_width <= in.drift_ahead_window_grains;
   std::int64_t outside_before = 0;
   if (!in.drift)  // the records of the grains where they are
     over_group_ranges<int>(
