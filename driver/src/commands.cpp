@@ -191,7 +191,7 @@ int sweep_outcome(const std::vector<SweepPoint>& points, bool sharded) {
   for (const SweepPoint& p : points) failed += !p.error.empty();
   if (failed == 0) return 0;
   if (failed == points.size() && !sharded)
-    for (const SweepPoint& p : points) throw std::runtime_error("every point of the sweep failed; the first: " + p.error);
+    throw std::runtime_error("every point of the sweep failed; the first: " + points.front().error);
   for (const SweepPoint& p : points)
     if (!p.error.empty()) std::fprintf(stderr, "pdem: error: %s\n", p.error.c_str());
   std::fprintf(stderr, "pdem: %zu of %zu points failed; the others are written, the failed ones with their error\n",
