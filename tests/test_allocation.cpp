@@ -12,20 +12,9 @@
 
 #include "damper.hpp"
 
-namespace {
-std::atomic<long> allocations{0};
-}
+#include "replaced_allocator.hpp"
 
-void* operator new(std::size_t bytes) {
-  ++allocations;
-  if (void* p = std::malloc(bytes == 0 ? 1 : bytes)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t bytes) { return operator new(bytes); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+using pdem::testing::allocations;
 
 namespace {
 

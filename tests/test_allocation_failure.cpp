@@ -13,21 +13,9 @@
 #include "pdem/error.hpp"
 #include "pdem/system.hpp"
 
-namespace {
-// The allocations left before one fails; negative: none fails.
-std::atomic<long> allocations_left{-1};
-}  // namespace
+#include "replaced_allocator.hpp"
 
-void* operator new(std::size_t bytes) {
-  if (allocations_left.load() >= 0 && allocations_left.fetch_sub(1) == 0) throw std::bad_alloc();
-  if (void* p = std::malloc(bytes == 0 ? 1 : bytes)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t bytes) { return operator new(bytes); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+using pdem::testing::allocations_left;
 
 namespace {
 
