@@ -30,7 +30,11 @@ for name in before after; do
   cmake --build "$work/$name/build" -j "$(nproc)" --target bench_bed bench_damper >/dev/null
 done
 bed_filter=${BED_FILTER:-'bed_step/N:(10000|100000)/isa:(1|3)/threads:1(/|$)'}
-damper_filter=${DAMPER_FILTER:-'damper_step/prescribed:[01]/variant:0/vector:[01]$'}
+# bench_damper's names were damper_step/prescribed:P/variant:V/vector:X
+# before they became damper/MODE/ISA/VARIANT: the default matches both, and
+# the table below gives the old ones the new names, so that any two commits
+# compare.
+damper_filter=${DAMPER_FILTER:-'damper_step/prescribed:[01]/variant:0/vector:[01]$|^damper/(spring|prescribed)/[a-z0-9]+/ledger$'}
 for round in $(seq "$rounds"); do
   for name in before after; do
     "$work/$name/build/bench/bench_bed" --benchmark_filter="$bed_filter" \
@@ -53,6 +57,11 @@ for name in ("before", "after"):
         for b in json.load(open(path))["benchmarks"]:
             # Since bench_bed fixed its step counts its names end in /iterations:N; compare by scene.
             scene = re.sub(r"/iterations:\d+", "", b["name"])
+            old = re.fullmatch(r"damper_step/prescribed:([01])/variant:([012])/vector:[01]", scene)
+            if old:  # the kernel is in the label
+                mode = "prescribed" if old.group(1) == "1" else "spring"
+                variant = ("ledger", "ledger_no_tangential", "noledger")[int(old.group(2))]
+                scene = f"damper/{mode}/{b.get('label', 'unknown')}/{variant}"
             times.setdefault(scene, {}).setdefault(name, []).append(b["real_time"])
             times[scene]["unit"] = b["time_unit"]
 title = "Neighbour-list layouts" if label == "list-layouts" else label

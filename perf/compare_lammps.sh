@@ -24,7 +24,7 @@ for round in $(seq "$rounds"); do
   (cd "$work" && lmp -in "$root/perf/lammps/damper.in" -var steps 30000 -screen none -log "damper-$round.log")
   "$build/bench/bench_bed" --benchmark_filter='bed_step/N:(10000|100000)/isa:3/threads:1/' \
     --benchmark_out="$work/pdem-bed-$round.json" --benchmark_out_format=json >/dev/null
-  "$build/bench/bench_damper" --benchmark_filter='damper_step/prescribed:1/variant:[02]/vector:1$' \
+  "$build/bench/bench_damper" --benchmark_filter='^damper/prescribed/avx512/(ledger|noledger)$' \
     --benchmark_out="$work/pdem-damper-$round.json" --benchmark_out_format=json >/dev/null
 done
 stamp=$(date -u +%Y%m%dT%H%M%SZ)
@@ -67,8 +67,8 @@ for atoms, n in zip(sorted(bed), (10000, 100000)):
 print("\n## Damper box shaken at 4.5 mm, 15 Hz (N = 250, gravity)\n")
 print("LAMMPS at dt = 1e-6 s after 0.3 s of settling and 3 cycles; pdem at its default dt (0.85 us) after settling and 3 cycles.\n")
 print("| pdem variant | LAMMPS us per step | pdem us per step | LAMMPS / pdem |\n|---|---|---|---|")
-for variant, name in ((0, "all features, ledger on"), (2, "ledger off")):
-    b = m(pdem[f"damper_step/prescribed:1/variant:{variant}/vector:1"])
+for variant, name in (("ledger", "all features, ledger on"), ("noledger", "ledger off")):
+    b = m(pdem[f"damper/prescribed/avx512/{variant}"])
     print(f"| {name} | {m(damper):.2f} | {b:.2f} | {m(damper) / b:.2f} |")
 PY
 mv "$out.tmp" "$out"
