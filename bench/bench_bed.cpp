@@ -46,7 +46,7 @@ void bed_step(benchmark::State& state) {
   }
   pdem::SystemConfig config;
   const std::int64_t side = lattice_side(count);
-  config.box = lattice_box(side, pitch);
+  config.walls = pdem::box_wall_list(lattice_box(side, pitch));
   config.gravity = 0.0;
   config.instruction_set = static_cast<pdem::InstructionSet>(state.range(1));
   config.threads = static_cast<int>(state.range(2));
@@ -111,7 +111,7 @@ void free_flight_step(benchmark::State& state) {
   pdem::SystemConfig config;
   const std::int64_t side = lattice_side(count);
   const double spacing = 3.0 * diameter;
-  config.box = lattice_box(side, spacing);
+  config.walls = pdem::box_wall_list(lattice_box(side, spacing));
   config.gravity = 0.0;
   pdem::System gas(config);
   gas.reserve(static_cast<std::size_t>(count));
@@ -140,7 +140,6 @@ BENCHMARK(free_flight_step)->ArgName("N")->Arg(250)->Arg(100000)->Unit(benchmark
 void neighbor_list_build(benchmark::State& state) {
   const std::int64_t count = state.range(0);
   const std::int64_t side = lattice_side(count);
-  const pdem::BoxGeometry box = lattice_box(side, pitch);
   pdem::ParticleArrays particles;
   particles.resize(static_cast<std::size_t>(count));
   std::mt19937_64 rng(2);
@@ -151,7 +150,7 @@ void neighbor_list_build(benchmark::State& state) {
     particles.id[k] = static_cast<std::int32_t>(k);
   }
   pdem::NeighborList list;
-  for (auto _ : state) list.build(particles, box, 0.0, 0.1 * diameter);
+  for (auto _ : state) list.build(particles, pdem::Periodicity{}, 0.1 * diameter);
   state.counters["time_per_grain"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * static_cast<double>(count),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);

@@ -53,9 +53,9 @@ struct Bed {
 // and the half list from it: each pair for its lower slot, greedily into the
 // first row where the lane is free and the partner not yet named; a lane
 // without a pair holds its own slot, masked off.
-void build_lists(Bed& bed, const pdem::BoxGeometry& box, double floor_z, double skin) {
+void build_lists(Bed& bed, const pdem::Periodicity& periods, double skin) {
   const auto count = static_cast<std::int64_t>(bed.p.size());
-  bed.full.build(bed.p, box, floor_z, skin);
+  bed.full.build(bed.p, periods, skin);
   bed.groups = (count + width - 1) / width;
   for (std::int64_t g = 0; g < bed.groups; ++g) {
     std::vector<std::array<std::int32_t, width>> rows;
@@ -94,7 +94,6 @@ void build_lists(Bed& bed, const pdem::BoxGeometry& box, double floor_z, double 
 // lists.
 void make_bed(std::int64_t count, Bed& bed) {
   const auto side = static_cast<std::int64_t>(std::ceil(std::cbrt(static_cast<double>(count))));
-  const double length = static_cast<double>(side) * pitch + 0.001 * diameter;
   bed.p.resize(static_cast<std::size_t>(count));
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> jitter(-1e-6, 1e-6), speed(-1e-3, 1e-3), spin(-1.0, 1.0);
@@ -110,7 +109,7 @@ void make_bed(std::int64_t count, Bed& bed) {
     bed.p.inv_inertia[i] = 1.0 / (0.4 * mass * radius * radius);
     bed.p.id[i] = static_cast<std::int32_t>(k);
   }
-  build_lists(bed, {length, length, length}, 0.0, 0.1 * diameter);
+  build_lists(bed, pdem::Periodicity{}, 0.1 * diameter);
 }
 
 // The paper's damper as bench_damper.cpp times it (spring mode, 15 Hz, three
@@ -145,7 +144,7 @@ bool make_damper(Bed& bed) {
     largest_radius = std::max(largest_radius, g.radius);
   }
   const pdem::SystemConfig& config = grains.config();
-  build_lists(bed, config.box, grains.floor_height(), config.skin_fraction * 2.0 * largest_radius);
+  build_lists(bed, config.periodic, config.skin_fraction * 2.0 * largest_radius);
   return found;
 }
 

@@ -10,6 +10,11 @@
 
 namespace pdem::testing {
 
+// The box of a configuration whose walls are box_wall_list(box).
+inline BoxGeometry box_of(const SystemConfig& c) {
+  return {c.walls[1].point.x, c.walls[3].point.y, c.walls[5].point.z};
+}
+
 // Grains of radius up to r (mass m at radius r, same density for smaller
 // ones; radii uniform in [(1 - radius_spread) r, r]) on a jittered cubic
 // lattice of spacing `spacing` * 2r filling the box from the floor up, with
@@ -20,7 +25,7 @@ inline void add_random_grains(System& system, int count, double radius, double m
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::uniform_real_distribution<double> jitter(-1.0, 1.0);
-  const BoxGeometry& box = system.config().box;
+  const BoxGeometry box = box_of(system.config());
   const double pitch = spacing * 2.0 * radius;
   // One grain per lattice cell of edge `pitch`, kept inside its cell: no overlaps.
   const int nx = static_cast<int>(box.length_x / pitch);

@@ -14,7 +14,9 @@ inline std::atomic<long> allocations{0};
 inline std::atomic<long> allocations_left{-1};
 }  // namespace pdem::testing
 
-void* operator new(std::size_t bytes) {
+// Out of line: inlined, GCC 12 pairs the malloc in new with a free in a
+// delete elsewhere and warns of a mismatch (-Wmismatched-new-delete).
+[[gnu::noinline]] void* operator new(std::size_t bytes) {
   ++pdem::testing::allocations;
   if (pdem::testing::allocations_left.load() >= 0 && pdem::testing::allocations_left.fetch_sub(1) == 0)
     throw std::bad_alloc();
@@ -22,7 +24,7 @@ void* operator new(std::size_t bytes) {
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t bytes) { return operator new(bytes); }
-void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }

@@ -22,7 +22,7 @@ namespace {
 // A settled-looking bed of 64 grains on a lattice, touching the floor.
 pdem::System bed() {
   pdem::SystemConfig config;
-  config.box = {0.05, 0.05, 0.1};
+  config.walls = pdem::box_wall_list({0.05, 0.05, 0.1});
   pdem::System s(config);
   for (int k = 0; k < 64; ++k) {
     pdem::ParticleState p;

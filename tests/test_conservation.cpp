@@ -38,13 +38,13 @@ double norm(const Vec3<double>& v) { return std::sqrt(dot(v, v)); }
 // collisions, and no grain reaches a wall within the run.
 System colliding_cluster(pdem::TorqueArm arm, pdem::InstructionSet set) {
   SystemConfig config;
-  config.box = {0.3, 0.3, 0.3};
+  config.walls = pdem::box_wall_list({0.3, 0.3, 0.3});
   config.gravity = 0.0;
   config.contact.torque_arm = arm;
   config.instruction_set = set;
   System system(config);
   SystemConfig cluster = config;
-  cluster.box = {0.03, 0.03, 0.03};
+  cluster.walls = pdem::box_wall_list({0.03, 0.03, 0.03});
   System layout(cluster);
   pdem::testing::add_random_grains(layout, 64, 0.003, 9.08e-4, 1.05, 0.5, 200.0, 7);
   for (std::int32_t id = 0; id < 64; ++id) {

@@ -13,7 +13,7 @@ namespace {
 
 TEST(ElasticGas, TotalEnergyDriftBoundedOver1e5Steps) {
   pdem::SystemConfig config;
-  config.box = {0.06, 0.06, 0.06};  // volume fraction 0.16
+  config.walls = pdem::box_wall_list({0.06, 0.06, 0.06});  // volume fraction 0.16
   config.gravity = 0.0;
   config.contact.gamma_n = 0.0;
   config.contact.gamma_t = 0.0;

@@ -60,12 +60,13 @@ TEST(InputValidation, RefusesNonFiniteStateAndGrainsOutsideTheBox) {
   p.angular_velocity.y = nan;
   expect_refused([&] { s.add_particle(p); }, ErrorKind::invalid_argument, "particle angular_velocity.y");
   expect_refused([&] { s.add_particle(grain_at(0.05, 0.01, 0.01)); }, ErrorKind::invalid_argument,
-                 "particle position.x");
+                 "must be in front of every wall: it is 0.01325 m behind wall 1 (x_high; inward normal (-1, 0, 0))");
   expect_refused([&] { s.add_particle(grain_at(0.01, 0.01, 0.2)); }, ErrorKind::invalid_argument,
-                 "particle position.z");
+                 "behind wall 5 (ceiling; inward normal (0, 0, -1))");
   p = grain_at(0.01, 0.01, 0.01);
   p.radius = 0.02;  // larger than half the box side
-  expect_refused([&] { s.add_particle(p); }, ErrorKind::invalid_argument, "must fit in the box");
+  expect_refused([&] { s.add_particle(p); }, ErrorKind::invalid_argument,
+                 "overlaps wall 0 (x_low; inward normal (1, 0, 0)) by 0.5 of its radius (limit max_overlap_fraction = 0.1)");
   EXPECT_EQ(s.size(), 0u);
 }
 
@@ -80,8 +81,24 @@ TEST(InputValidation, RefusesOutOfRangeConfiguration) {
   c.contact.mu = nan;
   expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "contact.mu");
   c = SystemConfig{};
-  c.box.height = -0.1;
-  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "box.height");
+  c.walls[4].normal = {0.0, 0.0, 0.0};
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "wall 4 normal must be a non-zero vector");
+  c = SystemConfig{};
+  c.walls[2].velocity.y = nan;
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "wall 2 velocity.y");
+  c = SystemConfig{};
+  c.walls.resize(pdem::max_walls + 1);
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "walls: at most 16 (got 17)");
+  c = SystemConfig{};
+  c.periodic[0].length = 0.03675;  // the box's x walls cut across it
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "wall 0 must be parallel to the periodic axis x");
+  c = SystemConfig{};
+  c.walls.clear();
+  c.periodic[2].length = 0.1;  // with gravity along -z
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "periodic along z needs gravity = 0");
+  c.gravity = 0.0;
+  c.periodic[2].length = -1.0;
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "periodic[z].length must be finite and in [0, inf)");
 }
 
 TEST(InputValidation, RefusesTimeStepsBeyondTheContactTime) {
@@ -106,7 +123,7 @@ TEST(InputValidation, ReportsAGrainLeavingTheBoxWithStepAndId) {
   ParticleState fast = grain_at(0.02, 0.02, 0.05);
   fast.velocity = {0.0, 0.0, 1e5};  // leaves through the ceiling within a step
   s.add_particle(fast);
-  expect_refused([&] { for (int k = 0; k < 10; ++k) s.step(1e-6); }, ErrorKind::unstable, "grain 1 is outside the box");
+  expect_refused([&] { for (int k = 0; k < 10; ++k) s.step(1e-6); }, ErrorKind::unstable, "grain 1 is behind a wall");
   // A failed system refuses further steps instead of carrying on.
   expect_refused([&] { s.step(1e-6); }, ErrorKind::unstable, "failed earlier");
 }
@@ -131,7 +148,7 @@ TEST(InputValidation, ReportsADeepOverlapWithAWall) {
   a.velocity.z = -150.0;  // into the floor, far beyond max_impact_speed
   s.add_particle(a);
   expect_refused([&] { for (int k = 0; k < 200; ++k) s.step(1e-6); }, ErrorKind::unstable,
-                 "overlap of grain 0 with the floor wall");
+                 "overlap of grain 0 with wall 4 (floor; inward normal (0, 0, 1))");
 }
 
 TEST(InputValidation, RefusesOutOfRangeEnumerations) {
@@ -157,7 +174,7 @@ TEST(InputValidation, ReportsCoincidentGrainsAsAnOverlapNotAsOutsideTheBox) {
   System s{SystemConfig{}};
   s.add_particle(grain_at(0.018, 0.018, 0.02));
   s.add_particle(grain_at(0.018, 0.018, 0.02));
-  // Their normal was 0/0: NaN forces, reported as a grain "outside the box (or not finite)".
+  // Their normal was 0/0: NaN forces, reported as a grain "behind a wall (or not finite)".
   expect_refused([&] { s.step(1e-6); }, ErrorKind::invalid_argument, "is 2 of the radius");
   // Then the system stays failed, naming the cause, with the cause's kind.
   expect_refused([&] { s.step(1e-6); }, ErrorKind::invalid_argument, "at the same position");
@@ -167,7 +184,7 @@ TEST(InputValidation, KeepsTheCellsOfAHugeBoxOfTheOrderOfItsGrains) {
   // 1e6 m across with 6 mm cells would be 1.6e8 cells along x alone: the
   // cell count overflowed an int (a read past the cells) or std::bad_alloc.
   SystemConfig c;
-  c.box = {1e6, 1e6, 1e6};
+  c.walls = pdem::box_wall_list({1e6, 1e6, 1e6});
   c.gravity = 0.0;
   System s(c);
   s.add_particle(grain_at(10.0, 10.0, 10.0));

@@ -13,7 +13,7 @@ namespace {
 // two's worth of geometric growth), stepped so that the list is built.
 pdem::System lattice(bool reserve) {
   pdem::SystemConfig config;
-  config.box = {0.08, 0.08, 0.08};
+  config.walls = pdem::box_wall_list({0.08, 0.08, 0.08});
   config.gravity = 0.0;
   pdem::System system(config);
   const int count = 1100, side = 11;

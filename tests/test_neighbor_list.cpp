@@ -25,7 +25,7 @@ std::set<Key> listed_contacts(pdem::System& s) {
 std::set<Key> brute_force_contacts(const pdem::System& s) {
   std::set<Key> keys;
   const auto n = static_cast<std::int32_t>(s.size());
-  const pdem::BoxGeometry& box = s.config().box;
+  const pdem::BoxGeometry box = pdem::testing::box_of(s.config());
   for (std::int32_t i = 0; i < n; ++i) {
     const pdem::ParticleState a = s.particle(i);
     for (std::int32_t j = i + 1; j < n; ++j) {
@@ -35,9 +35,9 @@ std::set<Key> brute_force_contacts(const pdem::System& s) {
     }
     const double zb = a.position.z - s.floor_height();
     // Written out here, independently of the kernel's own helper.
-    const double distance[pdem::wall_count] = {a.position.x, box.length_x - a.position.x, a.position.y,
+    const double distance[pdem::box_wall_count] = {a.position.x, box.length_x - a.position.x, a.position.y,
                                                box.length_y - a.position.y, zb, box.height - zb};
-    for (int w = 0; w < pdem::wall_count; ++w)
+    for (int w = 0; w < pdem::box_wall_count; ++w)
       if (distance[w] < a.radius) keys.insert({i, -1, w});
   }
   return keys;
@@ -45,7 +45,7 @@ std::set<Key> brute_force_contacts(const pdem::System& s) {
 
 void check_against_brute_force(double skin_fraction, unsigned seed) {
   pdem::SystemConfig config;
-  config.box = {0.04, 0.04, 0.05};
+  config.walls = pdem::box_wall_list({0.04, 0.04, 0.05});
   config.skin_fraction = skin_fraction;
   pdem::System system(config);
   // Radii spread by 10 %, packed so densely that the largest grains start
@@ -76,32 +76,55 @@ void check_against_brute_force(double skin_fraction, unsigned seed) {
 // l, the s-th neighbour of slot 8 g + l, or that slot itself where the grain
 // has fewer neighbours (or there is no grain); a group has as many rows as
 // its grain with the most neighbours.
-TEST(NeighborList, GroupLayoutHoldsEveryPairWithinReach) {
+// The separation's minimum image along the periodic axes, written here
+// independently of the kernel's: the nearest of the images j + m L, m = -1, 0, 1.
+pdem::Vec3<double> nearest_image(pdem::Vec3<double> d, const pdem::Periodicity& periods) {
+  double* c[3] = {&d.x, &d.y, &d.z};
+  for (int k = 0; k < 3; ++k) {
+    if (!periods[k].periodic()) continue;
+    double best = *c[k];
+    for (int m = -1; m <= 1; ++m)
+      if (std::fabs(*c[k] + m * periods[k].length) < std::fabs(best)) best = *c[k] + m * periods[k].length;
+    *c[k] = best;
+  }
+  return d;
+}
+
+void check_group_layout(const pdem::Periodicity& periods) {
   const pdem::BoxGeometry box{0.04, 0.04, 0.05};
   pdem::ParticleArrays p;
   const std::size_t n = 203;  // not a whole number of groups
   p.resize(n);
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double lengths[3] = {box.length_x, box.length_y, box.height};
   for (std::size_t i = 0; i < n; ++i) {
     p.radius[i] = 0.0025 * (0.9 + 0.2 * u(rng));
-    p.x[i] = p.radius[i] + (box.length_x - 2 * p.radius[i]) * u(rng);
-    p.y[i] = p.radius[i] + (box.length_y - 2 * p.radius[i]) * u(rng);
-    p.z[i] = p.radius[i] + (box.height - 2 * p.radius[i]) * u(rng);
+    double* r[3] = {&p.x[i], &p.y[i], &p.z[i]};
+    // Along a periodic axis anywhere, some of them outside the period (the build wraps them).
+    for (int k = 0; k < 3; ++k)
+      *r[k] = periods[k].periodic() ? periods[k].low + periods[k].length * (1.5 * u(rng) - 0.25)
+                                    : p.radius[i] + (lengths[k] - 2 * p.radius[i]) * u(rng);
     p.id[i] = static_cast<std::int32_t>(i);
   }
   const double skin = 0.0005;
   pdem::NeighborList list;
-  list.build(p, box, 0.0, skin);
+  list.build(p, periods, skin);
+  const double* r[3] = {p.x.data(), p.y.data(), p.z.data()};
+  for (int k = 0; k < 3; ++k)
+    for (std::size_t i = 0; periods[k].periodic() && i < n; ++i) {
+      EXPECT_GE(r[k][i], periods[k].low) << "axis " << k << " slot " << i << " not wrapped";
+      EXPECT_LT(r[k][i], periods[k].low + periods[k].length) << "axis " << k << " slot " << i << " not wrapped";
+    }
   const int w = pdem::NeighborList::group_width;
   ASSERT_EQ(list.group_count(), (n + w - 1) / w);
   std::size_t listed = 0;
   for (std::size_t i = 0; i < n; ++i) {
     std::set<std::int32_t> expected, found;
     for (std::size_t j = 0; j < n; ++j) {
-      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      const auto d = nearest_image({p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]}, periods);
       const double reach = p.radius[i] + p.radius[j] + skin;
-      if (j != i && dx * dx + dy * dy + dz * dz < reach * reach) expected.insert(static_cast<std::int32_t>(j));
+      if (j != i && dot(d, d) < reach * reach) expected.insert(static_cast<std::int32_t>(j));
     }
     for (std::int32_t s = 0; s < list.neighbor_count(i); ++s) found.insert(list.neighbor(i, s));
     EXPECT_EQ(found, expected) << "slot " << i;
@@ -126,6 +149,20 @@ TEST(NeighborList, GroupLayoutHoldsEveryPairWithinReach) {
   }
 }
 
+TEST(NeighborList, GroupLayoutHoldsEveryPairWithinReach) { check_group_layout(pdem::Periodicity{}); }
+
+// Periodic along x alone, and along all three axes (a period of 0.05 m holds
+// eight cells of 6 mm; 0.018 m, along x in the second case, holds the fewest
+// the list takes, three): every pair within reach at its nearest image.
+TEST(NeighborList, GroupLayoutHoldsThePairsAcrossPeriods) {
+  pdem::Periodicity x_only{};
+  x_only[0] = {0.0, 0.04};
+  check_group_layout(x_only);
+  pdem::Periodicity all{};
+  all[0] = {-0.003, 0.018}, all[1] = {0.001, 0.04}, all[2] = {0.0, 0.05};
+  check_group_layout(all);
+}
+
 // A cluster flying as a block (zero gravity, a common velocity of 2 m/s on
 // top of random motion of 0.01 m/s rms, some grains touching) keeps its
 // list: the criterion takes the cluster's common motion off each grain's
@@ -134,7 +171,7 @@ TEST(NeighborList, GroupLayoutHoldsEveryPairWithinReach) {
 // all-pairs search throughout, and no step builds the list twice.
 TEST(NeighborList, ABlockInFlightKeepsItsList) {
   pdem::SystemConfig config;
-  config.box = {0.06, 0.03, 0.04};
+  config.walls = pdem::box_wall_list({0.06, 0.03, 0.04});
   config.gravity = 0.0;
   pdem::System system(config);
   const double radius = 0.0025, pitch = 2.0 * radius * 1.0005;
@@ -181,7 +218,7 @@ TEST(NeighborList, AGrainFasterThanHalfTheSkinPerStep) {
   };
   auto run = [](double skin_fraction) {
     pdem::SystemConfig config;
-    config.box = {1.0, 0.05, 0.05};
+    config.walls = pdem::box_wall_list({1.0, 0.05, 0.05});
     config.gravity = 0.0;
     config.skin_fraction = skin_fraction;
     pdem::System system(config);

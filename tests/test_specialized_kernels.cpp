@@ -17,7 +17,7 @@ struct ShakenRun {
 
 ShakenRun shaken(pdem::ContactParameters law, bool specialize, bool ledger) {
   pdem::SystemConfig config;
-  config.box = {0.03, 0.03, 0.04};
+  config.walls = pdem::box_wall_list({0.03, 0.03, 0.04});
   config.contact = law;
   config.specialize = specialize;
   config.ledger = ledger;

@@ -21,7 +21,7 @@ struct Result {
 
 Result shaken_bed(int threads) {
   pdem::SystemConfig config;
-  config.box = {0.1, 0.1, 0.12};
+  config.walls = pdem::box_wall_list({0.1, 0.1, 0.12});
   config.threads = threads;
   pdem::System system(config);
   pdem::testing::add_random_grains(system, 9000, 0.0025, 6e-4, 1.0, 0.3, 30.0, 4, 0.0, 0.1);

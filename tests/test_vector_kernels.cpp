@@ -18,7 +18,7 @@ using pdem::InstructionSet;
 
 struct Snapshot {
   std::vector<pdem::Vec3<double>> force, torque;
-  pdem::WallLoads walls;
+  std::vector<pdem::WallLoad> walls;
   pdem::EnergyLedger ledger;
   std::vector<pdem::ParticleState> grains;
   pdem::ContactLawCounts law;
@@ -29,7 +29,7 @@ Snapshot snapshot(pdem::System& system) {
   Snapshot s;
   s.ledger = system.ledger();
   s.grains = pdem::testing::grain_states(system);
-  s.walls = system.wall_loads();
+  s.walls.assign(system.wall_loads().begin(), system.wall_loads().end());
   s.law = system.contact_law_counts();
   for (std::int32_t id = 0; id < static_cast<std::int32_t>(system.size()); ++id) {
     s.force.push_back(system.contact_force(id));
@@ -42,7 +42,7 @@ Snapshot snapshot(pdem::System& system) {
 // for 2000 steps; the forces at the end and the ledger over the run.
 Snapshot run(InstructionSet set, const pdem::ContactParameters& law, bool ledger = true, int count = 150) {
   pdem::SystemConfig config;
-  config.box = {0.03, 0.03, 0.04};
+  config.walls = pdem::box_wall_list({0.03, 0.03, 0.04});
   config.contact = law;
   config.instruction_set = set;
   config.ledger = ledger;
@@ -68,7 +68,7 @@ void expect_agree(const Snapshot& scalar, const Snapshot& vector, const char* wh
     EXPECT_LT(norm(scalar.torque[i] - vector.torque[i]), 1e-7 * torque_scale + 1e-300) << what << " grain " << i;
     EXPECT_LT(norm(scalar.grains[i].position - vector.grains[i].position), 1e-12) << what << " grain " << i;
   }
-  for (int w = 0; w < pdem::wall_count; ++w)
+  for (int w = 0; w < pdem::box_wall_count; ++w)
     EXPECT_LT(norm(scalar.walls[w].force - vector.walls[w].force), 1e-7 * force_scale * 150) << what << " wall " << w;
   const double scale = 1e-9 * scalar.ledger.throughput() + 1e-300;
   EXPECT_NEAR(scalar.ledger.collision_grain, vector.ledger.collision_grain, scale) << what;
@@ -172,9 +172,9 @@ TEST(VectorKernels, AgreeWithScalarKernelOnPolydisperseConfigurations) {
       case 4: law.mu = 0.0; break;
     }
     pdem::SystemConfig config;
-    config.box = {0.012, 0.01, 0.015};
+    config.walls = pdem::box_wall_list({0.012, 0.01, 0.015});
     config.contact = law;
-    const std::vector<pdem::ParticleState> grains = polydisperse_cluster(config.box, count, largest, ratio, draw);
+    const std::vector<pdem::ParticleState> grains = polydisperse_cluster(pdem::testing::box_of(config), count, largest, ratio, draw);
     const int steps = 1 + trial % 6;
     const double floor_speed = trial % 3 == 0 ? 0.5 : 0.0;
     auto run = [&](InstructionSet set) {
@@ -206,7 +206,7 @@ TEST(VectorKernels, AgreeWithScalarKernelOnPolydisperseConfigurations) {
       EXPECT_NEAR(scalar.ledger.friction_grain, vector.ledger.friction_grain, scale) << what;
       EXPECT_NEAR(scalar.ledger.friction_wall, vector.ledger.friction_wall, scale) << what;
       EXPECT_NEAR(scalar.ledger.wall_work, vector.ledger.wall_work, scale) << what;
-      for (int w = 0; w < pdem::wall_count; ++w)
+      for (int w = 0; w < pdem::box_wall_count; ++w)
         EXPECT_LE(norm(scalar.walls[w].force - vector.walls[w].force), 1e-11 * force_scale * 120) << what << ", wall " << w;
       // The same contacts; each vector evaluation serves between one and a register's lanes of them.
       EXPECT_EQ(vector.law.contacts, scalar.law.contacts) << what;
@@ -226,7 +226,7 @@ TEST(VectorKernels, ContactLawCountsItsEvaluationsAndContacts) {
   for (const InstructionSet set : {InstructionSet::scalar, InstructionSet::avx2, InstructionSet::avx512}) {
     if (!pdem::instruction_set_supported(set)) continue;
     pdem::SystemConfig config;
-    config.box = {0.1, 0.1, 0.1};
+    config.walls = pdem::box_wall_list({0.1, 0.1, 0.1});
     config.gravity = 0.0;
     config.instruction_set = set;
     pdem::System system(config);

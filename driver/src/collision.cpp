@@ -40,7 +40,7 @@ CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
   const double mass = scene.grain_mass();
   SystemConfig config = scene.system_config();
   // A box large enough that only the intended bodies touch, and no gravity.
-  config.box = {40.0 * radius, 40.0 * radius, 40.0 * radius};
+  config.walls = pdem::box_wall_list({40.0 * radius, 40.0 * radius, 40.0 * radius});
   config.gravity = 0.0;
   // The impact itself must be allowed, whatever its speed.
   config.max_impact_speed = std::max(config.max_impact_speed, 2.0 * std::hypot(setup.normal_speed, setup.tangential_speed));

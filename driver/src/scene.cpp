@@ -268,7 +268,7 @@ std::string Scene::stiffness_rule() const {
 
 SystemConfig Scene::system_config() const {
   SystemConfig c;
-  c.box = {enclosure.side, enclosure.side, enclosure.height};
+  c.walls = pdem::box_wall_list({enclosure.side, enclosure.side, enclosure.height});
   c.contact.kn = hertz_stiffness();
   c.contact.gamma_n = contact.gamma_n;
   c.contact.gamma_t = contact.gamma_t;

@@ -48,20 +48,19 @@ void pass_vector(const KernelInput& in, const NeighborList& list, ParticleArrays
   static const VectorKernel kernel = Set == InstructionSet::avx512
                                          ? select_avx512_kernel(NormalDamping, Tangential, Ledger)
                                          : select_avx2_kernel(NormalDamping, Tangential, Ledger);
-  const VectorInput input{in.law, in.law.arm_overlap_fraction(), in.overlap_limit, in.largest_radius,
-                          in.box.length_x, in.box.length_y, in.box.height, in.floor_z, in.floor_vz, in.gravity, in.dt,
-                          in.shift.x, in.shift.y, in.shift.z, list.lookahead_groups(), drift_ahead_window_grains(),
-                          in.drift, in.kick, in.threads};
+  const VectorInput input{in.law, in.law.arm_overlap_fraction(), in.overlap_limit, in.largest_radius, in.walls,
+                          in.wall_count, in.periods, in.gravity, in.dt, in.shift.x, in.shift.y, in.shift.z,
+                          list.lookahead_groups(), drift_ahead_window_grains(), in.drift, in.kick, in.threads};
   const VectorTotals t = kernel(input, group_arrays(list, p));
   result = ForceEvaluation{};
   result.contact_energy = t.contact_energy;
-  result.wall_force_z = t.wall_force_z;
-  result.wall_collision_force_z = t.wall_collision_force_z;
-  result.wall_friction_force_z = t.wall_friction_force_z;
-  for (int w = 0; w < wall_count; ++w) {
+  result.wall_count = in.wall_count;
+  for (int w = 0; w < in.wall_count; ++w) {
     WallLoad& load = result.wall_loads[w];
     load.force = {t.wall_force[w][0], t.wall_force[w][1], t.wall_force[w][2]};
-    load.power = load.force.z * in.floor_vz;  // the walls move along z
+    load.power = dot(load.force, Vec3<double>{in.walls[w].velocity[0], in.walls[w].velocity[1], in.walls[w].velocity[2]});
+    result.wall_collision_normal[w] = t.wall_collision_normal[w];
+    result.wall_friction[w] = {t.wall_friction[w][0], t.wall_friction[w][1], t.wall_friction[w][2]};
   }
   result.overlap_limit_slot = static_cast<std::int32_t>(t.excess_slot);
   result.law = {t.law_evaluations, t.law_contacts};
@@ -69,7 +68,7 @@ void pass_vector(const KernelInput& in, const NeighborList& list, ParticleArrays
   report.sums = {channels(t.channel[0]), channels(t.channel[1]), channels(t.channel[2])};
   report.next_displacement_squared = t.next_displacement_squared;
   report.next_shift = midrange(t.next_displacement_low, t.next_displacement_high);
-  report.first_outside = t.outside > 0 ? first_outside(in.box, in.floor_z, p) : -1;
+  report.first_outside = t.outside > 0 ? first_outside(in.walls, in.wall_count, p) : -1;
   if (in.kick) p.swap_in_kicked(Tangential);
 }
 

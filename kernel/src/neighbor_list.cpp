@@ -4,65 +4,104 @@
 #include <cmath>
 #include <limits>
 
+#include "pdem/walls_now.hpp"
+
 namespace pdem {
 namespace {
 
+// Along each axis: the period, or the span of the grains at the build.
 struct CellGrid {
-  int nx, ny, nz;
-  double inv_x, inv_y, inv_z;  // cells per metre
+  int n[3];
+  double low[3], inv[3];  // the grid's origin; cells per metre
+  bool periodic[3];
 
   // Cells of at least min_edge (so that a grain's neighbours lie in its own
-  // and the 26 adjacent cells) and at most max_cells of them: in a box large
-  // against its grains the cells grow, so that the cell array stays of the
-  // order of the grain count, not of the box volume.
-  CellGrid(const BoxGeometry& box, double min_edge, std::size_t max_cells) {
+  // and the 26 adjacent cells) and at most max_cells of them: where the
+  // grains spread far apart the cells grow, so that the cell array stays of
+  // the order of the grain count, not of the volume. A period holds at least
+  // three cells (System checks), so that the adjacent cells across it are distinct.
+  CellGrid(const double (&span_low)[3], const double (&span_high)[3], const Periodicity& periods, double min_edge,
+           std::size_t max_cells) {
+    double length[3];
+    for (int k = 0; k < 3; ++k) {
+      periodic[k] = periods[k].periodic();
+      low[k] = periodic[k] ? periods[k].low : span_low[k];
+      length[k] = periodic[k] ? periods[k].length : std::max(span_high[k] - span_low[k], 0.0);
+    }
     // No grains (or only points) give no edge: one cell then, or as many as fit.
-    double edge = min_edge > 0.0 && std::isfinite(min_edge) ? min_edge : std::max({box.length_x, box.length_y, box.height});
-    auto cells_along = [&](double length) { return std::max(1.0, std::floor(length / edge)); };
+    double edge = min_edge > 0.0 && std::isfinite(min_edge) ? min_edge : std::max({length[0], length[1], length[2]});
+    auto cells_along = [&](int k) {
+      const double cells = edge > 0.0 ? std::floor(length[k] / edge) : 1.0;
+      return periodic[k] ? std::max(3.0, cells) : std::max(1.0, cells);
+    };
     for (;;) {
-      const double count = cells_along(box.length_x) * cells_along(box.length_y) * cells_along(box.height);
+      const double count = cells_along(0) * cells_along(1) * cells_along(2);
       if (count <= static_cast<double>(max_cells)) break;
       edge *= std::max(1.01, std::cbrt(count / static_cast<double>(max_cells)));
     }
-    nx = static_cast<int>(cells_along(box.length_x));
-    ny = static_cast<int>(cells_along(box.length_y));
-    nz = static_cast<int>(cells_along(box.height));
-    inv_x = nx / box.length_x;
-    inv_y = ny / box.length_y;
-    inv_z = nz / box.height;
+    for (int k = 0; k < 3; ++k) {
+      n[k] = static_cast<int>(cells_along(k));
+      inv[k] = length[k] > 0.0 ? n[k] / length[k] : 0.0;
+    }
   }
-  int count() const { return nx * ny * nz; }  // at most max_cells, so no overflow
+  int count() const { return n[0] * n[1] * n[2]; }  // at most max_cells, so no overflow
   // Clamped in floating point, before the conversion: a coordinate far
-  // outside the box (or NaN, which lands in cell 0) has no int to convert to.
-  static int clamp_index(double coordinate, double inv, int n) {
-    const double c = coordinate * inv;
-    return c >= static_cast<double>(n - 1) ? n - 1 : c > 0.0 ? static_cast<int>(c) : 0;
+  // outside the grid (or NaN, which lands in cell 0) has no int to convert to.
+  int cell(int k, double coordinate) const {
+    const double c = (coordinate - low[k]) * inv[k];
+    return c >= static_cast<double>(n[k] - 1) ? n[k] - 1 : c > 0.0 ? static_cast<int>(c) : 0;
   }
-  int cx(double x) const { return clamp_index(x, inv_x, nx); }
-  int cy(double y) const { return clamp_index(y, inv_y, ny); }
-  int cz(double z) const { return clamp_index(z, inv_z, nz); }
-  int index(int ix, int iy, int iz) const { return (iz * ny + iy) * nx + ix; }
+  // The cell `offset` cells along from `c`, across the period; -1 past a non-periodic end.
+  int neighbour(int k, int c, int offset) const {
+    const int m = c + offset;
+    if (m >= 0 && m < n[k]) return m;
+    return periodic[k] ? (m + n[k]) % n[k] : -1;
+  }
+  int index(int ix, int iy, int iz) const { return (iz * n[1] + iy) * n[0] + ix; }
 };
 
 }  // namespace
 
-void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor_z, double skin) {
+void NeighborList::build(ParticleArrays& p, const Periodicity& periods, double skin) {
   skin_ = skin;
   ++builds_;
   const std::size_t n = p.size();
   double max_radius = 0.0;
   for (std::size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, p.radius[i]);
+  // Along a periodic axis, every grain into its period first: the cells and
+  // the reference positions are then those of the wrapped grains.
+  double* coordinates[3] = {p.x.data(), p.y.data(), p.z.data()};
+  double span_low[3] = {0.0, 0.0, 0.0}, span_high[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < 3; ++k) {
+    double* c = coordinates[k];
+    if (periods[k].periodic()) {
+      const double low = periods[k].low, length = periods[k].length;
+      for (std::size_t i = 0; i < n; ++i) {
+        c[i] -= length * std::floor((c[i] - low) / length);
+        if (!(c[i] < low + length)) c[i] = low;  // floor's rounding can leave low + length itself
+      }
+    }
+    // fmin and fmax pass over a NaN coordinate, which the System reports as outside.
+    span_low[k] = n > 0 ? HUGE_VAL : 0.0, span_high[k] = n > 0 ? -HUGE_VAL : 0.0;
+    for (std::size_t i = 0; i < n; ++i) span_low[k] = std::fmin(span_low[k], c[i]), span_high[k] = std::fmax(span_high[k], c[i]);
+    if (!(span_low[k] <= span_high[k])) span_low[k] = span_high[k] = 0.0;
+  }
   // Up to 8 cells a grain (and 4096 for few grains): the cells of a dense
   // bed, whose cell holds about one grain, are never coarsened.
-  const CellGrid grid(box, 2.0 * max_radius + skin,
+  const CellGrid grid(span_low, span_high, periods, 2.0 * max_radius + skin,
                       std::min<std::size_t>(std::max<std::size_t>(4096, 8 * n), std::numeric_limits<int>::max()));
+  double period_length[3], inverse_period[3];
+  for (int k = 0; k < 3; ++k) {
+    period_length[k] = periods[k].periodic() ? periods[k].length : 0.0;
+    inverse_period[k] = periods[k].periodic() ? 1.0 / periods[k].length : 0.0;
+  }
 
   // Counting sort by cell; the particle arrays are then reordered so that each
   // cell's grains are contiguous (memory locality for the force loop).
   cell_of_.resize(n);
   cell_start_.assign(grid.count() + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    const int c = grid.index(grid.cx(p.x[i]), grid.cy(p.y[i]), grid.cz(p.z[i] - floor_z));
+    const int c = grid.index(grid.cell(0, p.x[i]), grid.cell(1, p.y[i]), grid.cell(2, p.z[i]));
     cell_of_[i] = c;
     ++cell_start_[c + 1];
   }
@@ -72,19 +111,27 @@ void NeighborList::build(ParticleArrays& p, const BoxGeometry& box, double floor
   for (std::size_t i = 0; i < n; ++i) order_[cell_fill_[cell_of_[i]]++] = static_cast<std::int32_t>(i);
   p.permute(order_);
 
-  // Each grain's neighbours, found cell by cell (CSR).
+  // Each grain's neighbours, found cell by cell (CSR), at their minimum image
+  // across a period.
   found_offsets_.assign(n + 1, 0);
   found_.clear();
   for (std::size_t i = 0; i < n; ++i) {
-    const double zi = p.z[i] - floor_z;
-    const int ix = grid.cx(p.x[i]), iy = grid.cy(p.y[i]), iz = grid.cz(zi);
-    for (int jz = std::max(0, iz - 1); jz <= std::min(grid.nz - 1, iz + 1); ++jz) {
-      for (int jy = std::max(0, iy - 1); jy <= std::min(grid.ny - 1, iy + 1); ++jy) {
-        for (int jx = std::max(0, ix - 1); jx <= std::min(grid.nx - 1, ix + 1); ++jx) {
+    const int home[3] = {grid.cell(0, p.x[i]), grid.cell(1, p.y[i]), grid.cell(2, p.z[i])};
+    for (int oz = -1; oz <= 1; ++oz) {
+      const int jz = grid.neighbour(2, home[2], oz);
+      if (jz < 0) continue;
+      for (int oy = -1; oy <= 1; ++oy) {
+        const int jy = grid.neighbour(1, home[1], oy);
+        if (jy < 0) continue;
+        for (int ox = -1; ox <= 1; ++ox) {
+          const int jx = grid.neighbour(0, home[0], ox);
+          if (jx < 0) continue;
           const int c = grid.index(jx, jy, jz);
           for (std::int32_t j = cell_start_[c]; j < cell_start_[c + 1]; ++j) {
             if (static_cast<std::size_t>(j) == i) continue;
-            const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+            const double dx = minimum_image(p.x[i] - p.x[j], period_length[0], inverse_period[0]);
+            const double dy = minimum_image(p.y[i] - p.y[j], period_length[1], inverse_period[1]);
+            const double dz = minimum_image(p.z[i] - p.z[j], period_length[2], inverse_period[2]);
             const double reach = p.radius[i] + p.radius[j] + skin;
             if (dx * dx + dy * dy + dz * dz < reach * reach) found_.push_back(j);
           }

@@ -1,5 +1,5 @@
 // The scalar reference: the drift of every grain, then the contact forces
-// written plainly, grain by grain (its neighbours, then the six walls),
+// written plainly, grain by grain (its neighbours, then the walls),
 // followed for each grain by the half-kick, the ledger's sums and the list
 // criterion. One template over the features a scene may not need; the
 // instance with every feature on is the general kernel, which the
@@ -13,21 +13,7 @@
 namespace pdem {
 namespace {
 
-struct WallPlane {
-  Vec3<double> normal;  // inward, towards the grains
-  double offset;        // plane: normal . r = offset
-};
-
-std::array<WallPlane, wall_count> wall_planes(const BoxGeometry& box, double floor_z) {
-  return {{
-      {{1.0, 0.0, 0.0}, 0.0},
-      {{-1.0, 0.0, 0.0}, -box.length_x},
-      {{0.0, 1.0, 0.0}, 0.0},
-      {{0.0, -1.0, 0.0}, -box.length_y},
-      {{0.0, 0.0, 1.0}, floor_z},
-      {{0.0, 0.0, -1.0}, -(floor_z + box.height)},
-  }};
-}
+Vec3<double> vector(const double (&v)[3]) { return {v[0], v[1], v[2]}; }
 
 void add(ChannelWork& sum, const ChannelWork& terms) {
   sum.collision_grain += terms.collision_grain, sum.friction_grain += terms.friction_grain;
@@ -57,13 +43,13 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
           PassReport& report) {
   if (in.drift) drift<Tangential>(in.dt, in.gravity, p);
   result = ForceEvaluation{};
-  report = PassReport{ChannelSums{}, 0.0, {0.0, 0.0, 0.0}, in.drift ? first_outside(in.box, in.floor_z, p) : -1};
+  report = PassReport{ChannelSums{}, 0.0, {0.0, 0.0, 0.0}, in.drift ? first_outside(in.walls, in.wall_count, p) : -1};
+  result.wall_count = in.wall_count;
   ChannelSums& sums = report.sums;
   double low[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, high[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   const ContactParameters& law = in.law;
   const double arm_fraction = law.arm_overlap_fraction();
-  const Vec3<double> wall_velocity{0.0, 0.0, in.floor_vz};
-  const auto planes = wall_planes(in.box, in.floor_z);
+  const PeriodsNow& periods = in.periods;
   const double half_dt = 0.5 * in.dt;
   double largest_excess = 0.0;  // of an overlap over the guard's limit
   auto note_overlap = [&](double excess, std::size_t i) {
@@ -83,7 +69,11 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
 
     for (std::int32_t k = 0; k < neighbors.neighbor_count(i); ++k) {
       const std::int32_t j = neighbors.neighbor(i, k);
-      const Vec3<double> separation = ri - Vec3<double>{p.x[j], p.y[j], p.z[j]};
+      Vec3<double> separation = ri - Vec3<double>{p.x[j], p.y[j], p.z[j]};
+      if (periods.any)
+        separation = {minimum_image(separation.x, periods.length[0], periods.inverse_length[0]),
+                      minimum_image(separation.y, periods.length[1], periods.inverse_length[1]),
+                      minimum_image(separation.z, periods.length[2], periods.inverse_length[2])};
       const double contact_distance = radius_i + p.radius[j];
       const double distance_squared = dot(separation, separation);
       if (distance_squared >= contact_distance * contact_distance) continue;
@@ -112,28 +102,27 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
     }
     torque = grain_torque;
 
-    // The walls: rigid, massive, moving at (0, 0, floor_vz).
-    for (int w = 0; w < wall_count; ++w) {
-      const WallPlane& plane = planes[w];
-      const double overlap = radius_i - (dot(ri, plane.normal) - plane.offset);
+    // The walls: rigid, massive planes, each moving at its own velocity.
+    for (int w = 0; w < in.wall_count; ++w) {
+      const WallNow& wall = in.walls[w];
+      const Vec3<double> normal = vector(wall.normal);
+      const double overlap = radius_i - (dot(ri, normal) - wall.offset);
       if (overlap <= 0.0) continue;
       const double arm = radius_i - 2.0 * arm_fraction * overlap;
-      Vec3<double> contact_velocity = vi - wall_velocity;
-      if constexpr (Tangential) contact_velocity = contact_velocity - arm * cross(wi, plane.normal);
-      const auto c = contact_response<double, NormalDamping, Tangential>(law, overlap, plane.normal, contact_velocity);
+      Vec3<double> contact_velocity = vi - vector(wall.velocity);
+      if constexpr (Tangential) contact_velocity = contact_velocity - arm * cross(wi, normal);
+      const auto c = contact_response<double, NormalDamping, Tangential>(law, overlap, normal, contact_velocity);
       ++result.law.evaluations, ++result.law.contacts;
-      const Vec3<double> wall_force = c.normal_force * plane.normal + c.tangential_force;
+      const Vec3<double> wall_force = c.normal_force * normal + c.tangential_force;
       force = force + wall_force;
-      if constexpr (Tangential) torque = torque - arm * cross(plane.normal, c.tangential_force);
-      const Vec3<double> wall_collision_force = (c.normal_force - c.elastic_force) * plane.normal;
-      wall_collision = wall_collision + wall_collision_force;
+      if constexpr (Tangential) torque = torque - arm * cross(normal, c.tangential_force);
+      const double collision_normal = c.normal_force - c.elastic_force;
+      wall_collision = wall_collision + collision_normal * normal;
       wall_friction = wall_friction + c.tangential_force;
-      WallLoad& load = result.wall_loads[w];
-      load.force = load.force - wall_force;
+      result.wall_loads[w].force = result.wall_loads[w].force - wall_force;
+      result.wall_collision_normal[w] += collision_normal;
+      result.wall_friction[w] = result.wall_friction[w] + c.tangential_force;
       result.contact_energy += c.elastic_energy;
-      result.wall_force_z += wall_force.z;
-      result.wall_collision_force_z += wall_collision_force.z;
-      result.wall_friction_force_z += c.tangential_force.z;
       note_overlap(overlap - in.overlap_limit * radius_i, i);
     }
 
@@ -189,19 +178,20 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
     }
   }
   report.next_shift = midrange(low, high);
-  for (int w = 0; w < wall_count; ++w) result.wall_loads[w].power = dot(result.wall_loads[w].force, wall_velocity);
+  for (int w = 0; w < in.wall_count; ++w)
+    result.wall_loads[w].power = dot(result.wall_loads[w].force, vector(in.walls[w].velocity));
   if (in.kick) p.swap_in_kicked(Tangential);
 }
 
 }  // namespace
 
-std::int64_t first_outside(const BoxGeometry& box, double floor_z, const ParticleArrays& p) {
+std::int64_t first_outside(const WallNow* walls, int wall_count, const ParticleArrays& p) {
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double zb = p.z[i] - floor_z;
     // Written so that a NaN coordinate counts as outside.
-    if (!(p.x[i] >= 0.0 && p.x[i] <= box.length_x && p.y[i] >= 0.0 && p.y[i] <= box.length_y && zb >= 0.0 &&
-          zb <= box.height))
-      return static_cast<std::int64_t>(i);
+    bool inside = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]);
+    for (int w = 0; inside && w < wall_count; ++w)
+      inside = walls[w].normal[0] * p.x[i] + walls[w].normal[1] * p.y[i] + walls[w].normal[2] * p.z[i] >= walls[w].offset;
+    if (!inside) return static_cast<std::int64_t>(i);
   }
   return -1;
 }

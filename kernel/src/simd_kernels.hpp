@@ -9,9 +9,10 @@
 // pass writes the records itself as it drifts the grains (or, without a
 // drift, first). Only rows that touch gather the velocities and spins.
 // Lanes past their grain's neighbour count, and non-contacts, are masked off
-// (with AVX-512, contact rows that touch in disjoint lanes are merged first). The contact law
+// (with AVX-512, contact rows that touch in disjoint lanes are merged first).
+// Along a periodic axis a separation is its minimum image. The contact law
 // is contact_law.hpp, the same expressions as the scalar kernel. Then, still
-// in registers, the six walls, the half-kick, the ledger's sums and the list
+// in registers, the walls, the half-kick, the ledger's sums and the list
 // criterion for the next drift: no sum across lanes until the end of a
 // thread's range.
 //
@@ -30,8 +31,10 @@
 #include <cstdint>
 
 #include "merged_contact_row.hpp"
+#include "pdem/boundaries.hpp"
 #include "pdem/contact_law.hpp"
 #include "threading.hpp"
+#include "pdem/walls_now.hpp"
 
 namespace pdem {
 
@@ -67,7 +70,10 @@ struct VectorInput {
   double arm_fraction;    // law.arm_overlap_fraction()
   double overlap_limit;   // the guard's largest overlap, as a fraction of the smaller radius
   double largest_radius;
-  double length_x, length_y, height, floor_z, floor_vz, gravity, dt;
+  const WallNow* walls;  // at the pass's instant
+  int wall_count;        // at most max_walls
+  PeriodsNow periods;
+  double gravity, dt;
   double shift_x, shift_y, shift_z;  // the common translation of the list criterion (step_kernels.hpp)
   std::int64_t lookahead_groups;     // NeighborList::lookahead_groups()
   std::int64_t drift_ahead_window_grains;  // the farthest lookahead, in grains, at which to drift ahead
@@ -78,8 +84,10 @@ struct VectorInput {
 // What a pass adds up over the grains.
 struct VectorTotals {
   double contact_energy;
-  double wall_force[6][3];  // force of the grains on each wall
-  double wall_force_z, wall_collision_force_z, wall_friction_force_z;  // on the grains, summed over the walls
+  // Per wall: the force of the grains on it; and, on the grains, the
+  // collisional part of the normal force (along the normal) and the
+  // frictional force (ForceEvaluation; with the ledger only).
+  double wall_force[max_walls][3], wall_collision_normal[max_walls], wall_friction[max_walls][3];
   // Ledger sums: [back, velocity, acceleration][collision grain, friction grain, collision wall, friction wall].
   double channel[3][4];
   // The grain whose overlap exceeds overlap_limit by most (a - limit min(R_i, R_j)),
@@ -89,7 +97,7 @@ struct VectorTotals {
   // The list criterion after the next drift: max |d_i - shift|^2 and the range of d_i per axis.
   double next_displacement_squared;
   double next_displacement_low[3], next_displacement_high[3];
-  std::int64_t outside;  // with the drift: grains outside the box after it (or not finite)
+  std::int64_t outside;  // with the drift: grains behind a wall after it (or not finite)
   std::int64_t law_evaluations, law_contacts;  // ContactLawCounts
 };
 
@@ -128,17 +136,14 @@ int group_span(const GroupArrays& a) {
 }
 
 // x += dt (v + dt/2 a), v += dt a, spin likewise, for the grains of group g;
-// lanes past the last grain stay zero. Returns how many grains end outside
-// the box (or not finite).
+// lanes past the last grain stay zero. (The forces that follow check that
+// each grain stays in front of the walls.)
 template <class Real, bool Rotation>
 struct Drift {
-  Real dt, half_dt, gravity, zero, length_x, length_y, height, floor_z;
-  explicit Drift(const VectorInput& in)
-      : dt(in.dt), half_dt(0.5 * in.dt), gravity(in.gravity), zero(0.0), length_x(in.length_x),
-        length_y(in.length_y), height(in.height), floor_z(in.floor_z) {}
+  Real dt, half_dt, gravity, zero;
+  explicit Drift(const VectorInput& in) : dt(in.dt), half_dt(0.5 * in.dt), gravity(in.gravity), zero(0.0) {}
 
-  std::int64_t group(const GroupArrays& a, std::int64_t g) const {
-    std::int64_t outside = 0;
+  void group(const GroupArrays& a, std::int64_t g) const {
     const int span = group_span<Real>(a);
     for (int part = 0; part < span; part += Real::width) {
       const std::int64_t i = g * span + part;
@@ -162,13 +167,7 @@ struct Drift {
         (Real::load(a.wy + i) + dt * Real::load(a.ty + i) * inv_inertia).store(a.wy + i);
         (Real::load(a.wz + i) + dt * Real::load(a.tz + i) * inv_inertia).store(a.wz + i);
       }
-      // Ordered comparisons: a NaN coordinate counts as outside.
-      const Real zb = z - floor_z;
-      const auto inside = (x >= zero) & (x <= length_x) & (y >= zero) & (y <= length_y) & (zb >= zero) &
-                          (zb <= height);
-      outside += count(and_not(valid, inside));
     }
-    return outside;
   }
 };
 
@@ -180,7 +179,6 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
   // Drift just ahead of the forces only where it pays (above).
   const bool drift_ahead = in.drift && arrays.count >= drift_ahead_from_grains &&
                            in.lookahead_groups * arrays.group_width <= in.drift_ahead_window_grains;
-  std::int64_t outside_before = 0;
   if (!in.drift)  // the records of the grains where they are
     over_group_ranges<int>(
         arrays.groups, arrays.count, in.threads,
@@ -193,23 +191,22 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         },
         [](int, int) { return 0; });
   if (in.drift && !drift_ahead)
-    outside_before = over_group_ranges<std::int64_t>(
+    over_group_ranges<int>(
         arrays.groups, arrays.count, in.threads,
         [&](std::int64_t first_group, std::int64_t last_group) {
           const GroupArrays a = arrays;  // a local copy, as below
           const Drift<Real, Tangential> drift(in);
-          std::int64_t outside = 0;
-          for (std::int64_t g = first_group; g < last_group; ++g) outside += drift.group(a, g);
-          return outside;
+          for (std::int64_t g = first_group; g < last_group; ++g) drift.group(a, g);
+          return 0;
         },
-        [](std::int64_t total, std::int64_t part) { return total + part; });
+        [](int, int) { return 0; });
 
   auto range = [&](std::int64_t first_group, std::int64_t last_group) {
     // Local copies of the inputs and constants: the compiler then knows that
     // the stores below leave them alone, and keeps them in registers.
     const GroupArrays a = arrays;
     const Drift<Real, Tangential> drift(in);
-    std::int64_t drifted = first_group, outside = 0;  // groups [first_group, drifted) have moved
+    std::int64_t drifted = first_group;  // groups [first_group, drifted) have moved
     std::int64_t drift_end = last_group;              // and, with threads, from drift_end on
     // In a team of threads (asked of the runtime, so that this and the
     // barrier hold whoever split the groups): a range's forces read grains up
@@ -222,8 +219,8 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         drifted = first_group + in.lookahead_groups < last_group ? first_group + in.lookahead_groups : last_group;
       if (last_group < a.groups)
         drift_end = last_group - in.lookahead_groups > drifted ? last_group - in.lookahead_groups : drifted;
-      for (std::int64_t g = first_group; g < drifted; ++g) outside += drift.group(a, g);
-      for (std::int64_t g = drift_end; g < last_group; ++g) outside += drift.group(a, g);
+      for (std::int64_t g = first_group; g < drifted; ++g) drift.group(a, g);
+      for (std::int64_t g = drift_end; g < last_group; ++g) drift.group(a, g);
 #pragma omp barrier
     }
     const Real dt(in.dt), shift_x(in.shift_x), shift_y(in.shift_y), shift_z(in.shift_z);
@@ -236,15 +233,20 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     const ContactParameters law = in.law;
     const Real zero(0.0), one(1.0), half_dt(0.5 * in.dt), gravity(in.gravity);
     const Real arm_fraction(in.arm_fraction), wall_arm_fraction(2.0 * in.arm_fraction), overlap_limit(in.overlap_limit);
-    const V wall_velocity{zero, zero, Real(in.floor_vz)};
     const Real largest_radius(in.largest_radius);
-    // The six walls' inward normals (wall_distances order).
-    const double plane_normal[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    const Real length_x(in.length_x), length_y(in.length_y), floor_z(in.floor_z), top(in.floor_z + in.height);
-    const bool kick = in.kick;
-    Real energy = zero, wall_force_z = zero, wall_collision_z = zero, wall_friction_z = zero;
-    Real wall_force[6][3];
-    for (auto& wall : wall_force) wall[0] = wall[1] = wall[2] = zero;
+    const int wall_count = in.wall_count;
+    WallNow walls[max_walls];
+    for (int w = 0; w < wall_count; ++w) walls[w] = in.walls[w];
+    const PeriodsNow periods = in.periods;
+    const Real largest_coordinate(__DBL_MAX__);
+    const bool kick = in.kick, check_outside = in.drift;
+    Real energy = zero;
+    Real wall_force[max_walls][3], wall_collision_normal[max_walls], wall_friction[max_walls][3];
+    for (int w = 0; w < wall_count; ++w) {
+      wall_collision_normal[w] = zero;
+      for (int k = 0; k < 3; ++k) wall_force[w][k] = wall_friction[w][k] = zero;
+    }
+    std::int64_t outside = 0;
     Real channel[3][4];
     for (auto& kind : channel) kind[0] = kind[1] = kind[2] = kind[3] = zero;
     Real worst = zero, worst_slot(-1.0);
@@ -253,7 +255,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     for (std::int64_t g = first_group; g < last_group; ++g) {
       if (drift_ahead) {
         const std::int64_t needed = g + in.lookahead_groups + 1 < drift_end ? g + in.lookahead_groups + 1 : drift_end;
-        for (; drifted < needed; ++drifted) outside += drift.group(a, drifted);
+        for (; drifted < needed; ++drifted) drift.group(a, drifted);
       }
       for (int part = 0; part < span; part += width) {
         const std::int64_t base = g * span + part;
@@ -296,6 +298,14 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
             V rj;
             Real::load_records(a.records, row, rj.x, rj.y, rj.z, radius_j);
             separation = ri - rj;
+            if (periods.any) {  // the minimum image, as walls_now.hpp's minimum_image
+              separation.x = separation.x - Real(periods.length[0]) *
+                                                nearest_integer(separation.x * Real(periods.inverse_length[0]));
+              separation.y = separation.y - Real(periods.length[1]) *
+                                                nearest_integer(separation.y * Real(periods.inverse_length[1]));
+              separation.z = separation.z - Real(periods.length[2]) *
+                                                nearest_integer(separation.z * Real(periods.inverse_length[2]));
+            }
             distance_squared = dot(separation, separation);
             // Most rows hold no contact: the largest radius rules them out cheaply.
             const auto near = (Real(static_cast<double>(s)) < neighbours) & (distance_squared < reach_squared);
@@ -351,14 +361,23 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
           excess = fmax(excess, select(touching, overlap - overlap_limit * fmin(radius_i, radius_j), zero));
         }
 
-        V torque = grain_torque, wall_collision{zero, zero, zero}, wall_friction{zero, zero, zero};
-        const Real wall_distance[6] = {ri.x, length_x - ri.x, ri.y, length_y - ri.y, ri.z - floor_z, top - ri.z};
-        // Most grains touch no wall: one test rules out all six for the vector.
-        const Real nearest = fmin(fmin(fmin(wall_distance[0], wall_distance[1]), fmin(wall_distance[2], wall_distance[3])),
-                                  fmin(wall_distance[4], wall_distance[5]));
+        V torque = grain_torque, wall_collision{zero, zero, zero}, wall_contact_friction{zero, zero, zero};
+        Real wall_distance[max_walls];
+        Real nearest = infinity;  // no walls: nothing near
+        for (int w = 0; w < wall_count; ++w) {
+          wall_distance[w] = Real(walls[w].normal[0]) * ri.x + Real(walls[w].normal[1]) * ri.y +
+                             Real(walls[w].normal[2]) * ri.z - Real(walls[w].offset);
+          nearest = fmin(nearest, wall_distance[w]);
+        }
+        if (check_outside) {  // after the drift: behind a wall, or not finite (ordered comparisons: NaN fails)
+          const auto inside = (fabs(ri.x) <= largest_coordinate) & (fabs(ri.y) <= largest_coordinate) &
+                              (fabs(ri.z) <= largest_coordinate) & (nearest >= zero);
+          outside += count(and_not(valid, inside));
+        }
+        // Most grains touch no wall: one test rules out all of them for the vector.
         const bool near_wall = any(valid & (nearest < radius_i));
-        for (int w = 0; near_wall && w < 6; ++w) {
-          const V n{Real(plane_normal[w][0]), Real(plane_normal[w][1]), Real(plane_normal[w][2])};
+        for (int w = 0; near_wall && w < wall_count; ++w) {
+          const V n{Real(walls[w].normal[0]), Real(walls[w].normal[1]), Real(walls[w].normal[2])};
           const Real overlap_raw = radius_i - wall_distance[w];
           const auto touching = valid & (overlap_raw > zero);
           if (none(touching)) continue;
@@ -366,6 +385,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
           ++law_evaluations, law_contacts += count(touching);
           const Real overlap = select(touching, overlap_raw, zero);
           const Real arm = radius_i - wall_arm_fraction * overlap;
+          const V wall_velocity{Real(walls[w].velocity[0]), Real(walls[w].velocity[1]), Real(walls[w].velocity[2])};
           const V contact_velocity = (vi - wall_velocity) - arm * cross(wi, n);
           const auto c = contact_response<Real, NormalDamping, Tangential>(law, overlap, n, contact_velocity);
           const Real normal_force = select(touching, c.normal_force, zero);
@@ -375,17 +395,18 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
           const V on_grain = normal_force * n + tangential;
           force = force + on_grain;
           if constexpr (Tangential) torque = torque - arm * cross(n, tangential);
-          const V collision_part = (normal_force - select(touching, c.elastic_force, zero)) * n;
           if constexpr (Ledger) {
-            wall_collision = wall_collision + collision_part;
-            wall_friction = wall_friction + tangential;
+            const Real collision_normal = normal_force - select(touching, c.elastic_force, zero);
+            wall_collision = wall_collision + collision_normal * n;
+            wall_contact_friction = wall_contact_friction + tangential;
+            wall_collision_normal[w] = wall_collision_normal[w] + collision_normal;
+            wall_friction[w][0] = wall_friction[w][0] + tangential.x;
+            wall_friction[w][1] = wall_friction[w][1] + tangential.y;
+            wall_friction[w][2] = wall_friction[w][2] + tangential.z;
           }
           wall_force[w][0] = wall_force[w][0] - on_grain.x;
           wall_force[w][1] = wall_force[w][1] - on_grain.y;
           wall_force[w][2] = wall_force[w][2] - on_grain.z;
-          wall_force_z = wall_force_z + on_grain.z;
-          wall_collision_z = wall_collision_z + collision_part.z;
-          wall_friction_z = wall_friction_z + tangential.z;
           energy = energy + select(touching, c.elastic_energy, zero);
           excess = fmax(excess, select(touching, overlap - overlap_limit * radius_i, zero));
         }
@@ -421,7 +442,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
             channel[kind][0] = channel[kind][0] + dot(collision, *along[kind]);
             channel[kind][1] = channel[kind][1] + dot(friction, *along[kind]);
             channel[kind][2] = channel[kind][2] + dot(wall_collision, *along[kind]);
-            channel[kind][3] = channel[kind][3] + dot(wall_friction, *along[kind]);
+            channel[kind][3] = channel[kind][3] + dot(wall_contact_friction, *along[kind]);
           }
           if constexpr (Tangential) {
             // The spin part of the frictional work; the walls exert every torque the grains do not.
@@ -459,11 +480,13 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
 
     VectorTotals totals{};
     totals.contact_energy = sum(energy);
-    for (int w = 0; w < 6; ++w)
+    for (int w = 0; w < wall_count; ++w) {
       for (int k = 0; k < 3; ++k) totals.wall_force[w][k] = sum(wall_force[w][k]);
-    totals.wall_force_z = sum(wall_force_z);
-    totals.wall_collision_force_z = sum(wall_collision_z);
-    totals.wall_friction_force_z = sum(wall_friction_z);
+      if constexpr (Ledger) {
+        totals.wall_collision_normal[w] = sum(wall_collision_normal[w]);
+        for (int k = 0; k < 3; ++k) totals.wall_friction[w][k] = sum(wall_friction[w][k]);
+      }
+    }
     for (int kind = 0; kind < 3; ++kind)
       for (int c = 0; c < 4; ++c) totals.channel[kind][c] = sum(channel[kind][c]);
     double excesses[width], slots[width];
@@ -487,11 +510,13 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
   VectorTotals result = over_group_ranges<VectorTotals>(arrays.groups, arrays.count, in.threads, range,
                                          [](VectorTotals total, const VectorTotals& part) {
                                            total.contact_energy += part.contact_energy;
-                                           for (int w = 0; w < 6; ++w)
-                                             for (int k = 0; k < 3; ++k) total.wall_force[w][k] += part.wall_force[w][k];
-                                           total.wall_force_z += part.wall_force_z;
-                                           total.wall_collision_force_z += part.wall_collision_force_z;
-                                           total.wall_friction_force_z += part.wall_friction_force_z;
+                                           for (int w = 0; w < max_walls; ++w) {
+                                             total.wall_collision_normal[w] += part.wall_collision_normal[w];
+                                             for (int k = 0; k < 3; ++k) {
+                                               total.wall_force[w][k] += part.wall_force[w][k];
+                                               total.wall_friction[w][k] += part.wall_friction[w][k];
+                                             }
+                                           }
                                            for (int kind = 0; kind < 3; ++kind)
                                              for (int c = 0; c < 4; ++c) total.channel[kind][c] += part.channel[kind][c];
                                            if (part.largest_excess > total.largest_excess)
@@ -510,7 +535,6 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
                                            total.law_contacts += part.law_contacts;
                                            return total;
                                          });
-  result.outside += outside_before;
   return result;
 }
 

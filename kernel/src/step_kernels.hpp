@@ -30,13 +30,14 @@
 
 #include <cstdint>
 
-#include "pdem/box.hpp"
+#include "pdem/boundaries.hpp"
 #include "pdem/contact_law.hpp"
 #include "pdem/force_evaluation.hpp"
 #include "pdem/instruction_set.hpp"
 #include "pdem/neighbor_list.hpp"
 #include "pdem/particles.hpp"
 #include "pdem/system.hpp"
+#include "pdem/walls_now.hpp"
 
 namespace pdem {
 
@@ -44,8 +45,9 @@ struct KernelInput {
   ContactParameters law;
   double largest_radius;  // of any grain
   double overlap_limit;   // SystemConfig::max_overlap_fraction
-  BoxGeometry box;
-  double floor_z, floor_vz;  // the floor now (with the drift: at the end of the step)
+  const WallNow* walls;  // now (with the drift: at the end of the step)
+  int wall_count;
+  PeriodsNow periods;
   double gravity;
   double dt;            // the step; also the next step's, for the list criterion
   bool drift, kick;     // see above; without both, the forces at the current state
@@ -61,7 +63,7 @@ struct PassReport {
   ChannelSums sums;
   double next_displacement_squared;  // max |d_i - shift|^2 after the next drift by dt
   Vec3<double> next_shift;           // the midpoint of the d_i's range then, per axis
-  std::int64_t first_outside;        // with the drift: a grain outside the box after it (or not finite), or -1
+  std::int64_t first_outside;        // with the drift: a grain behind a wall after it (or not finite), or -1
 };
 
 // One coordinate after the drift, x + dt (v + dt/2 a): the expressions of
@@ -89,8 +91,7 @@ StepPass select_step_pass(const ContactParameters& law, bool ledger, bool specia
 // The drift alone, for every grain (spins too: without torques they stay as they are).
 void drift_all(double dt, double gravity, ParticleArrays& p);
 
-// The first slot whose grain is outside the box over a floor at floor_z (or
-// not finite), or -1.
-std::int64_t first_outside(const BoxGeometry& box, double floor_z, const ParticleArrays& p);
+// The first slot whose grain's centre is behind a wall (or not finite), or -1.
+std::int64_t first_outside(const WallNow* walls, int wall_count, const ParticleArrays& p);
 
 }  // namespace pdem

@@ -14,6 +14,11 @@
 namespace pdem {
 namespace {
 
+// A grain's distance in front of a wall (the pass's expression).
+double wall_distance(const WallNow& wall, const ParticleArrays& p, std::size_t i) {
+  return wall.normal[0] * p.x[i] + wall.normal[1] * p.y[i] + wall.normal[2] * p.z[i] - wall.offset;
+}
+
 // The library reports every failure as a pdem::Error, so that a host needs
 // one catch: a failed allocation (std::bad_alloc, or std::length_error from
 // a container) becomes ErrorKind::out_of_memory.
@@ -32,16 +37,22 @@ auto reporting_allocation_failures(const char* what, Call&& call) -> decltype(ca
 
 System::System(const SystemConfig& config) : config_(config) {
   validate_config(config_);
+  validate_boundaries(config_);
+  for (WallPlane& wall : config_.walls) wall.normal = (1.0 / std::sqrt(dot(wall.normal, wall.normal))) * wall.normal;
+  for (int k = 0; k < 3; ++k) {
+    const PeriodicAxis& axis = config_.periodic[k];
+    periods_.length[k] = axis.periodic() ? axis.length : 0.0;
+    periods_.inverse_length[k] = axis.periodic() ? 1.0 / axis.length : 0.0;
+    periods_.any = periods_.any || axis.periodic();
+  }
+  place_walls();
   instruction_set_ = config_.instruction_set == InstructionSet::automatic ? detect_instruction_set()
                                                                           : config_.instruction_set;
   pass_ = select_step_pass(config_.contact, config_.ledger, config_.specialize, instruction_set_);
 }
 
 std::int32_t System::add_particle(const ParticleState& state) {
-  validate_particle(state, config_, floor_z_);
-  const double smallest_side = std::min({config_.box.length_x, config_.box.length_y, config_.box.height});
-  require_in_range("particle radius (a grain must fit in the box)", state.radius, 0.0, 0.5 * smallest_side, true,
-                   true);
+  validate_particle(state, config_, walls_now_.data());
   if (particles_.size() >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw Error(ErrorKind::invalid_argument, "too many particles: at most 2^31 - 1");
   const std::size_t slot = particles_.size();
@@ -97,7 +108,7 @@ ParticleState System::particle(std::int32_t id) const {
 
 void System::set_particle(std::int32_t id, const ParticleState& state) {
   const std::int32_t s = slot_of(id);
-  validate_particle(state, config_, floor_z_);
+  validate_particle(state, config_, walls_now_.data());
   write_particle(static_cast<std::size_t>(s), state);
   // The extremes set the cell size, the skin and the time-step limit.
   const ParticleArrays& p = particles_;
@@ -129,13 +140,27 @@ void System::write_particle(std::size_t s, const ParticleState& state) {
   p.inv_inertia[s] = 1.0 / inertia;
 }
 
-void System::set_floor(double height, double velocity) {
-  require_in_range("floor height", height, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
-  require_in_range("floor velocity", velocity, -std::numeric_limits<double>::max(),
-                   std::numeric_limits<double>::max());
-  floor_z_ = height;
-  floor_vz_ = velocity;
+void System::set_wall_frame(const WallFrame& frame) {
+  validate_frame("wall frame", frame);
+  frame_ = frame;
+  place_walls();
   forces_current_ = false;  // the walls moved; the list holds pairs only and stays
+}
+
+void System::set_floor(double height, double velocity) {
+  WallFrame frame = frame_;
+  frame.displacement.z = height, frame.velocity.z = velocity;
+  set_wall_frame(frame);
+}
+
+void System::place_walls() {
+  for (std::size_t w = 0; w < config_.walls.size(); ++w) {
+    const WallPlane& wall = config_.walls[w];
+    const Vec3<double> point = wall.point + time_ * wall.velocity + frame_.displacement;
+    const Vec3<double> velocity = wall.velocity + frame_.velocity;
+    walls_now_[w] = {{wall.normal.x, wall.normal.y, wall.normal.z}, dot(wall.normal, point),
+                     {velocity.x, velocity.y, velocity.z}};
+  }
 }
 
 double System::max_time_step() const {
@@ -170,7 +195,7 @@ void System::fail(const std::string& message, ErrorKind kind) {
 
 void System::rebuild_neighbors() {
   const auto start = std::chrono::steady_clock::now();
-  neighbors_.build(particles_, config_.box, floor_z_, skin_);
+  neighbors_.build(particles_, config_.periodic, skin_);
   list_build_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   drift_shift_ = {0.0, 0.0, 0.0};
   predicted_dt_ = std::numeric_limits<double>::quiet_NaN();  // the criterion is measured from the new build
@@ -181,7 +206,7 @@ void System::rebuild_neighbors() {
 void System::refresh_forces() {
   if (forces_current_) return;
   if (failed_) throw Error(failure_kind_, failure_);
-  check_inside_box();
+  check_inside_walls();
   if (!neighbors_current_) {
     try {
       reporting_allocation_failures("the neighbour list's build", [&] { rebuild_neighbors(); });
@@ -210,8 +235,9 @@ void System::refresh_forces() {
 }
 
 void System::run_pass(double dt, bool drift, bool kick, PassReport& report) {
-  const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, config_.box, floor_z_, floor_vz_,
-                          config_.gravity, dt, drift, kick, drift_shift_, config_.threads};
+  const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, walls_now_.data(),
+                          static_cast<int>(config_.walls.size()), periods_, config_.gravity, dt, drift, kick,
+                          drift_shift_, config_.threads};
   pass_(input, neighbors_, particles_, latest_, report);
   law_counts_.evaluations += latest_.law.evaluations;
   law_counts_.contacts += latest_.law.contacts;
@@ -263,8 +289,8 @@ bool System::list_holds_after_drift(double dt) {
   return holds_for_skin(next_displacement_squared_);
 }
 
-void System::check_inside_box() {
-  const std::int64_t slot = first_outside(config_.box, floor_z_, particles_);
+void System::check_inside_walls() {
+  const std::int64_t slot = first_outside(walls_now_.data(), static_cast<int>(config_.walls.size()), particles_);
   if (slot >= 0) report_outside(slot);
 }
 
@@ -272,14 +298,14 @@ void System::report_outside(std::int64_t slot) {
   const ParticleArrays& p = particles_;
   std::ostringstream s;
   s.precision(10);
-  s << "grain " << p.id[slot] << " is outside the box (or not finite) at (" << p.x[slot] << ", " << p.y[slot] << ", "
-    << p.z[slot] << ") m with the floor at " << floor_z_
-    << " m; the time step is too large for the impact speeds or the walls moved too fast";
+  s << "grain " << p.id[slot] << " is behind a wall (or not finite) at (" << p.x[slot] << ", " << p.y[slot] << ", "
+    << p.z[slot] << ") m with the walls' frame at (" << frame_.displacement.x << ", " << frame_.displacement.y
+    << ", " << frame_.displacement.z << ") m; the time step is too large for the impact speeds or the walls moved too fast";
   fail(s.str());
 }
 
 void System::book_transfers(double dt, const ChannelSums& sums, const ForceEvaluation& start,
-                            double wall_height_start) {
+                            const Vec3<double>& frame_start) {
   // The work of each channel on the grains over the step (step_kernels.hpp):
   // the trapezoid (F(t) + F(t+dt))/2 . dx, dx = dt (v(t) + dt/2 a(t)), whose
   // F(t) half was prepared at the end of the previous step as F . v and F . a.
@@ -291,24 +317,27 @@ void System::book_transfers(double dt, const ChannelSums& sums, const ForceEvalu
                          channel(&ChannelWork::collision_wall), channel(&ChannelWork::friction_wall)};
   pending_ = {sums.velocity, sums.acceleration};
   // A wall's dissipation is the work of its force relative to the wall; the
-  // part along the wall's own displacement is work the wall does, booked in
-  // wall_work.
-  const double wall_displacement = floor_z_ - wall_height_start;
-  auto along_wall = [&](double force_start, double force_end) {
-    return 0.5 * (force_start + force_end) * wall_displacement;
-  };
+  // part along the wall's own displacement over the step, by the same
+  // trapezoid, is work the wall does, booked in wall_work.
+  double collision_along = 0.0, friction_along = 0.0, wall_work = 0.0;
+  for (std::size_t w = 0; w < config_.walls.size(); ++w) {
+    const WallPlane& wall = config_.walls[w];
+    const Vec3<double> moved = dt * wall.velocity + (frame_.displacement - frame_start);
+    collision_along += 0.5 * (start.wall_collision_normal[w] + latest_.wall_collision_normal[w]) * dot(wall.normal, moved);
+    friction_along += 0.5 * dot(start.wall_friction[w] + latest_.wall_friction[w], moved);
+    wall_work -= 0.5 * dot(start.wall_loads[w].force + latest_.wall_loads[w].force, moved);  // on the grains: -load
+  }
   collision_grain_.add(-work.collision_grain);
   friction_grain_.add(-work.friction_grain);
-  collision_wall_.add(along_wall(start.wall_collision_force_z, latest_.wall_collision_force_z) - work.collision_wall);
-  friction_wall_.add(along_wall(start.wall_friction_force_z, latest_.wall_friction_force_z) - work.friction_wall);
-  wall_work_.add(along_wall(start.wall_force_z, latest_.wall_force_z));
+  collision_wall_.add(collision_along - work.collision_wall);
+  friction_wall_.add(friction_along - work.friction_wall);
+  wall_work_.add(wall_work);
 }
 
-void System::step(double dt, double floor_height_end, double floor_velocity_end) {
+void System::step(double dt, const WallFrame& frame_end) {
   if (failed_) throw Error(failure_kind_, "the system failed earlier and cannot be stepped: " + failure_);
   try {
-    reporting_allocation_failures("a step (the neighbour list)",
-                                  [&] { advance(dt, floor_height_end, floor_velocity_end); });
+    reporting_allocation_failures("a step (the neighbour list)", [&] { advance(dt, frame_end); });
   } catch (const Error& e) {
     if (e.kind() == ErrorKind::out_of_memory) {  // the list build stopped half-way: the state is not a step's
       failed_ = true;
@@ -319,15 +348,18 @@ void System::step(double dt, double floor_height_end, double floor_velocity_end)
   }
 }
 
-void System::advance(double dt, double floor_height_end, double floor_velocity_end) {
+void System::step(double dt, double floor_height_end, double floor_velocity_end) {
+  WallFrame end{frame_.displacement + dt * frame_.velocity, frame_.velocity};
+  end.displacement.z = floor_height_end, end.velocity.z = floor_velocity_end;
+  step(dt, end);
+}
+
+void System::advance(double dt, const WallFrame& frame_end) {
   check_time_step(dt);
-  require_in_range("floor height at the end of the step", floor_height_end, -std::numeric_limits<double>::max(),
-                   std::numeric_limits<double>::max());
-  require_in_range("floor velocity at the end of the step", floor_velocity_end,
-                   -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+  validate_frame("wall frame at the end of the step", frame_end);
   refresh_forces();
   const ForceEvaluation start = latest_;
-  const double wall_height_start = floor_z_;
+  const Vec3<double> frame_start = frame_.displacement;
   // Rebuild the list before a drift that would break it (step_kernels.hpp);
   // if even a list built now would not hold, some grain moves more than half
   // the skin in this one step: drift first, then build the list where the
@@ -341,12 +373,12 @@ void System::advance(double dt, double floor_height_end, double floor_velocity_e
       drifted_here = true;
     }
   }
-  floor_z_ = floor_height_end;
-  floor_vz_ = floor_velocity_end;
+  frame_ = frame_end;
   time_ += dt;
   ++steps_;
+  place_walls();
   if (drifted_here) {
-    check_inside_box();  // a non-finite state ends outside the box
+    check_inside_walls();  // a non-finite state ends behind the walls
     rebuild_neighbors();
   }
   PassReport report;
@@ -356,7 +388,7 @@ void System::advance(double dt, double floor_height_end, double floor_velocity_e
   if (latest_.overlap_limit_slot >= 0)
     report_deep_overlap(latest_.overlap_limit_slot, "the time step is too large or the impact too fast");
   if (report.first_outside >= 0) report_outside(report.first_outside);
-  if (config_.ledger) book_transfers(dt, report.sums, start, wall_height_start);
+  if (config_.ledger) book_transfers(dt, report.sums, start, frame_start);
 }
 
 void System::report_deep_overlap(std::int32_t slot, const char* cause, ErrorKind kind) {
@@ -367,7 +399,7 @@ void System::report_deep_overlap(std::int32_t slot, const char* cause, ErrorKind
   if (deepest.partner >= 0)
     s << "grain " << particles_.id[deepest.partner];
   else
-    s << "the " << wall_name(static_cast<Wall>(-1 - deepest.partner)) << " wall";
+    s << wall_text(config_, static_cast<std::size_t>(-1 - deepest.partner));
   s << " is " << deepest.fraction << " of the radius (limit max_overlap_fraction = " << config_.max_overlap_fraction
     << "); " << cause;
   fail(s.str(), kind);
@@ -379,17 +411,23 @@ System::DeepestOverlap System::deepest_overlap(std::int32_t i) const {
   std::int32_t partner = -1;
   for (std::int32_t k = 0; k < neighbors_.neighbor_count(i); ++k) {
     const std::int32_t j = neighbors_.neighbor(i, k);
-    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
-    const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
+    const Vec3<double> d = separation(i, j);
+    const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dot(d, d));
     const double fraction = overlap / std::fmin(p.radius[i], p.radius[j]);
     if (fraction > best) best = fraction, partner = j;
   }
-  const auto distance = wall_distances(config_.box, p.x[i], p.y[i], p.z[i] - floor_z_);
-  for (int w = 0; w < wall_count; ++w) {
-    const double fraction = (p.radius[i] - distance[w]) / p.radius[i];
-    if (fraction > best) best = fraction, partner = -1 - w;
+  for (std::size_t w = 0; w < config_.walls.size(); ++w) {
+    const double fraction = (p.radius[i] - wall_distance(walls_now_[w], p, i)) / p.radius[i];
+    if (fraction > best) best = fraction, partner = -1 - static_cast<std::int32_t>(w);
   }
   return {partner, best};
+}
+
+Vec3<double> System::separation(std::int32_t i, std::int32_t j) const {
+  const ParticleArrays& p = particles_;
+  return {minimum_image(p.x[i] - p.x[j], periods_.length[0], periods_.inverse_length[0]),
+          minimum_image(p.y[i] - p.y[j], periods_.length[1], periods_.inverse_length[1]),
+          minimum_image(p.z[i] - p.z[j], periods_.length[2], periods_.inverse_length[2])};
 }
 
 EnergyLedger System::ledger() {
@@ -431,16 +469,15 @@ std::vector<Contact> System::touching_pairs() const {
     for (std::int32_t k = 0; k < neighbors_.neighbor_count(i); ++k) {
       const std::int32_t j = neighbors_.neighbor(i, k);
       if (p.id[j] < p.id[i]) continue;  // each pair once
-      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
-      const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy + dz * dz);
-      if (overlap > 0.0) found.push_back({p.id[i], p.id[j], Wall::x_low, overlap});
+      const Vec3<double> d = separation(static_cast<std::int32_t>(i), j);
+      const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dot(d, d));
+      if (overlap > 0.0) found.push_back({p.id[i], p.id[j], -1, overlap});
     }
   }
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const auto distance = wall_distances(config_.box, p.x[i], p.y[i], p.z[i] - floor_z_);
-    for (int w = 0; w < wall_count; ++w) {
-      const double overlap = p.radius[i] - distance[w];
-      if (overlap > 0.0) found.push_back({p.id[i], -1, static_cast<Wall>(w), overlap});
+    for (std::size_t w = 0; w < config_.walls.size(); ++w) {
+      const double overlap = p.radius[i] - wall_distance(walls_now_[w], p, i);
+      if (overlap > 0.0) found.push_back({p.id[i], -1, static_cast<std::int32_t>(w), overlap});
     }
   }
   return found;

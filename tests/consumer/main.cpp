@@ -9,7 +9,7 @@
 
 int main() {
   pdem::SystemConfig config;
-  config.box = {0.1, 0.1, 0.1};
+  config.walls = pdem::box_wall_list({0.1, 0.1, 0.1});
   config.gravity = 0.0;
   config.contact.gamma_n = config.contact.gamma_t = 0.0;
   pdem::System system(config);

@@ -1,11 +1,12 @@
 #pragma once
 // What one evaluation of all contact forces yields besides the forces and
-// torques themselves: the contact energy and wall forces the ledger needs, the
-// wall loads, and the overlap guard's finding.
+// torques themselves: the contact energy, the wall loads and what the ledger
+// needs of the walls, and the overlap guard's finding.
 
+#include <array>
 #include <cstdint>
 
-#include "pdem/box.hpp"
+#include "pdem/boundaries.hpp"
 
 namespace pdem {
 
@@ -20,12 +21,13 @@ struct ContactLawCounts {
 
 struct ForceEvaluation {
   double contact_energy = 0.0;  // sum (2/5) k_n a^{5/2}, J
-  // z components of the wall contact forces on the grains, summed (the walls
-  // move along z only): total, and its collisional and frictional parts.
-  double wall_force_z = 0.0;
-  double wall_collision_force_z = 0.0;
-  double wall_friction_force_z = 0.0;
-  WallLoads wall_loads{};
+  int wall_count = 0;           // the entries of the arrays below that hold walls
+  std::array<WallLoad, max_walls> wall_loads{};
+  // What the ledger needs of each wall's contacts, summed over its grains:
+  // the collisional part of the normal force on the grains (along the wall's
+  // normal), and the frictional force on them.
+  std::array<double, max_walls> wall_collision_normal{};
+  std::array<Vec3<double>, max_walls> wall_friction{};
   // The slot of the grain whose overlap exceeds max_overlap_fraction of the
   // smaller radius by most (a - limit min(R_i, R_j), the first slot on ties),
   // or -1 when none does. The guard looks up the overlap itself only then.

@@ -1,8 +1,7 @@
 #pragma once
 // Cell list feeding a Verlet neighbour list with a skin (DESIGN.md, Kernel).
-// The cells are in the box frame (z measured from the floor); the list holds
-// grain pairs only (the walls are tested for every grain), so displacements
-// are measured in the world frame, where the criterion needs no floor.
+// The cells span the grains (or, along a periodic axis, the period); the list
+// holds grain pairs only (the walls are tested for every grain).
 //
 // The list is full (each pair is stored for both grains, so a force loop over
 // grain i writes grain i only: no write conflicts in SIMD or threaded loops)
@@ -18,7 +17,7 @@
 #include <vector>
 
 #include "pdem/aligned_array.hpp"
-#include "pdem/box.hpp"
+#include "pdem/boundaries.hpp"
 #include "pdem/particles.hpp"
 
 namespace pdem {
@@ -27,11 +26,12 @@ class NeighborList {
  public:
   static constexpr int group_width = static_cast<int>(simd_block);
 
-  // Bins the grains into cells (counting sort), reorders `particles` by cell,
-  // and lists every pair closer than R_i + R_j + skin. Valid while no grain
-  // moves more than skin/2 from where it was at the build, after subtracting
-  // any translation common to all grains.
-  void build(ParticleArrays& particles, const BoxGeometry& box, double floor_z, double skin);
+  // Wraps the grains into the periods, bins them into cells (counting sort),
+  // reorders `particles` by cell, and lists every pair closer than
+  // R_i + R_j + skin (at the minimum image across a period). Valid while no
+  // grain moves more than skin/2 from where it was at the build, after
+  // subtracting any translation common to all grains.
+  void build(ParticleArrays& particles, const Periodicity& periods, double skin);
 
   // Neighbours of the grain in slot i: neighbor(i, s) for s < neighbor_count(i).
   std::int32_t neighbor_count(std::size_t i) const { return counts_[i]; }

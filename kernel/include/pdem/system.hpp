@@ -1,18 +1,21 @@
 #pragma once
-// pdem's kernel: spheres in a box whose floor the caller moves, under the
-// contact law of PHYSICS.md section 2, integrated by velocity Verlet with an
-// energy ledger (section 4). The kernel knows nothing of dampers.
+// pdem's kernel: spheres between walls the caller moves, with periodic
+// boundaries where asked, under the contact law of PHYSICS.md section 2,
+// integrated by velocity Verlet with an energy ledger (section 4). The kernel
+// knows nothing of dampers: their box is six walls (boundaries.hpp).
 //
-// Usage: construct from a SystemConfig, add particles, set the floor, then call
-// step() repeatedly. Every refusal and every instability is a pdem::Error.
+// Usage: construct from a SystemConfig, add particles, place the walls'
+// frame, then call step() repeatedly. Every refusal and every instability is
+// a pdem::Error.
 
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
-#include "pdem/box.hpp"
+#include "pdem/boundaries.hpp"
 #include "pdem/compensated_sum.hpp"
 #include "pdem/contact_law.hpp"
 #include "pdem/error.hpp"
@@ -22,6 +25,7 @@
 #include "pdem/neighbor_list.hpp"
 #include "pdem/particles.hpp"
 #include "pdem/vec3.hpp"
+#include "pdem/walls_now.hpp"
 
 namespace pdem {
 
@@ -40,7 +44,13 @@ struct ChannelSums;
 using StepPass = void (*)(const KernelInput&, const NeighborList&, ParticleArrays&, ForceEvaluation&, PassReport&);
 
 struct SystemConfig {
-  BoxGeometry box;
+  // The walls (boundaries.hpp), at most max_walls; none is allowed. Default:
+  // the damper's box.
+  std::vector<WallPlane> walls = box_wall_list(BoxGeometry{});
+  // Periodic boundaries per axis (none by default). A wall must be parallel
+  // to every periodic axis, and z is periodic only without gravity, which
+  // acts along -z.
+  Periodicity periodic{};
   ContactParameters contact;
   double gravity = 9.81;  // m/s^2, acting along -z
   // Verlet skin as a fraction of the largest grain diameter.
@@ -78,7 +88,7 @@ struct ParticleState {
 struct Contact {
   std::int32_t particle;  // stable id
   std::int32_t other;     // stable id of the other grain, or -1 for a wall
-  Wall wall;              // meaningful when other == -1
+  std::int32_t wall;      // the wall's index in SystemConfig::walls when other == -1, else -1
   double overlap;
 };
 
@@ -97,16 +107,23 @@ class System {
   // ledger: call reset_ledger() afterwards when the ledger must close.
   void set_particle(std::int32_t id, const ParticleState& state);
 
-  // The floor's height and z velocity now (the ceiling is at floor + height).
+  // The walls' frame now (boundaries.hpp): its translation and velocity.
+  void set_wall_frame(const WallFrame& frame);
+  const WallFrame& wall_frame() const { return frame_; }
+  // The frame's z translation and velocity alone, for a box shaken along z:
+  // the height of the floor of box_walls(), whose ceiling is at floor + height.
   void set_floor(double height, double velocity);
-  double floor_height() const { return floor_z_; }
-  double floor_velocity() const { return floor_vz_; }
+  double floor_height() const { return frame_.displacement.z; }
+  double floor_velocity() const { return frame_.velocity.z; }
 
-  // One velocity-Verlet step of length dt; the floor is at height
-  // floor_height_end with velocity floor_velocity_end at the end of the step.
+  // One velocity-Verlet step of length dt, at whose end the walls' frame is
+  // frame_end (each wall moves by its own velocity besides).
+  void step(double dt, const WallFrame& frame_end);
+  // The frame's z at the end of the step floor_height_end, moving at
+  // floor_velocity_end (x and y continue at their velocities).
   void step(double dt, double floor_height_end, double floor_velocity_end);
-  // One step with the floor continuing at its current velocity.
-  void step(double dt) { step(dt, floor_z_ + dt * floor_vz_, floor_vz_); }
+  // One step with the frame continuing at its current velocity.
+  void step(double dt) { step(dt, WallFrame{frame_.displacement + dt * frame_.velocity, frame_.velocity}); }
 
   // The elastic contact time of the lightest pair at the configured maximum
   // impact speed: the largest time step step() accepts.
@@ -118,8 +135,12 @@ class System {
   EnergyLedger ledger();
   void reset_ledger();
 
-  // What the grains exert on each wall at the latest force evaluation.
-  const WallLoads& wall_loads() { refresh_forces(); return latest_.wall_loads; }
+  // What the grains exert on each wall at the latest force evaluation, in
+  // the order of SystemConfig::walls.
+  std::span<const WallLoad> wall_loads() {
+    refresh_forces();
+    return {latest_.wall_loads.data(), static_cast<std::size_t>(latest_.wall_count)};
+  }
   // Contacts present at the latest force evaluation, found through the neighbour list.
   std::vector<Contact> contacts();
   // Contact force and torque on a grain at the latest force evaluation.
@@ -140,6 +161,7 @@ class System {
   const ContactLawCounts& contact_law_counts() const { return law_counts_; }
   // Heap memory of the particle arrays and the neighbour list, bytes.
   std::size_t memory_bytes() const;
+  // As constructed, with each wall's normal normalised.
   const SystemConfig& config() const { return config_; }
   // The instruction set the force kernel runs with (never automatic).
   InstructionSet instruction_set() const { return instruction_set_; }
@@ -147,7 +169,8 @@ class System {
  private:
   std::int32_t slot_of(std::int32_t id) const;
   void write_particle(std::size_t slot, const ParticleState& state);
-  void advance(double dt, double floor_height_end, double floor_velocity_end);  // step() without its guard
+  void advance(double dt, const WallFrame& frame_end);  // step() without its guard
+  void place_walls();  // the walls the passes see, at the current time and frame
   void update_limits();  // after a grain changed: skin, time-step check, lists and forces
   void refresh_forces();  // evaluates forces at the current state if anything changed since
   void rebuild_neighbors();
@@ -161,10 +184,12 @@ class System {
   DriftBound drift_bound(double dt, bool from_build) const;
   bool holds_for_skin(double displacement_squared) const;
   bool list_holds_after_drift(double dt);
-  void book_transfers(double dt, const ChannelSums& sums, const ForceEvaluation& start, double wall_height_start);
-  void check_inside_box();
+  void book_transfers(double dt, const ChannelSums& sums, const ForceEvaluation& start,
+                      const Vec3<double>& frame_start);
+  void check_inside_walls();
   // Grain slot i's deepest overlap, as a fraction of the smaller radius, and
   // its partner: a neighbour's slot, or -1 - wall index (for the overlap guard's message).
+  Vec3<double> separation(std::int32_t i, std::int32_t j) const;  // r_i - r_j at the minimum image
   struct DeepestOverlap {
     std::int32_t partner;
     double fraction;
@@ -192,8 +217,9 @@ class System {
   double next_displacement_squared_ = std::numeric_limits<double>::infinity();
   double predicted_dt_ = std::numeric_limits<double>::quiet_NaN();
 
-  double floor_z_ = 0.0;
-  double floor_vz_ = 0.0;
+  WallFrame frame_;
+  std::array<WallNow, max_walls> walls_now_{};  // place_walls()
+  PeriodsNow periods_{};
   double time_ = 0.0;
   double list_build_seconds_ = 0.0;
   std::int64_t steps_ = 0;

@@ -75,6 +75,8 @@ inline Real sqrt(Real a) { return _mm256_sqrt_pd(a.v); }
 inline Real fmax(Real a, Real b) { return _mm256_max_pd(a.v, b.v); }
 inline Real fmin(Real a, Real b) { return _mm256_min_pd(a.v, b.v); }
 inline Real fabs(Real a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a.v); }
+// Rounded to the nearest integer, ties to even (as nearbyint in the default rounding mode).
+inline Real nearest_integer(Real a) { return _mm256_round_pd(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC); }
 inline Real select(Mask m, Real if_true, Real if_false) { return _mm256_blendv_pd(if_false.v, if_true.v, m.bits); }
 inline bool any(Mask m) { return _mm256_movemask_pd(m.bits) != 0; }
 inline bool none(Mask m) { return _mm256_movemask_pd(m.bits) == 0; }

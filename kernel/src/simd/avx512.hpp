@@ -92,6 +92,8 @@ inline Real sqrt(Real a) { return _mm512_sqrt_pd(a.v); }
 inline Real fmax(Real a, Real b) { return _mm512_max_pd(a.v, b.v); }
 inline Real fmin(Real a, Real b) { return _mm512_min_pd(a.v, b.v); }
 inline Real fabs(Real a) { return _mm512_abs_pd(a.v); }
+// Rounded to the nearest integer, ties to even (as nearbyint in the default rounding mode).
+inline Real nearest_integer(Real a) { return _mm512_roundscale_pd(a.v, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC); }
 inline Real select(Mask m, Real if_true, Real if_false) { return _mm512_mask_blend_pd(m.bits, if_false.v, if_true.v); }
 inline bool any(Mask m) { return m.bits != 0; }
 inline bool none(Mask m) { return m.bits == 0; }
