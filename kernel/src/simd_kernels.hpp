@@ -365,13 +365,19 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         Real wall_distance[max_walls];
         Real nearest = infinity;  // no walls: nothing near
         for (int w = 0; w < wall_count; ++w) {
-          wall_distance[w] = Real(walls[w].normal[0]) * ri.x + Real(walls[w].normal[1]) * ri.y +
-                             Real(walls[w].normal[2]) * ri.z - Real(walls[w].offset);
+          const int axis = walls[w].axis;
+          if (axis >= 0)  // +-e_axis: one multiply-add (walls_now.hpp)
+            wall_distance[w] = Real(walls[w].normal[axis]) * (axis == 0 ? ri.x : axis == 1 ? ri.y : ri.z) -
+                               Real(walls[w].offset);
+          else
+            wall_distance[w] = Real(walls[w].normal[0]) * ri.x + Real(walls[w].normal[1]) * ri.y +
+                               Real(walls[w].normal[2]) * ri.z - Real(walls[w].offset);
           nearest = fmin(nearest, wall_distance[w]);
         }
-        if (check_outside) {  // after the drift: behind a wall, or not finite (ordered comparisons: NaN fails)
-          const auto inside = (fabs(ri.x) <= largest_coordinate) & (fabs(ri.y) <= largest_coordinate) &
-                              (fabs(ri.z) <= largest_coordinate) & (nearest >= zero);
+        if (check_outside) {
+          // After the drift: behind a wall, or not finite, which a NaN or an
+          // infinity in the coordinates' sum shows (ordered comparisons: NaN fails).
+          const auto inside = (fabs(ri.x + ri.y + ri.z) <= largest_coordinate) & (nearest >= zero);
           outside += count(and_not(valid, inside));
         }
         // Most grains touch no wall: one test rules out all of them for the vector.

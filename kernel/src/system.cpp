@@ -158,8 +158,11 @@ void System::place_walls() {
     const WallPlane& wall = config_.walls[w];
     const Vec3<double> point = wall.point + time_ * wall.velocity + frame_.displacement;
     const Vec3<double> velocity = wall.velocity + frame_.velocity;
-    walls_now_[w] = {{wall.normal.x, wall.normal.y, wall.normal.z}, dot(wall.normal, point),
-                     {velocity.x, velocity.y, velocity.z}};
+    const double n[3] = {wall.normal.x, wall.normal.y, wall.normal.z};
+    int axis = -1;
+    for (int k = 0; k < 3; ++k)
+      if (std::fabs(n[k]) == 1.0 && n[(k + 1) % 3] == 0.0 && n[(k + 2) % 3] == 0.0) axis = k;
+    walls_now_[w] = {{n[0], n[1], n[2]}, dot(wall.normal, point), {velocity.x, velocity.y, velocity.z}, axis};
   }
 }
 

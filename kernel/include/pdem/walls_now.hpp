@@ -11,6 +11,10 @@ struct WallNow {
   double normal[3];    // unit, towards the grains
   double offset;       // the plane: normal . r = offset
   double velocity[3];  // of the wall's surface, m/s
+  // k where the normal is +e_k or -e_k (a box's walls), else -1: the
+  // vector passes then take the distance from one coordinate (the same
+  // number, since the other components are zero).
+  int axis;
 };
 
 struct PeriodsNow {
