@@ -11,6 +11,7 @@
 
 #include "csv_header.hpp"
 #include "damper.hpp"
+#include "measurement.hpp"
 #include "output.hpp"
 #include "scene.hpp"
 #include "sweep.hpp"
@@ -165,6 +166,55 @@ TEST(Shards, ComputeEachPointExactlyAsTheWholeSweep) {
   EXPECT_EQ(share[1].index, 5u);
   EXPECT_EQ(share[1].grid, (Keys{{"grains.seed", "3"}}));
   EXPECT_EQ(share[1].result.f, 20.0);
+}
+
+// A continued sweep (--continue): each case's first frequency starts from
+// the settled bed, as in a sweep of independent points, and each later one
+// from where the one before ended, exactly as a hand-made chain of the same
+// calls; its ledger still closes; it cannot be sharded.
+TEST(ContinuedSweep, RunsEachCaseAsOneChainOfFrequencies) {
+  Scene s;
+  s.grains.count = 5;
+  s.run.settle_max_time = 0.2;
+  s.run.max_cycles = 2;
+  s.run.block_cycles = 1;
+  const std::vector<SweepCase> cases = pdem::damper::sweep_cases(s, {parse_grid("grains.seed=1,2")}, {});
+  const std::vector<double> f{15.0, 20.0, 25.0};
+  using pdem::damper::DriveStart;
+  const auto independent = pdem::damper::run_sweep(cases, f, 0);
+  const auto continued = pdem::damper::run_sweep(cases, f, 0, {}, {}, DriveStart::continued);
+  ASSERT_EQ(continued.size(), 6u);
+  for (std::size_t c = 0; c < 2; ++c) {
+    EXPECT_EQ(continued[3 * c].result.z_amp, independent[3 * c].result.z_amp) << "case " << c;
+    EXPECT_EQ(continued[3 * c].result.E_coll, independent[3 * c].result.E_coll) << "case " << c;
+    for (std::size_t k = 3 * c + 1; k < 3 * c + 3; ++k) {
+      EXPECT_EQ(continued[k].result.f, f[k % 3]);
+      EXPECT_NE(continued[k].result.z_amp, independent[k].result.z_amp) << k << ": not continued";
+      // The ledger books the change of drive as it books a start: the
+      // residual, against what the collisions and friction dissipated over
+      // the point, is of the order of the first point's, which starts from
+      // the settled bed at 15 Hz and collides as hard (the integrator's error
+      // at t_c/25, here 3e-3 of it). A baseline taken wrongly at the change
+      // would show the spring's or the enclosure's energy, 1e2 J.
+      auto residual_share = [](const pdem::damper::PointResult& r) {
+        return std::fabs(r.ledger_residual) / ((r.E_coll + r.E_fric) * static_cast<double>(r.cycles));
+      };
+      EXPECT_LT(residual_share(continued[k].result), 3.0 * residual_share(independent[3 * c].result)) << k;
+    }
+  }
+  // The chain by hand, for case 1.
+  pdem::damper::Damper damper(cases[1].scene);
+  damper.settle();
+  pdem::damper::measure_stationary(damper, 15.0);
+  const double base = damper.base_height(), enclosure = damper.enclosure_height();
+  damper.continue_drive(20.0);
+  EXPECT_NEAR(damper.base_height(), base, 1e-15) << "the base jumped at the change of frequency";
+  EXPECT_EQ(damper.enclosure_height(), enclosure);
+  const pdem::damper::PointResult second = pdem::damper::measure_stationary(damper, 20.0, {}, DriveStart::continued);
+  EXPECT_EQ(second.z_amp, continued[4].result.z_amp);
+  EXPECT_EQ(second.E_fric, continued[4].result.E_fric);
+  EXPECT_EQ(second.steps, continued[4].result.steps);
+  EXPECT_THROW(pdem::damper::run_sweep(cases, f, 0, {2, 4}, {}, DriveStart::continued), SceneError);
 }
 
 TEST(PointOutput, JsonReadsBackToTheSameNumbersAndTheCsvStartsWithIndexAndKeys) {

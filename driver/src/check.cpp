@@ -47,6 +47,9 @@ std::vector<std::pair<std::string, std::string>> case_keys(const nlohmann::json&
   std::vector<std::pair<std::string, std::string>> keys;
   if (!meta.contains("sweep")) return keys;
   const nlohmann::json& sweep = meta.at("sweep");
+  if (sweep.value("continued", false))
+    throw SceneError("pdem check: a continued sweep (pdem sweep --continue) cannot be checked point by point: each "
+                     "point starts where the one before ended; rerun the sweep itself and compare");
   const std::size_t frequencies = sweep.at("frequencies").size();
   if (frequencies == 0 || k / frequencies >= sweep.at("cases").size())
     throw SceneError("pdem check: point index " + std::to_string(k) + " lies outside meta.sweep's cases");

@@ -166,7 +166,7 @@ std::string format_duration(double seconds) {
 }
 
 std::vector<SweepPoint> sweep_with_progress(const std::vector<SweepCase>& cases, const std::vector<double>& f,
-                                            int threads, const Shard& shard) {
+                                            int threads, const Shard& shard, DriveStart start = DriveStart::settled) {
   const auto started = std::chrono::steady_clock::now();
   return run_sweep(cases, f, threads, shard, [&](std::size_t done, std::size_t total, const SweepPoint& p) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -179,7 +179,7 @@ std::vector<SweepPoint> sweep_with_progress(const std::vector<SweepCase>& cases,
     std::fprintf(stderr, "pdem: [%zu/%zu] f = %g Hz: z_amp = %.5g m after %lld cycles%s; about %s left\n", done,
                  total, p.result.f, p.result.z_amp, static_cast<long long>(p.result.cycles),
                  p.result.converged ? "" : " (not converged)", format_duration(left).c_str());
-  });
+  }, start);
 }
 
 // A sweep's outcome: 0 if every point was measured; 1 if some failed (each
@@ -329,17 +329,21 @@ int sweep_command(const CommonOptions& o, const SweepOptions& options) {
   if (options.search.model != "dem" || options.search.grid_points != 0 || options.search.clearance)
     throw SceneError("--model, --grid-points and --clearance belong to a resonance sweep: add --resonance");
   if (options.frequencies.empty()) throw SceneError("pdem sweep needs --f (or --resonance)");
+  if (options.continued && !options.shard.empty())
+    throw SceneError("--continue and --shard exclude each other: a continued sweep's points depend on each other");
   const std::vector<double> f = parse_list(options.frequencies, "--f");
   for (const SweepCase& c : cases)  // every point's budget before the first is run
     for (const double x : f) check_point_budget(c.scene, x);
   print_time_step_advice(scene);
   OutputFolder out(o.out, points_files("sweep"));
   const int threads = sweep_threads(options.threads, scene);
-  const std::vector<SweepPoint> points = sweep_with_progress(cases, f, threads, shard);
+  const std::vector<SweepPoint> points =
+      sweep_with_progress(cases, f, threads, shard, options.continued ? DriveStart::continued : DriveStart::settled);
   const int outcome = sweep_outcome(points, !options.shard.empty());
   nlohmann::json document = points_document(o, scene, points);
   document["meta"]["threads"]["points"] = threads;
   document["meta"]["sweep"] = sweep_meta(f, grid, zip, cases);
+  document["meta"]["sweep"]["continued"] = options.continued;
   if (!options.shard.empty())
     document["meta"]["shard"] = {{"K", shard.index}, {"N", shard.count}, {"points_total", cases.size() * f.size()}};
   if (!out.empty()) {

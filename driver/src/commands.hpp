@@ -39,6 +39,7 @@ struct SweepOptions {
   std::vector<std::string> zip;   // section.key=v1,v2,...: the axes' values together, crossed with the grid
   std::string shard;              // K/N; empty: the whole sweep
   int threads = 0;                // 0: all cores
+  bool continued = false;         // --continue: each frequency from the previous one's end state
   // --resonance: a resonance search per case instead of the frequency list,
   // whose --f is then the search range a:b (empty: the default range).
   bool resonance = false;

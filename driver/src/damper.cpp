@@ -220,7 +220,7 @@ SettleResult Damper::settle() {
   return r;
 }
 
-void Damper::start_drive(double frequency) {
+void Damper::set_drive_frequency(double frequency) {
   if (!(frequency > 0.0 && std::isfinite(frequency)))
     throw SceneError("drive frequency must be finite and > 0 Hz");
   frequency_ = frequency;
@@ -230,6 +230,36 @@ void Damper::start_drive(double frequency) {
   steps_per_cycle_ = static_cast<std::int64_t>(drive_steps_per_cycle(period, dt_target_));
   dt_ = period / static_cast<double>(steps_per_cycle_);
   drive_steps_ = 0;
+}
+
+void Damper::take_baseline() {
+  system_.reset_ledger();
+  base_work_.reset();
+  dashpot_.reset();
+  baseline_stored_ = 0.0;
+  baseline_stored_ = ledger().stored();
+}
+
+void Damper::continue_drive(double frequency) {
+  // The phase at the end of the last cycle, w t + phi = phi modulo 2 pi.
+  const double phase = drive_phase_;
+  set_drive_frequency(frequency);
+  drive_phase_ = phase;
+  if (prescribed()) {
+    z_ = scene_.drive.amplitude, v_ = 0.0, a_ = -scene_.drive.amplitude * omega_ * omega_;
+    system_.set_floor(z_, v_);
+  } else {
+    // The base velocity scales with the frequency; the suspension sees it.
+    suspension_force_ = scene_.enclosure.spring * (z_ - base_height()) + scene_.enclosure.dashpot * (v_ - base_velocity());
+    relative_velocity_ = v_ - base_velocity();
+    a_ = (-suspension_force_ - scene_.enclosure.mass * scene_.world.gravity - wall_force_on_grains_) /
+         scene_.enclosure.mass;
+  }
+  take_baseline();
+}
+
+void Damper::start_drive(double frequency) {
+  set_drive_frequency(frequency);
   const double amplitude = scene_.drive.amplitude;
   if (prescribed()) {
     drive_phase_ = 0.0;
@@ -255,11 +285,7 @@ void Damper::start_drive(double frequency) {
     a_ = (-suspension_force_ - scene_.enclosure.mass * scene_.world.gravity - wall_force_on_grains_) /
          scene_.enclosure.mass;
   }
-  system_.reset_ledger();
-  base_work_.reset();
-  dashpot_.reset();
-  baseline_stored_ = 0.0;
-  baseline_stored_ = ledger().stored();
+  take_baseline();
 }
 
 void Damper::carry_bed(double velocity) {

@@ -69,6 +69,13 @@ class Damper {
   // is taken here. The time step is set so that a drive period is a whole
   // number of steps.
   void start_drive(double frequency);
+  // Changes the drive to another frequency where the last one left the
+  // damper, after a whole number of its cycles (a continued sweep): the
+  // grains and the enclosure keep their state, the drive its phase, so that
+  // the base (spring mode) or the enclosure (prescribed mode: at +A and at
+  // rest, where every cycle ends) moves on without a jump in position; t = 0
+  // and the ledger's baseline are taken again.
+  void continue_drive(double frequency);
   void step();
 
   double time() const { return static_cast<double>(drive_steps_) * dt_; }
@@ -95,6 +102,8 @@ class Damper {
   void update_wall_force();
   // Gives the enclosure the velocity v and adds its change to every grain's.
   void carry_bed(double velocity);
+  void set_drive_frequency(double frequency);  // omega, the step and t = 0
+  void take_baseline();  // of the ledger, as a drive starts
 
   Scene scene_;
   System system_;

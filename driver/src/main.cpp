@@ -178,6 +178,9 @@ int main(int argc, char** argv) {
                     "K/N (1 <= K <= N): only the points whose index % N is K - 1, for job arrays; pdem merge joins "
                     "the N shards");
   sweep->add_option("--threads", sweep_request.threads, "threads (0: all cores)")->check(CLI::Range(0, 4096));
+  sweep->add_flag("--continue", sweep_request.continued,
+                  "each case's frequencies in the order given, each starting where the one before ended (an up- or "
+                  "down-sweep; the cases in parallel; no --shard)");
   sweep->add_flag("--plot", sweep_options.plot, "write PNG plots of the FRF and the energy per cycle (with --out)");
   sweep->footer(
       "Cases: every combination of the --grid axes (the first varies slowest), each crossed with the --zip values "

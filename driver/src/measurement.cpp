@@ -33,10 +33,13 @@ double mean(const std::vector<double>& v, std::size_t from, std::size_t to) {
 
 }  // namespace
 
-PointResult measure_stationary(Damper& damper, double frequency, const BlockReport& report) {
+PointResult measure_stationary(Damper& damper, double frequency, const BlockReport& report, DriveStart start) {
   const auto started = std::chrono::steady_clock::now();
   const Scene& scene = damper.scene();
-  damper.start_drive(frequency);
+  if (start == DriveStart::continued)
+    damper.continue_drive(frequency);
+  else
+    damper.start_drive(frequency);
   const bool prescribed = scene.drive.mode == "prescribed";
   const double omega = 2.0 * std::numbers::pi * frequency;
   const std::int64_t block = scene.run.block_cycles;

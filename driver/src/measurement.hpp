@@ -50,8 +50,13 @@ struct PointResult {
 // its relative uncertainty: two standard errors over the mean).
 using BlockReport = std::function<void(std::int64_t, double, double)>;
 
+// How a point's drive starts: on the settled bed (Damper::start_drive), or
+// where the previous frequency's run left the damper (Damper::continue_drive).
+enum class DriveStart { settled, continued };
+
 // Runs the drive on an already settled damper until stationary and measures.
-PointResult measure_stationary(Damper& damper, double frequency, const BlockReport& report = {});
+PointResult measure_stationary(Damper& damper, double frequency, const BlockReport& report = {},
+                               DriveStart start = DriveStart::settled);
 
 // Measures one point on a copy of a settled damper (sweeps and resonance
 // searches settle a case once), with the settling's bed height and flag.

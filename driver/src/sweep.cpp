@@ -170,7 +170,7 @@ std::string point_failure(std::exception_ptr failure, const std::string& name) {
 }  // namespace
 
 std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std::vector<double>& frequencies,
-                                  int threads, const Shard& shard, const PointReport& report) {
+                                  int threads, const Shard& shard, const PointReport& report, DriveStart start) {
   for (const double f : frequencies)
     if (!(f > 0.0) || f > 10000.0) throw SceneError("drive frequency must be in (0, 10000] Hz (got " + std::to_string(f) + ")");
   // The shard's points and the cases they fall in. A settled bed depends on
@@ -202,20 +202,28 @@ std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std
   std::size_t done = 0;
   std::exception_ptr fatal;
   std::atomic<bool> stopping{false};  // after a fatal error the points not yet started are not run
-#pragma omp parallel for schedule(dynamic)
-  for (std::size_t i = 0; i < total; ++i) {
-    if (stopping) continue;
-    const std::size_t k = indices[i], c = k / frequencies.size();
+  // Point i on `damper` (a copy of its case's settled bed, or where the
+  // previous frequency left it); false where it failed. Nothing may leave
+  // the parallel regions below: whatever is not a point's own failure is
+  // kept in `fatal` and rethrown after them.
+  auto settled_slot = [&](std::size_t i) {  // of point i's case in `settled`
+    const std::size_t c = indices[i] / frequencies.size();
+    return static_cast<std::size_t>(std::lower_bound(needed.begin(), needed.end(), c) - needed.begin());
+  };
+  auto run = [&](std::size_t i, Damper& damper, DriveStart drive_start) {
+    const std::size_t k = indices[i], c = k / frequencies.size(), n = settled_slot(i);
     const double f = frequencies[k % frequencies.size()];
-    const auto n = static_cast<std::size_t>(std::lower_bound(needed.begin(), needed.end(), c) - needed.begin());
-    // Nothing may leave the parallel region: whatever is not a point's own
-    // failure is kept in `fatal` and rethrown after it.
+    bool measured = false;
     try {
       SweepPoint& point = points[i];
       point = {cases[c].keys, {}, k, {}};
       try {
         if (settle_failures[n]) std::rethrow_exception(settle_failures[n]);
-        point.result = measure_from_settled(settled[n], settle_results[n], f);
+        point.result = measure_stationary(damper, f, {}, drive_start);
+        point.result.bed_height = settle_results[n].bed_height;
+        point.result.bed_surface = settle_results[n].bed_surface;
+        point.result.settled = settle_results[n].settled;
+        measured = true;
       } catch (...) {
         point.result = PointResult{};
         point.result.f = f;
@@ -230,6 +238,30 @@ std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std
       stopping = true;
 #pragma omp critical
       if (!fatal) fatal = std::current_exception();
+    }
+    return measured;
+  };
+  if (start == DriveStart::settled) {
+#pragma omp parallel for schedule(dynamic)
+    for (std::size_t i = 0; i < total; ++i) {
+      if (stopping) continue;
+      Damper damper = settled[settled_slot(i)];
+      run(i, damper, DriveStart::settled);
+    }
+  } else {
+    // One chain per case, the cases in parallel: each frequency starts where
+    // the one before it ended; after a failed point the next starts again
+    // from the settled bed.
+    if (shard.count != 1) throw SceneError("a continued sweep (--continue) cannot be sharded: its points depend on each other");
+    const std::size_t chain = frequencies.size();
+#pragma omp parallel for schedule(dynamic)
+    for (std::size_t n = 0; n < needed.size(); ++n) {
+      Damper damper = settled[n];
+      DriveStart next = DriveStart::settled;
+      for (std::size_t i = n * chain; i < (n + 1) * chain && !stopping; ++i) {
+        if (next == DriveStart::settled && i > n * chain) damper = settled[n];
+        next = run(i, damper, next) ? DriveStart::continued : DriveStart::settled;
+      }
     }
   }
   if (fatal) std::rethrow_exception(fatal);

@@ -1,14 +1,17 @@
 #pragma once
 // Sweeps: a list of drive frequencies times cases of scene keys (a grid of
-// every combination, crossed with axes zipped together). Independent points
-// run in parallel (OpenMP); the grains are settled once per case and every
-// frequency starts from a copy of that settled bed. A sweep can be split into
-// interleaved shards that compute their points exactly as the whole sweep.
+// every combination, crossed with axes zipped together). The grains are
+// settled once per case. Every frequency starts from a copy of that settled
+// bed, the points in parallel (OpenMP); or, in a continued sweep, from where
+// the case's previous frequency left the damper, the cases in parallel. A
+// sweep can be split into interleaved shards that compute their points
+// exactly as the whole sweep (a continued one cannot).
 
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "measurement.hpp"
 #include "output.hpp"
 #include "scene.hpp"
 
@@ -64,8 +67,12 @@ using PointReport = std::function<void(std::size_t, std::size_t, const SweepPoin
 // threads = 0: all cores. A point whose run fails (an instability, in its
 // case's settling or its own drive) comes back with SweepPoint::error set
 // and the others are measured; bad input, run.max_wall_time and any other
-// error end the sweep with an exception that names the point.
+// error end the sweep with an exception that names the point. With
+// start = DriveStart::continued each case's frequencies run in the order
+// given, each from the state the one before left (after a failed point,
+// from the settled bed again); refused with a shard.
 std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std::vector<double>& frequencies,
-                                  int threads, const Shard& shard = {}, const PointReport& report = {});
+                                  int threads, const Shard& shard = {}, const PointReport& report = {},
+                                  DriveStart start = DriveStart::settled);
 
 }  // namespace pdem::damper

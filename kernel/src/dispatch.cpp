@@ -52,13 +52,13 @@ void pass_vector(const KernelInput& in, const NeighborList& list, ParticleArrays
                           in.wall_count, in.periods, in.gravity, in.dt, in.shift.x, in.shift.y, in.shift.z,
                           list.lookahead_groups(), drift_ahead_window_grains(), in.drift, in.kick, in.threads};
   const VectorTotals t = kernel(input, group_arrays(list, p));
-  result = ForceEvaluation{};
+  result.reset(in.wall_count);
   result.contact_energy = t.contact_energy;
-  result.wall_count = in.wall_count;
   for (int w = 0; w < in.wall_count; ++w) {
     WallLoad& load = result.wall_loads[w];
     load.force = {t.wall_force[w][0], t.wall_force[w][1], t.wall_force[w][2]};
-    load.power = dot(load.force, Vec3<double>{in.walls[w].velocity[0], in.walls[w].velocity[1], in.walls[w].velocity[2]});
+    const double* velocity = in.walls[w].velocity;
+    load.power = dot(load.force, Vec3<double>{velocity[0], velocity[1], velocity[2]});
     result.wall_collision_normal[w] = t.wall_collision_normal[w];
     result.wall_friction[w] = {t.wall_friction[w][0], t.wall_friction[w][1], t.wall_friction[w][2]};
   }

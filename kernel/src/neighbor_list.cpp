@@ -83,7 +83,8 @@ void NeighborList::build(ParticleArrays& p, const Periodicity& periods, double s
     }
     // fmin and fmax pass over a NaN coordinate, which the System reports as outside.
     span_low[k] = n > 0 ? HUGE_VAL : 0.0, span_high[k] = n > 0 ? -HUGE_VAL : 0.0;
-    for (std::size_t i = 0; i < n; ++i) span_low[k] = std::fmin(span_low[k], c[i]), span_high[k] = std::fmax(span_high[k], c[i]);
+    for (std::size_t i = 0; i < n; ++i)
+      span_low[k] = std::fmin(span_low[k], c[i]), span_high[k] = std::fmax(span_high[k], c[i]);
     if (!(span_low[k] <= span_high[k])) span_low[k] = span_high[k] = 0.0;
   }
   // Up to 8 cells a grain (and 4096 for few grains): the cells of a dense
@@ -95,6 +96,9 @@ void NeighborList::build(ParticleArrays& p, const Periodicity& periods, double s
     period_length[k] = periods[k].periodic() ? periods[k].length : 0.0;
     inverse_period[k] = periods[k].periodic() ? 1.0 / periods[k].length : 0.0;
   }
+  // Without periods the minimum image is skipped: its rounding is a call
+  // into libm on a baseline x86-64 build (the damper's builds cost 1.7x).
+  const bool periodic = periods[0].periodic() || periods[1].periodic() || periods[2].periodic();
 
   // Counting sort by cell; the particle arrays are then reordered so that each
   // cell's grains are contiguous (memory locality for the force loop).
@@ -129,9 +133,12 @@ void NeighborList::build(ParticleArrays& p, const Periodicity& periods, double s
           const int c = grid.index(jx, jy, jz);
           for (std::int32_t j = cell_start_[c]; j < cell_start_[c + 1]; ++j) {
             if (static_cast<std::size_t>(j) == i) continue;
-            const double dx = minimum_image(p.x[i] - p.x[j], period_length[0], inverse_period[0]);
-            const double dy = minimum_image(p.y[i] - p.y[j], period_length[1], inverse_period[1]);
-            const double dz = minimum_image(p.z[i] - p.z[j], period_length[2], inverse_period[2]);
+            double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+            if (periodic) {
+              dx = minimum_image(dx, period_length[0], inverse_period[0]);
+              dy = minimum_image(dy, period_length[1], inverse_period[1]);
+              dz = minimum_image(dz, period_length[2], inverse_period[2]);
+            }
             const double reach = p.radius[i] + p.radius[j] + skin;
             if (dx * dx + dy * dy + dz * dz < reach * reach) found_.push_back(j);
           }

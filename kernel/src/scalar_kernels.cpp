@@ -42,9 +42,8 @@ template <bool NormalDamping, bool Tangential, bool Ledger>
 void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& p, ForceEvaluation& result,
           PassReport& report) {
   if (in.drift) drift<Tangential>(in.dt, in.gravity, p);
-  result = ForceEvaluation{};
+  result.reset(in.wall_count);
   report = PassReport{ChannelSums{}, 0.0, {0.0, 0.0, 0.0}, in.drift ? first_outside(in.walls, in.wall_count, p) : -1};
-  result.wall_count = in.wall_count;
   ChannelSums& sums = report.sums;
   double low[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, high[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   const ContactParameters& law = in.law;
@@ -189,8 +188,10 @@ std::int64_t first_outside(const WallNow* walls, int wall_count, const ParticleA
   for (std::size_t i = 0; i < p.size(); ++i) {
     // Written so that a NaN coordinate counts as outside.
     bool inside = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]);
-    for (int w = 0; inside && w < wall_count; ++w)
-      inside = walls[w].normal[0] * p.x[i] + walls[w].normal[1] * p.y[i] + walls[w].normal[2] * p.z[i] >= walls[w].offset;
+    for (int w = 0; inside && w < wall_count; ++w) {
+      const double* n = walls[w].normal;
+      inside = n[0] * p.x[i] + n[1] * p.y[i] + n[2] * p.z[i] >= walls[w].offset;
+    }
     if (!inside) return static_cast<std::int64_t>(i);
   }
   return -1;

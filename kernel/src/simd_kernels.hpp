@@ -29,6 +29,7 @@
 // own vector type, that type's inline functions, and the OpenMP runtime.
 
 #include <cstdint>
+#include <type_traits>
 
 #include "merged_contact_row.hpp"
 #include "pdem/boundaries.hpp"
@@ -238,6 +239,25 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     WallNow walls[max_walls];
     for (int w = 0; w < wall_count; ++w) walls[w] = in.walls[w];
     const PeriodsNow periods = in.periods;
+    // Per axis, the planes of the innermost walls normal to it (the largest
+    // offset of those along +e_k, the smallest position of those along
+    // -e_k; -inf and inf where there are none), and the other walls.
+    Real axis_low[3] = {-infinity, -infinity, -infinity}, axis_high[3] = {infinity, infinity, infinity};
+    int oblique[max_walls], oblique_count = 0;
+    {
+      double low[3] = {-__builtin_huge_val(), -__builtin_huge_val(), -__builtin_huge_val()};
+      double high[3] = {__builtin_huge_val(), __builtin_huge_val(), __builtin_huge_val()};
+      for (int w = 0; w < wall_count; ++w) {
+        const int axis = walls[w].axis;
+        if (axis < 0)
+          oblique[oblique_count++] = w;
+        else if (walls[w].normal[axis] > 0.0)
+          low[axis] = walls[w].offset > low[axis] ? walls[w].offset : low[axis];
+        else
+          high[axis] = -walls[w].offset < high[axis] ? -walls[w].offset : high[axis];
+      }
+      for (int k = 0; k < 3; ++k) axis_low[k] = Real(low[k]), axis_high[k] = Real(high[k]);
+    }
     const Real largest_coordinate(__DBL_MAX__);
     const bool kick = in.kick, check_outside = in.drift;
     Real energy = zero;
@@ -288,92 +308,104 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         const std::int32_t* row = a.entries + a.group_offsets[g] + part;
         const std::int32_t rows = a.group_rows[g];
         MergedContactRow<Real> merged;
-        for (std::int32_t s = 0; s < rows || (merge && s == rows && any(merged.lanes)); ++s, row += span) {
-          const bool last = merge && s == rows;
-          auto touching = Real::first(0);
-          typename Real::Index index{};  // j's slots
-          V separation{zero, zero, zero};
-          Real distance_squared = zero, radius_j = zero;
-          if (!last) {
-            V rj;
-            Real::load_records(a.records, row, rj.x, rj.y, rj.z, radius_j);
-            separation = ri - rj;
-            if (periods.any) {  // the minimum image, as walls_now.hpp's minimum_image
-              separation.x = separation.x - Real(periods.length[0]) *
-                                                nearest_integer(separation.x * Real(periods.inverse_length[0]));
-              separation.y = separation.y - Real(periods.length[1]) *
-                                                nearest_integer(separation.y * Real(periods.inverse_length[1]));
-              separation.z = separation.z - Real(periods.length[2]) *
-                                                nearest_integer(separation.z * Real(periods.inverse_length[2]));
+        // The rows' loop is compiled twice, with and without periods, so
+        // that the minimum image's registers cost the damper nothing (a
+        // uniform branch inside the loop cost it 10 % a step in spills).
+        auto contact_rows = [&](auto periodic) __attribute__((always_inline)) {
+          for (std::int32_t s = 0; s < rows || (merge && s == rows && any(merged.lanes)); ++s, row += span) {
+            const bool last = merge && s == rows;
+            auto touching = Real::first(0);
+            typename Real::Index index{};  // j's slots
+            V separation{zero, zero, zero};
+            Real distance_squared = zero, radius_j = zero;
+            if (!last) {
+              V rj;
+              Real::load_records(a.records, row, rj.x, rj.y, rj.z, radius_j);
+              separation = ri - rj;
+              if constexpr (decltype(periodic)::value) {  // the minimum image, as walls_now.hpp's minimum_image
+                separation.x = separation.x - Real(periods.length[0]) *
+                                                  nearest_integer(separation.x * Real(periods.inverse_length[0]));
+                separation.y = separation.y - Real(periods.length[1]) *
+                                                  nearest_integer(separation.y * Real(periods.inverse_length[1]));
+                separation.z = separation.z - Real(periods.length[2]) *
+                                                  nearest_integer(separation.z * Real(periods.inverse_length[2]));
+              }
+              distance_squared = dot(separation, separation);
+              // Most rows hold no contact: the largest radius rules them out cheaply.
+              const auto near = (Real(static_cast<double>(s)) < neighbours) & (distance_squared < reach_squared);
+              if (none(near)) continue;
+              const Real contact_distance = radius_i + radius_j;
+              touching = near & (distance_squared < contact_distance * contact_distance);
+              if (none(touching)) continue;
             }
-            distance_squared = dot(separation, separation);
-            // Most rows hold no contact: the largest radius rules them out cheaply.
-            const auto near = (Real(static_cast<double>(s)) < neighbours) & (distance_squared < reach_squared);
-            if (none(near)) continue;
-            const Real contact_distance = radius_i + radius_j;
-            touching = near & (distance_squared < contact_distance * contact_distance);
-            if (none(touching)) continue;
-          }
-          if constexpr (merge) {
-            if (!last && none(merged.lanes & touching)) {
-              merged.take(touching, Real::Index::load(row), separation, distance_squared, radius_j);
-              continue;
+            if constexpr (merge) {
+              if (!last && none(merged.lanes & touching)) {
+                merged.take(touching, Real::Index::load(row), separation, distance_squared, radius_j);
+                continue;
+              }
+              // The law takes the merged row; this one starts the next.
+              merged.exchange(touching, index, separation, distance_squared, radius_j,
+                              last ? typename Real::Index{} : Real::Index::load(row));
+            } else {
+              index = row;
             }
-            // The law takes the merged row; this one starts the next.
-            merged.exchange(touching, index, separation, distance_squared, radius_j,
-                            last ? typename Real::Index{} : Real::Index::load(row));
-          } else {
-            index = row;
+            in_contact = true;
+            ++law_evaluations, law_contacts += count(touching);
+            // Lanes without a contact get a harmless unit distance and zero overlap.
+            const Real inverse_distance = inverse_sqrt(select(touching, distance_squared, one));
+            const Real distance = select(touching, distance_squared, one) * inverse_distance;
+            const V normal = inverse_distance * separation;
+            const Real overlap = select(touching, radius_i + radius_j - distance, zero);
+            V contact_velocity{zero, zero, zero};
+            if constexpr (NormalDamping || Tangential)
+              contact_velocity = vi - V{Real::gather(a.vx, index), Real::gather(a.vy, index), Real::gather(a.vz, index)};
+            Real arm_i = radius_i;
+            if constexpr (Tangential) {
+              // The spin term is normal to n: it matters only to the tangential force.
+              arm_i = radius_i - arm_fraction * overlap;
+              const Real arm_j = radius_j - arm_fraction * overlap;
+              const V wj{Real::gather(a.wx, index), Real::gather(a.wy, index), Real::gather(a.wz, index)};
+              contact_velocity = contact_velocity - cross(arm_i * wi + arm_j * wj, normal);
+            }
+            const auto c = contact_response<Real, NormalDamping, Tangential>(law, overlap, normal, contact_velocity);
+            const Real normal_force = select(touching, c.normal_force, zero);
+            force = force + normal_force * normal;
+            if constexpr (Tangential) {
+              const V tangential{select(touching, c.tangential_force.x, zero),
+                                 select(touching, c.tangential_force.y, zero),
+                                 select(touching, c.tangential_force.z, zero)};
+              force = force + tangential;
+              grain_torque = grain_torque - arm_i * cross(normal, tangential);
+              friction = friction + tangential;
+            }
+            if constexpr (NormalDamping && Ledger)
+              collision = collision + (normal_force - select(touching, c.elastic_force, zero)) * normal;
+            // Each pair is visited from both sides: each visit books half its energy.
+            energy = energy + Real(0.5) * select(touching, c.elastic_energy, zero);
+            excess = fmax(excess, select(touching, overlap - overlap_limit * fmin(radius_i, radius_j), zero));
           }
-          in_contact = true;
-          ++law_evaluations, law_contacts += count(touching);
-          // Lanes without a contact get a harmless unit distance and zero overlap.
-          const Real inverse_distance = inverse_sqrt(select(touching, distance_squared, one));
-          const Real distance = select(touching, distance_squared, one) * inverse_distance;
-          const V normal = inverse_distance * separation;
-          const Real overlap = select(touching, radius_i + radius_j - distance, zero);
-          V contact_velocity{zero, zero, zero};
-          if constexpr (NormalDamping || Tangential)
-            contact_velocity = vi - V{Real::gather(a.vx, index), Real::gather(a.vy, index), Real::gather(a.vz, index)};
-          Real arm_i = radius_i;
-          if constexpr (Tangential) {
-            // The spin term is normal to n: it matters only to the tangential force.
-            arm_i = radius_i - arm_fraction * overlap;
-            const Real arm_j = radius_j - arm_fraction * overlap;
-            const V wj{Real::gather(a.wx, index), Real::gather(a.wy, index), Real::gather(a.wz, index)};
-            contact_velocity = contact_velocity - cross(arm_i * wi + arm_j * wj, normal);
-          }
-          const auto c = contact_response<Real, NormalDamping, Tangential>(law, overlap, normal, contact_velocity);
-          const Real normal_force = select(touching, c.normal_force, zero);
-          force = force + normal_force * normal;
-          if constexpr (Tangential) {
-            const V tangential{select(touching, c.tangential_force.x, zero),
-                               select(touching, c.tangential_force.y, zero),
-                               select(touching, c.tangential_force.z, zero)};
-            force = force + tangential;
-            grain_torque = grain_torque - arm_i * cross(normal, tangential);
-            friction = friction + tangential;
-          }
-          if constexpr (NormalDamping && Ledger)
-            collision = collision + (normal_force - select(touching, c.elastic_force, zero)) * normal;
-          // Each pair is visited from both sides: each visit books half its energy.
-          energy = energy + Real(0.5) * select(touching, c.elastic_energy, zero);
-          excess = fmax(excess, select(touching, overlap - overlap_limit * fmin(radius_i, radius_j), zero));
-        }
+        };
+        if (periods.any)
+          contact_rows(std::true_type{});
+        else
+          contact_rows(std::false_type{});
 
         V torque = grain_torque, wall_collision{zero, zero, zero}, wall_contact_friction{zero, zero, zero};
-        Real wall_distance[max_walls];
-        Real nearest = infinity;  // no walls: nothing near
-        for (int w = 0; w < wall_count; ++w) {
-          const int axis = walls[w].axis;
-          if (axis >= 0)  // +-e_axis: one multiply-add (walls_now.hpp)
-            wall_distance[w] = Real(walls[w].normal[axis]) * (axis == 0 ? ri.x : axis == 1 ? ri.y : ri.z) -
-                               Real(walls[w].offset);
-          else
-            wall_distance[w] = Real(walls[w].normal[0]) * ri.x + Real(walls[w].normal[1]) * ri.y +
-                               Real(walls[w].normal[2]) * ri.z - Real(walls[w].offset);
-          nearest = fmin(nearest, wall_distance[w]);
-        }
+        // A wall's distance: one multiply-add for a normal +-e_axis (walls_now.hpp).
+        auto wall_distance = [&](const WallNow& wall) __attribute__((always_inline)) {
+          const int axis = wall.axis;
+          if (axis >= 0)
+            return Real(wall.normal[axis]) * (axis == 0 ? ri.x : axis == 1 ? ri.y : ri.z) - Real(wall.offset);
+          return Real(wall.normal[0]) * ri.x + Real(wall.normal[1]) * ri.y + Real(wall.normal[2]) * ri.z -
+                 Real(wall.offset);
+        };
+        // The nearest wall: per axis, the innermost walls normal to it (one
+        // subtraction each, as a box's six cost before walls were planes),
+        // then any other.
+        Real nearest = fmin(fmin(fmin(ri.x - axis_low[0], axis_high[0] - ri.x),
+                                 fmin(ri.y - axis_low[1], axis_high[1] - ri.y)),
+                            fmin(ri.z - axis_low[2], axis_high[2] - ri.z));
+        for (int k = 0; k < oblique_count; ++k) nearest = fmin(nearest, wall_distance(walls[oblique[k]]));
         if (check_outside) {
           // After the drift: behind a wall, or not finite, which a NaN or an
           // infinity in the coordinates' sum shows (ordered comparisons: NaN fails).
@@ -384,7 +416,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         const bool near_wall = any(valid & (nearest < radius_i));
         for (int w = 0; near_wall && w < wall_count; ++w) {
           const V n{Real(walls[w].normal[0]), Real(walls[w].normal[1]), Real(walls[w].normal[2])};
-          const Real overlap_raw = radius_i - wall_distance[w];
+          const Real overlap_raw = radius_i - wall_distance(walls[w]);
           const auto touching = valid & (overlap_raw > zero);
           if (none(touching)) continue;
           in_contact = true;

@@ -303,7 +303,8 @@ void System::report_outside(std::int64_t slot) {
   s.precision(10);
   s << "grain " << p.id[slot] << " is behind a wall (or not finite) at (" << p.x[slot] << ", " << p.y[slot] << ", "
     << p.z[slot] << ") m with the walls' frame at (" << frame_.displacement.x << ", " << frame_.displacement.y
-    << ", " << frame_.displacement.z << ") m; the time step is too large for the impact speeds or the walls moved too fast";
+    << ", " << frame_.displacement.z
+    << ") m; the time step is too large for the impact speeds or the walls moved too fast";
   fail(s.str());
 }
 
@@ -428,6 +429,7 @@ System::DeepestOverlap System::deepest_overlap(std::int32_t i) const {
 
 Vec3<double> System::separation(std::int32_t i, std::int32_t j) const {
   const ParticleArrays& p = particles_;
+  if (!periods_.any) return {p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]};
   return {minimum_image(p.x[i] - p.x[j], periods_.length[0], periods_.inverse_length[0]),
           minimum_image(p.y[i] - p.y[j], periods_.length[1], periods_.inverse_length[1]),
           minimum_image(p.z[i] - p.z[j], periods_.length[2], periods_.inverse_length[2])};

@@ -33,6 +33,16 @@ struct ForceEvaluation {
   // or -1 when none does. The guard looks up the overlap itself only then.
   std::int32_t overlap_limit_slot = -1;
   ContactLawCounts law;
+
+  // Empty, for an evaluation with `walls` walls (zeroing the wall arrays'
+  // first entries only: every step starts one).
+  void reset(int walls) {
+    contact_energy = 0.0;
+    wall_count = walls;
+    for (int w = 0; w < walls; ++w) wall_loads[w] = WallLoad{}, wall_collision_normal[w] = 0.0, wall_friction[w] = {0.0, 0.0, 0.0};
+    overlap_limit_slot = -1;
+    law = ContactLawCounts{};
+  }
 };
 
 }  // namespace pdem
