@@ -4,7 +4,9 @@
 // with walls that move on their own.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <set>
@@ -290,7 +292,10 @@ TEST(Boundaries, VectorKernelsAgreeWithTheScalarKernel) {
       for (int i = 0; i < static_cast<int>(system.size()); ++i) scale = std::max(scale, norm(reference.contact_force(i)));
       for (int i = 0; i < static_cast<int>(system.size()); ++i) {
         EXPECT_LT(norm(system.contact_force(i) - reference.contact_force(i)), 1e-7 * scale) << what << " grain " << i;
-        EXPECT_LT(norm(system.particle(i).position - reference.particle(i).position), 1e-12) << what << " grain " << i;
+        // At the minimum image: the two may wrap a grain at different builds.
+        const Vec3<double> apart = nearest_separation(system.particle(i).position - reference.particle(i).position,
+                                                      scene.config.periodic);
+        EXPECT_LT(norm(apart), 1e-12) << what << " grain " << i;
       }
       const pdem::EnergyLedger e = system.ledger();
       const double tolerance = 1e-9 * expected.throughput();
@@ -328,11 +333,13 @@ LedgerRun run_ledger(const Scene& scene, InstructionSet set, double dt, double d
 
 // The ledger closes where walls move on their own (sliding floor and
 // ceiling, a rising floor, a sliding side wall) and across periods: every
-// channel is booked, the walls' work is the integral of the power their loads
-// report (the ledger books the trapezoid of each wall's force along its
-// displacement, the same sum), and the residual is the integrator's: it
-// falls as dt^2 (measured 4.0x for each halving from t_c/35 to t_c/140),
-// which a channel booked wrongly, or energy lost across a period, would not.
+// channel is booked; the walls' work is minus the integral of the power their
+// loads report (the ledger books the trapezoid of each wall's force along its
+// displacement: with the frame at rest the same sum, so this checks that the
+// loads and the ledger see one velocity, not the physics); and the residual
+// is the integrator's: it falls as dt^2 (measured 4.0x for each halving from
+// t_c/35 to t_c/140), which a channel booked wrongly, or energy lost across
+// a period, would not.
 TEST(Boundaries, LedgerClosesWithWallsThatMoveOnTheirOwn) {
   for (const Scene& scene : scenes(pdem::ContactParameters{})) {
     for (InstructionSet set : instruction_sets()) {
@@ -355,6 +362,54 @@ TEST(Boundaries, LedgerClosesWithWallsThatMoveOnTheirOwn) {
     std::printf("%s: residual %.3g J at dt = 2e-7 s, %.3g J at 1e-7 s (order %.2f)\n", scene.name.c_str(), r1, r2,
                 std::log2(r1 / r2));
     EXPECT_GT(std::log2(r1 / r2), 1.5) << scene.name;
+  }
+}
+
+// The frame carries every wall: a frame moving at u (set_wall_frame, then
+// step(dt, frame_end)) gives the trajectory of the same walls with u added
+// to their own velocities, up to the rounding of the two ways of adding up
+// their positions; and its ledger closes as well.
+TEST(Boundaries, AMovingFrameIsTheWallsMovingTogether) {
+  const Scene scene = scenes(pdem::ContactParameters{})[2];  // the hopper
+  const Vec3<double> u{0.03, -0.02, 0.01};
+  Scene own = scene;
+  for (pdem::WallPlane& wall : own.config.walls) wall.velocity = wall.velocity + u;
+  for (InstructionSet set : instruction_sets()) {
+    const std::string what = pdem::instruction_set_name(set);
+    pdem::System framed = make_system(scene, set), moving = make_system(own, set);
+    framed.set_wall_frame({{0.0, 0.0, 0.0}, u});
+    const double dt = 2e-7;
+    for (int k = 1; k <= 3000; ++k) framed.step(dt, pdem::WallFrame{(k * dt) * u, u});
+    for (int k = 1; k <= 3000; ++k) moving.step(dt);
+    for (int i = 0; i < static_cast<int>(framed.size()); ++i)
+      EXPECT_LT(norm(framed.particle(i).position - moving.particle(i).position), 1e-12) << what << " grain " << i;
+    const pdem::EnergyLedger a = framed.ledger(), b = moving.ledger();
+    EXPECT_NE(a.wall_work, 0.0) << what;
+    EXPECT_NEAR(a.wall_work, b.wall_work, 1e-9 * b.throughput()) << what;
+    EXPECT_NEAR(a.collision_wall, b.collision_wall, 1e-9 * b.throughput()) << what;
+    EXPECT_NEAR(a.friction_wall, b.friction_wall, 1e-9 * b.throughput()) << what;
+    EXPECT_NEAR(a.residual(), b.residual(), 1e-9 * b.throughput()) << what;
+  }
+}
+
+// A period must hold three cells of the list's reach 2 R (1 + skin_fraction).
+TEST(Boundaries, RefusesAGrainTooLargeForThePeriod) {
+  pdem::SystemConfig config;
+  config.walls.clear();
+  config.gravity = 0.0;
+  config.periodic[1] = {0.0, 0.0066};  // 6 R (1 + 0.1) for R = 1 mm
+  pdem::System system(config);
+  pdem::ParticleState grain;
+  grain.radius = 1e-3;
+  EXPECT_NO_THROW(system.add_particle(grain));
+  grain.radius = 1.01e-3;
+  try {
+    system.add_particle(grain);
+    ADD_FAILURE() << "a grain of radius 1.01 mm was taken into a period of 6.6 mm";
+  } catch (const pdem::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("the period along y must be at least 6 (1 + skin_fraction) radii"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -207,7 +207,7 @@ TEST(ContinuedSweep, RunsEachCaseAsOneChainOfFrequencies) {
   damper.settle();
   pdem::damper::measure_stationary(damper, 15.0);
   const double base = damper.base_height(), enclosure = damper.enclosure_height();
-  damper.continue_drive(20.0);
+  damper.continue_drive(20.0);  // as measure_stationary does next: at t = 0 a second call changes nothing
   EXPECT_NEAR(damper.base_height(), base, 1e-15) << "the base jumped at the change of frequency";
   EXPECT_EQ(damper.enclosure_height(), enclosure);
   const pdem::damper::PointResult second = pdem::damper::measure_stationary(damper, 20.0, {}, DriveStart::continued);
@@ -215,6 +215,19 @@ TEST(ContinuedSweep, RunsEachCaseAsOneChainOfFrequencies) {
   EXPECT_EQ(second.E_fric, continued[4].result.E_fric);
   EXPECT_EQ(second.steps, continued[4].result.steps);
   EXPECT_THROW(pdem::damper::run_sweep(cases, f, 0, {2, 4}, {}, DriveStart::continued), SceneError);
+  // Prescribed mode: each cycle ends with the enclosure at +A and at rest,
+  // where the next frequency starts it.
+  Scene prescribed = cases[1].scene;
+  apply_override(prescribed, "drive.mode=prescribed");
+  pdem::damper::Damper shaken(prescribed);
+  shaken.settle();
+  pdem::damper::measure_stationary(shaken, 15.0);
+  EXPECT_NEAR(shaken.enclosure_height(), prescribed.drive.amplitude, 1e-12);
+  EXPECT_NEAR(shaken.enclosure_velocity(), 0.0, 1e-12);
+  const pdem::damper::PointResult next = pdem::damper::measure_stationary(shaken, 20.0, {}, DriveStart::continued);
+  EXPECT_TRUE(std::isfinite(next.z_amp));
+  EXPECT_NEAR(next.z_amp, prescribed.drive.amplitude, 1e-9);  // imposed
+  EXPECT_GT(next.E_coll, 0.0);
 }
 
 TEST(PointOutput, JsonReadsBackToTheSameNumbersAndTheCsvStartsWithIndexAndKeys) {

@@ -324,6 +324,8 @@ int sweep_command(const CommonOptions& o, const SweepOptions& options) {
   for (const auto& g : options.grid) grid.push_back(parse_grid(g, "--grid"));
   for (const auto& z : options.zip) zip.push_back(parse_grid(z, "--zip"));
   const Shard shard = options.shard.empty() ? Shard{} : parse_shard(options.shard);
+  if (options.resonance && options.continued)
+    throw SceneError("--continue belongs to a sweep over --f: a resonance search (--resonance) runs its own points");
   const std::vector<SweepCase> cases = sweep_cases(scene, grid, zip);
   if (options.resonance) return resonance_sweep_command(o, options, scene, grid, zip, cases, shard);
   if (options.search.model != "dem" || options.search.grid_points != 0 || options.search.clearance)

@@ -173,6 +173,8 @@ std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std
                                   int threads, const Shard& shard, const PointReport& report, DriveStart start) {
   for (const double f : frequencies)
     if (!(f > 0.0) || f > 10000.0) throw SceneError("drive frequency must be in (0, 10000] Hz (got " + std::to_string(f) + ")");
+  if (start == DriveStart::continued && shard.count != 1)
+    throw SceneError("a continued sweep (--continue) cannot be sharded: its points depend on each other");
   // The shard's points and the cases they fall in. A settled bed depends on
   // its scene alone, so each shard settles its cases as the whole sweep does.
   std::vector<std::size_t> indices, needed;
@@ -252,7 +254,6 @@ std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std
     // One chain per case, the cases in parallel: each frequency starts where
     // the one before it ended; after a failed point the next starts again
     // from the settled bed.
-    if (shard.count != 1) throw SceneError("a continued sweep (--continue) cannot be sharded: its points depend on each other");
     const std::size_t chain = frequencies.size();
 #pragma omp parallel for schedule(dynamic)
     for (std::size_t n = 0; n < needed.size(); ++n) {

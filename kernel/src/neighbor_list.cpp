@@ -78,7 +78,7 @@ void NeighborList::build(ParticleArrays& p, const Periodicity& periods, double s
       const double low = periods[k].low, length = periods[k].length;
       for (std::size_t i = 0; i < n; ++i) {
         c[i] -= length * std::floor((c[i] - low) / length);
-        if (!(c[i] < low + length)) c[i] = low;  // floor's rounding can leave low + length itself
+        if (c[i] >= low + length) c[i] = low;  // floor's rounding can leave low + length itself (a NaN stays)
       }
     }
     // fmin and fmax pass over a NaN coordinate, which the System reports as outside.

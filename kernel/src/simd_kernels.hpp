@@ -408,7 +408,9 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         for (int k = 0; k < oblique_count; ++k) nearest = fmin(nearest, wall_distance(walls[oblique[k]]));
         if (check_outside) {
           // After the drift: behind a wall, or not finite, which a NaN or an
-          // infinity in the coordinates' sum shows (ordered comparisons: NaN fails).
+          // infinity in the coordinates' sum shows (ordered comparisons: NaN
+          // fails). A sum of finite coordinates beyond 1e308 m counts too;
+          // first_outside then finds no grain, and nothing is reported.
           const auto inside = (fabs(ri.x + ri.y + ri.z) <= largest_coordinate) & (nearest >= zero);
           outside += count(and_not(valid, inside));
         }

@@ -38,7 +38,12 @@ auto reporting_allocation_failures(const char* what, Call&& call) -> decltype(ca
 System::System(const SystemConfig& config) : config_(config) {
   validate_config(config_);
   validate_boundaries(config_);
-  for (WallPlane& wall : config_.walls) wall.normal = (1.0 / std::sqrt(dot(wall.normal, wall.normal))) * wall.normal;
+  for (WallPlane& wall : config_.walls) {
+    // Divided, not multiplied by the inverse: a normal along an axis then
+    // stays exactly +-1 there, and takes the vector pass's axis path.
+    const double length = std::sqrt(dot(wall.normal, wall.normal));
+    wall.normal = {wall.normal.x / length, wall.normal.y / length, wall.normal.z / length};
+  }
   for (int k = 0; k < 3; ++k) {
     const PeriodicAxis& axis = config_.periodic[k];
     periods_.length[k] = axis.periodic() ? axis.length : 0.0;

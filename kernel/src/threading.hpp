@@ -24,12 +24,12 @@ constexpr bool uses_threads(std::int64_t grains, int threads) {
   return threads > 1 && grains >= 2 * grains_per_thread_minimum;
 }
 
-// body(first, last) -> Partial for the groups [first, last) of a system of
-// `grains` grains; the partials are combined in thread order by
-// combine(total, partial).
+// over_group_ranges with threads: one range of groups per thread of the team.
 template <class Partial, class Body, class Combine>
-Partial over_group_ranges(std::int64_t groups, std::int64_t grains, int threads, Body body, Combine combine) {
-  if (!uses_threads<Body>(grains, threads)) return body(0, groups);
+[[gnu::noinline]] Partial over_thread_ranges(std::int64_t groups, int threads, Body& body, Combine& combine) {
+  // Out of line: its partials (up to max_threads of the pass's totals, about
+  // 280 kB) are then on the stack only where threads run, not in every
+  // pass, some of which run on the small stacks of a sweep's worker threads.
   Partial partial[max_threads];
   int team = 1;
 #pragma omp parallel num_threads(threads < max_threads ? threads : max_threads)
@@ -42,6 +42,15 @@ Partial over_group_ranges(std::int64_t groups, std::int64_t grains, int threads,
   Partial total = partial[0];
   for (int t = 1; t < team; ++t) total = combine(total, partial[t]);
   return total;
+}
+
+// body(first, last) -> Partial for the groups [first, last) of a system of
+// `grains` grains; the partials are combined in thread order by
+// combine(total, partial).
+template <class Partial, class Body, class Combine>
+Partial over_group_ranges(std::int64_t groups, std::int64_t grains, int threads, Body body, Combine combine) {
+  if (!uses_threads<Body>(grains, threads)) return body(0, groups);
+  return over_thread_ranges<Partial>(groups, threads, body, combine);
 }
 
 }  // namespace pdem

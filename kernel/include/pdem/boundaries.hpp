@@ -26,8 +26,9 @@ struct WallPlane {
   std::string name;                      // for messages; may be empty
 };
 
-// The most walls a System takes: the vector pass keeps each wall's sums in
-// registers, and a longer list is a mesh, which this kernel does not do.
+// The most walls a System takes: the vector pass keeps each wall's sums, per
+// lane, in fixed-size arrays, and a longer list is a mesh, which this kernel
+// does not do.
 inline constexpr int max_walls = 16;
 
 // Periodic along an axis: the grains' images repeat every `length` metres,

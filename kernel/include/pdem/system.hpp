@@ -187,9 +187,9 @@ class System {
   void book_transfers(double dt, const ChannelSums& sums, const ForceEvaluation& start,
                       const Vec3<double>& frame_start);
   void check_inside_walls();
+  Vec3<double> separation(std::int32_t i, std::int32_t j) const;  // r_i - r_j at the minimum image
   // Grain slot i's deepest overlap, as a fraction of the smaller radius, and
   // its partner: a neighbour's slot, or -1 - wall index (for the overlap guard's message).
-  Vec3<double> separation(std::int32_t i, std::int32_t j) const;  // r_i - r_j at the minimum image
   struct DeepestOverlap {
     std::int32_t partner;
     double fraction;
