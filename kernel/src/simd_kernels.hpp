@@ -34,8 +34,8 @@
 #include "merged_contact_row.hpp"
 #include "pdem/boundaries.hpp"
 #include "pdem/contact_law.hpp"
-#include "threading.hpp"
 #include "pdem/walls_now.hpp"
+#include "threading.hpp"
 
 namespace pdem {
 
@@ -309,8 +309,9 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         const std::int32_t rows = a.group_rows[g];
         MergedContactRow<Real> merged;
         // The rows' loop is compiled twice, with and without periods, so
-        // that the minimum image's registers cost the damper nothing (a
-        // uniform branch inside the loop cost it 10 % a step in spills).
+        // that the minimum image's registers cost the damper nothing (with a
+        // uniform branch inside the loop, the damper's profile showed the
+        // grain's position reloaded from the stack in every row).
         auto contact_rows = [&](auto periodic) __attribute__((always_inline)) {
           for (std::int32_t s = 0; s < rows || (merge && s == rows && any(merged.lanes)); ++s, row += span) {
             const bool last = merge && s == rows;
