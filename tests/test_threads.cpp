@@ -1,9 +1,12 @@
 // OpenMP over grains: two and three threads give the trajectory of one, bit
 // for bit (each grain's force is computed by one thread, from the same data),
-// and the ledger's sums differ only by the order of additions. All drift each
-// group just ahead of its forces (9000 grains: above drift_ahead_from_grains);
-// several threads first drift the ends of their ranges that the other threads
-// read, so a grain read before its drift would show here.
+// and the ledger's sums differ only by the order of additions. In the box all
+// drift each group just ahead of its forces (9000 grains: above
+// drift_ahead_from_grains); several threads first drift the ends of their
+// ranges that the other threads read, so a grain read before its drift would
+// show here. Across periods the list also pairs grains at the two ends of a
+// row of cells (a pair across y links cells n_x (n_y - 1) apart), which
+// lengthens the lookahead that each thread drifts ahead by.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,22 +22,30 @@ struct Result {
   pdem::ContactLawCounts law;
 };
 
-Result shaken_bed(int threads) {
+// periodic: the box's side walls replaced by periods along x and y, so that
+// the list holds pairs across them.
+Result shaken_bed(int threads, bool periodic = false) {
   pdem::SystemConfig config;
   config.walls = pdem::box_wall_list({0.1, 0.1, 0.12});
+  pdem::System layout(config);  // the grains, placed in the box
+  pdem::testing::add_random_grains(layout, 9000, 0.0025, 6e-4, 1.0, 0.3, 30.0, 4, 0.0, 0.1);
+  if (periodic) {
+    config.walls.erase(config.walls.begin(), config.walls.begin() + 4);  // floor and ceiling stay
+    config.periodic[0] = {0.0, 0.1}, config.periodic[1] = {0.0, 0.1};
+  }
   config.threads = threads;
   pdem::System system(config);
-  pdem::testing::add_random_grains(system, 9000, 0.0025, 6e-4, 1.0, 0.3, 30.0, 4, 0.0, 0.1);
+  for (const pdem::ParticleState& grain : pdem::testing::grain_states(layout)) system.add_particle(grain);
   pdem::testing::shake(system, 300, 2e-7, 0.001, 50);
   return Result{pdem::testing::grain_states(system), system.ledger(), system.contact_law_counts()};
 }
 
-TEST(Threads, TwoAndThreeThreadsReproduceOneThreadExactly) {
+void expect_threads_reproduce_one_thread(bool periodic) {
   if (pdem::detect_instruction_set() == pdem::InstructionSet::scalar)
     GTEST_SKIP() << "the scalar kernel is serial: nothing to compare";
-  const Result one = shaken_bed(1), two = shaken_bed(2), again = shaken_bed(2);
+  const Result one = shaken_bed(1, periodic), two = shaken_bed(2, periodic), again = shaken_bed(2, periodic);
   // Three threads: a middle range, both of whose ends border another range.
-  const Result three = shaken_bed(3);
+  const Result three = shaken_bed(3, periodic);
   ASSERT_EQ(one.grains.size(), 9000u);
   for (const Result* other : {&two, &three}) {
     std::size_t differing = 0;
@@ -57,5 +68,8 @@ TEST(Threads, TwoAndThreeThreadsReproduceOneThreadExactly) {
   EXPECT_EQ(two.ledger.collision_grain, again.ledger.collision_grain);
   EXPECT_EQ(two.ledger.residual(), again.ledger.residual());
 }
+
+TEST(Threads, TwoAndThreeThreadsReproduceOneThreadExactly) { expect_threads_reproduce_one_thread(false); }
+TEST(Threads, TwoAndThreeThreadsReproduceOneThreadExactlyAcrossPeriods) { expect_threads_reproduce_one_thread(true); }
 
 }  // namespace
