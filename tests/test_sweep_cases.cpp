@@ -134,16 +134,21 @@ TEST(Shards, InterleaveThePointsSoThatEachIsInExactlyOne) {
   }
 }
 
-TEST(Shards, ComputeEachPointExactlyAsTheWholeSweep) {
-  // Five grains, three seeds: each case's settled bed differs. Shard 2/4 of
-  // the 6 points holds indices 1 and 5 (cases 0 and 2) and settles only
-  // those cases; its numbers must be the whole sweep's bit for bit.
+// Five grains, settled briefly, each point run 3 cycles (blocks of one).
+Scene five_grains() {
   Scene s;
   s.grains.count = 5;
   s.run.settle_max_time = 0.2;
   s.run.max_cycles = 2;
   s.run.block_cycles = 1;
-  const std::vector<SweepCase> cases = pdem::damper::sweep_cases(s, {parse_grid("grains.seed=1,2,3")}, {});
+  return s;
+}
+
+TEST(Shards, ComputeEachPointExactlyAsTheWholeSweep) {
+  // Five grains, three seeds: each case's settled bed differs. Shard 2/4 of
+  // the 6 points holds indices 1 and 5 (cases 0 and 2) and settles only
+  // those cases; its numbers must be the whole sweep's bit for bit.
+  const std::vector<SweepCase> cases = pdem::damper::sweep_cases(five_grains(), {parse_grid("grains.seed=1,2,3")}, {});
   const std::vector<double> f{15.0, 20.0};
   const auto whole = pdem::damper::run_sweep(cases, f, 0);
   const auto share = pdem::damper::run_sweep(cases, f, 0, {2, 4});
@@ -173,12 +178,7 @@ TEST(Shards, ComputeEachPointExactlyAsTheWholeSweep) {
 // from where the one before ended, exactly as a hand-made chain of the same
 // calls; its ledger still closes; it cannot be sharded.
 TEST(ContinuedSweep, RunsEachCaseAsOneChainOfFrequencies) {
-  Scene s;
-  s.grains.count = 5;
-  s.run.settle_max_time = 0.2;
-  s.run.max_cycles = 2;
-  s.run.block_cycles = 1;
-  const std::vector<SweepCase> cases = pdem::damper::sweep_cases(s, {parse_grid("grains.seed=1,2")}, {});
+  const std::vector<SweepCase> cases = pdem::damper::sweep_cases(five_grains(), {parse_grid("grains.seed=1,2")}, {});
   const std::vector<double> f{15.0, 20.0, 25.0};
   using pdem::damper::DriveStart;
   const auto independent = pdem::damper::run_sweep(cases, f, 0);

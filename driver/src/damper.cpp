@@ -249,13 +249,16 @@ void Damper::continue_drive(double frequency) {
     z_ = scene_.drive.amplitude, v_ = 0.0, a_ = -scene_.drive.amplitude * omega_ * omega_;
     system_.set_floor(z_, v_);
   } else {
-    // The base velocity scales with the frequency; the suspension sees it.
-    suspension_force_ = scene_.enclosure.spring * (z_ - base_height()) + scene_.enclosure.dashpot * (v_ - base_velocity());
-    relative_velocity_ = v_ - base_velocity();
-    a_ = (-suspension_force_ - scene_.enclosure.mass * scene_.world.gravity - wall_force_on_grains_) /
-         scene_.enclosure.mass;
+    start_suspension();  // the base velocity scales with the frequency; the suspension sees it
   }
   take_baseline();
+}
+
+void Damper::start_suspension() {
+  const double M = scene_.enclosure.mass, K = scene_.enclosure.spring, C = scene_.enclosure.dashpot;
+  relative_velocity_ = v_ - base_velocity();
+  suspension_force_ = K * (z_ - base_height()) + C * relative_velocity_;
+  a_ = (-suspension_force_ - M * scene_.world.gravity - wall_force_on_grains_) / M;
 }
 
 void Damper::start_drive(double frequency) {
@@ -280,10 +283,7 @@ void Damper::start_drive(double frequency) {
     drive_phase_ = 0.5 * std::numbers::pi - std::arg(response);
     carry_bed(-omega_ * std::abs(response));
     update_wall_force();
-    suspension_force_ = scene_.enclosure.spring * (z_ - base_height()) + scene_.enclosure.dashpot * (v_ - base_velocity());
-    relative_velocity_ = v_ - base_velocity();
-    a_ = (-suspension_force_ - scene_.enclosure.mass * scene_.world.gravity - wall_force_on_grains_) /
-         scene_.enclosure.mass;
+    start_suspension();
   }
   take_baseline();
 }

@@ -104,6 +104,9 @@ class Damper {
   void carry_bed(double velocity);
   void set_drive_frequency(double frequency);  // omega, the step and t = 0
   void take_baseline();  // of the ledger, as a drive starts
+  // Spring mode: the suspension's force, the relative velocity and the
+  // enclosure's acceleration at the current state and drive.
+  void start_suspension();
 
   Scene scene_;
   System system_;
