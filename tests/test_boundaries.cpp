@@ -309,7 +309,8 @@ TEST(Boundaries, VectorKernelsAgreeWithTheScalarKernel) {
 }
 
 // Runs a scene for `duration` seconds in steps of dt; its ledger, and the
-// walls' work as the time integral (trapezoid) of the power the wall loads report.
+// walls' work as the time integral (trapezoid) of the power the wall loads
+// report, plus the work of each step's onset impulse at the wall's velocity.
 struct LedgerRun {
   pdem::EnergyLedger ledger;
   double work_from_power;
@@ -327,6 +328,9 @@ LedgerRun run_ledger(const Scene& scene, InstructionSet set, double dt, double d
     const double after = power();
     work -= 0.5 * dt * (before + after);  // the grains' power on the walls, negated
     before = after;
+    const auto loads = system.wall_loads();
+    for (std::size_t w = 0; w < loads.size(); ++w)
+      work -= dot(loads[w].onset_impulse, system.config().walls[w].velocity);
   }
   return {system.ledger(), work};
 }

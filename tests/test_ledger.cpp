@@ -19,8 +19,9 @@ struct LedgerRun {
 
 // 40 grains in the paper's box, the floor shaken at 4.5 mm and 15 Hz: impacts
 // on floor, walls and each other, friction, spin; run for 0.03 s.
-LedgerRun shaken_box(double steps_per_contact, double duration = 0.03) {
+LedgerRun shaken_box(double steps_per_contact, double duration = 0.03, bool onset_correction = true) {
   pdem::SystemConfig config;  // the paper's box and contact law
+  config.contact.onset_correction = onset_correction;
   pdem::System system(config);
   const double radius = 0.003, mass = 9.08e-4;
   pdem::testing::add_random_grains(system, 40, radius, mass, 1.1, 0.3, 100.0, 3, 0.0);
@@ -69,15 +70,32 @@ TEST(Ledger, ClosesToOnePartPerMillionAtEightHundredStepsPerContact) {
   EXPECT_LT(std::fabs(e.residual()), 1e-6 * e.throughput());
 }
 
+// Velocity Verlet's residual falls as dt^2: the plain scheme, without the
+// onset correction (measured orders 2.09 and 1.95 from t_c/100 to t_c/400).
 TEST(Ledger, ResidualFallsAtSecondOrder) {
-  const double r1 = std::fabs(shaken_box(100, 0.01).ledger.residual());
-  const double r2 = std::fabs(shaken_box(200, 0.01).ledger.residual());
-  const double r4 = std::fabs(shaken_box(400, 0.01).ledger.residual());
+  const double r1 = std::fabs(shaken_box(100, 0.01, false).ledger.residual());
+  const double r2 = std::fabs(shaken_box(200, 0.01, false).ledger.residual());
+  const double r4 = std::fabs(shaken_box(400, 0.01, false).ledger.residual());
   const double order_1 = std::log2(r1 / r2), order_2 = std::log2(r2 / r4);
   std::printf("ledger residual at t_c/100, /200, /400: %.3g, %.3g, %.3g J; measured orders %.2f, %.2f\n", r1, r2, r4,
               order_1, order_2);
   EXPECT_GT(order_1, 1.5);
   EXPECT_GT(order_2, 1.5);
+}
+
+// The onset correction removes the part of that error made where contacts
+// start, which does not cancel against the contacts' ends in a damped
+// collision. What is left has two parts of opposite sign (the correction's
+// own error and the smooth part's), so it no longer falls at one order;
+// measured 4.7x, 8.1x and 2.4x smaller than without at t_c/100, /200 and
+// /400. Asserted: at least 1.5x smaller at each.
+TEST(Ledger, OnsetCorrectionLowersTheResidual) {
+  for (const double steps_per_contact : {100.0, 200.0, 400.0}) {
+    const double with = std::fabs(shaken_box(steps_per_contact, 0.01, true).ledger.residual());
+    const double without = std::fabs(shaken_box(steps_per_contact, 0.01, false).ledger.residual());
+    std::printf("t_c/%g: residual %.3g J with the onset correction, %.3g J without\n", steps_per_contact, with, without);
+    EXPECT_LT(1.5 * with, without) << "t_c/" << steps_per_contact;
+  }
 }
 
 }  // namespace

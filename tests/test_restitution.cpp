@@ -2,7 +2,9 @@
 // high-accuracy solution of the one-dimensional collision ODE.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "collision.hpp"
 #include "scene.hpp"
@@ -73,25 +75,77 @@ TEST(NormalRestitution, ClampChangesRestitutionAtStrongDamping) {
 }
 
 // The advice a damper run prints: measured at the scene's step, the contact
-// starting at 8 phases within it, against 1/16 of the step. The error is
-// made where the force switches on inside a step and falls as dt^1.5 to
-// dt^2: measured 1.9e-3 at the automatic t_c / 25 and 1.0e-2 at 2.5 times
-// that step (AMD EPYC, g++ 12). The bounds allow a factor 2.5 around the
-// measured error and an order of convergence between 1 and 3.
+// starting at 8 phases within it, against 1/16 of the step. The restitution
+// error is made where the force switches on inside a step. Measured at the
+// automatic t_c / 25 and at 2.5 times that step (AMD EPYC, g++ 12):
+// with the onset correction, e_n 4.8e-4 and 1.8e-3, residual 1.4e-3 and
+// 1.3e-2; without, e_n 1.9e-3 and 1.0e-2, residual 1.1e-3 and 7.6e-3. The
+// bounds allow a factor 2.5 around the measured errors and an order of
+// convergence between 1 and 3.
 TEST(TimeStepAdvice, BoundsTheErrorOfTheSceneStepOverImpactPhases) {
-  pdem::damper::Scene s;
-  const auto automatic = pdem::damper::time_step_advice(s);
-  EXPECT_NEAR(automatic.contact_time / automatic.dt, 25.0, 1.0);
-  EXPECT_GT(automatic.e_n_error, 7.5e-4);
-  EXPECT_LT(automatic.e_n_error, 5e-3);
-  EXPECT_GT(automatic.residual_fraction, 4e-4);
-  EXPECT_LT(automatic.residual_fraction, 3e-3);
-  s.run.dt = 2.5 * automatic.dt;
-  const auto coarse = pdem::damper::time_step_advice(s);
-  EXPECT_EQ(coarse.dt, s.run.dt);
-  EXPECT_GT(coarse.e_n_error / automatic.e_n_error, 2.5);
-  EXPECT_LT(coarse.e_n_error / automatic.e_n_error, std::pow(2.5, 3.0));
-  EXPECT_GT(coarse.residual_fraction, automatic.residual_fraction);
+  for (const bool onset_correction : {true, false}) {
+    pdem::damper::Scene s;
+    s.contact.onset_correction = onset_correction;
+    const double e_n_error = onset_correction ? 4.8e-4 : 1.9e-3;
+    const double residual = onset_correction ? 1.4e-3 : 1.1e-3;
+    const auto automatic = pdem::damper::time_step_advice(s);
+    EXPECT_NEAR(automatic.contact_time / automatic.dt, 25.0, 1.0);
+    EXPECT_GT(automatic.e_n_error, e_n_error / 2.5) << onset_correction;
+    EXPECT_LT(automatic.e_n_error, e_n_error * 2.5) << onset_correction;
+    EXPECT_GT(automatic.residual_fraction, residual / 2.5) << onset_correction;
+    EXPECT_LT(automatic.residual_fraction, residual * 2.5) << onset_correction;
+    s.run.dt = 2.5 * automatic.dt;
+    const auto coarse = pdem::damper::time_step_advice(s);
+    EXPECT_EQ(coarse.dt, s.run.dt);
+    EXPECT_GT(coarse.e_n_error / automatic.e_n_error, 2.5) << onset_correction;
+    EXPECT_LT(coarse.e_n_error / automatic.e_n_error, std::pow(2.5, 3.0)) << onset_correction;
+    EXPECT_GT(coarse.residual_fraction, automatic.residual_fraction) << onset_correction;
+  }
+}
+
+// At t_c / 100, over pairs and walls, damping from weak to beyond the
+// paper's, speeds from 1 cm/s to 5 m/s and 8 phases of the contact's start
+// within the step: the onset correction (contact_law.hpp) keeps restitution
+// within 1.2e-4 of the reference (measured worst 9.9e-5, at gamma_n = 1e4
+// and 5 m/s; 3.1e-4 without), and at most half the error without it. The
+// ledger residual stays below (dt / t_c)^2 = 1e-4 of the collision's energy,
+// the order of velocity Verlet's error in the smooth part of a damped
+// collision (test_ledger.cpp; measured worst 6.5e-5, 1.2e-4 without).
+TEST(OnsetCorrection, KeepsRestitutionWithinOneInTenThousandAtOneHundredStepsPerContact) {
+  double worst[2] = {0.0, 0.0}, worst_residual[2] = {0.0, 0.0};
+  for (const bool wall : {false, true}) {
+    for (const double gamma_n : {1000.0, 3660.0, 1e4}) {
+      double error[2] = {0.0, 0.0}, residual[2] = {0.0, 0.0};  // over speeds and phases
+      for (const double v0 : {0.01, 0.1, 1.0, 5.0}) {
+        Scene scene;
+        scene.contact.gamma_n = gamma_n;
+        const double m_eff = wall ? scene.grains.mass : 0.5 * scene.grains.mass;
+        const double reference =
+            pdem::testing::reference_collision(m_eff, scene.contact.kn, gamma_n, true, v0, 20000).restitution;
+        for (const bool onset_correction : {true, false}) {
+          scene.contact.onset_correction = onset_correction;
+          for (int phase = 0; phase < 8; ++phase) {
+            CollisionSetup setup;
+            setup.wall = wall;
+            setup.normal_speed = v0;
+            setup.steps_per_contact = 100.0;
+            setup.start_phase = phase / 8.0;
+            const auto r = pdem::damper::run_collision(scene, setup);
+            error[onset_correction] = std::max(error[onset_correction], std::fabs(r.e_n - reference));
+            residual[onset_correction] = std::max(residual[onset_correction], std::fabs(r.ledger_residual / r.E_in));
+          }
+        }
+      }
+      std::printf("%s, gamma_n %g: e_n error %.2g with the onset correction, %.2g without; residual %.2g and %.2g\n",
+                  wall ? "wall" : "pair", gamma_n, error[1], error[0], residual[1], residual[0]);
+      for (int k = 0; k < 2; ++k) worst[k] = std::max(worst[k], error[k]), worst_residual[k] = std::max(worst_residual[k], residual[k]);
+    }
+  }
+  std::printf("t_c/100, with the onset correction and without: worst e_n error %.3g and %.3g, worst residual %.3g and %.3g\n",
+              worst[1], worst[0], worst_residual[1], worst_residual[0]);
+  EXPECT_LT(worst[1], 1.2e-4);
+  EXPECT_LT(worst[1], 0.5 * worst[0]);
+  EXPECT_LT(worst_residual[1], 1e-4);
 }
 
 // A contact that begins inside a step (start_phase) is the same collision:

@@ -215,6 +215,7 @@ double accuracy_time_step(const Scene& scene) {
   const std::vector<double> key{scene.grain_mass(), scene.grain_diameter(), scene.hertz_stiffness(),
                                 scene.contact.gamma_n, scene.contact.gamma_t, scene.contact.mu,
                                 static_cast<double>(scene.contact.clamp),
+                                static_cast<double>(scene.contact.onset_correction),
                                 static_cast<double>(scene.contact.torque_arm), scene.run.accuracy};
   static std::mutex guard;
   static std::map<std::vector<double>, double> found;

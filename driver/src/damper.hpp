@@ -118,6 +118,7 @@ class Damper {
   std::int64_t drive_steps_ = 0;
   double z_ = 0.0, v_ = 0.0, a_ = 0.0;  // enclosure floor height, velocity, acceleration
   double wall_force_on_grains_ = 0.0;
+  double onset_impulse_on_enclosure_ = 0.0;  // z, of the last step (pdem::WallLoad::onset_impulse)
   // Spring plus dashpot force magnitude f = K (z - z_b) + C (v - v_b) and the
   // dashpot's relative velocity at the latest evaluation (force on the enclosure is -f).
   double suspension_force_ = 0.0, relative_velocity_ = 0.0;

@@ -92,6 +92,7 @@ nlohmann::json resolved_scene_json(const Scene& s) {
           {"contact", {{"kn", s.contact.kn}, {"young", s.contact.young}, {"poisson", s.contact.poisson},
                        {"kn_scaling", s.contact.kn_scaling}, {"gamma_n", s.contact.gamma_n},
                        {"gamma_t", s.contact.gamma_t}, {"mu", s.contact.mu}, {"clamp", s.contact.clamp},
+                       {"onset_correction", s.contact.onset_correction},
                        {"torque_arm", s.contact.torque_arm == TorqueArm::radius ? "radius" : "contact_point"}}},
           {"enclosure", {{"mass", s.enclosure.mass}, {"side", s.enclosure.side}, {"height", s.enclosure.height},
                          {"spring", s.enclosure.spring}, {"dashpot", s.enclosure.dashpot}}},

@@ -82,6 +82,7 @@ const std::vector<KeyDefinition>& definitions() {
       real("contact.gamma_t", "kg m^-1/2 s^-1", 0, 1e12, false, [](Scene& s, double v) { s.contact.gamma_t = v; }),
       real("contact.mu", "-", 0, 100, false, [](Scene& s, double v) { s.contact.mu = v; }),
       boolean("contact.clamp", "-", [](Scene& s, double v) { s.contact.clamp = v != 0; }),
+      boolean("contact.onset_correction", "-", [](Scene& s, double v) { s.contact.onset_correction = v != 0; }),
       choice("contact.torque_arm", "-", {"radius", "contact_point"},
              [](Scene& s, const std::string& v) {
                s.contact.torque_arm = v == "radius" ? TorqueArm::radius : TorqueArm::contact_point;
@@ -274,6 +275,7 @@ SystemConfig Scene::system_config() const {
   c.contact.gamma_t = contact.gamma_t;
   c.contact.mu = contact.mu;
   c.contact.clamp = contact.clamp;
+  c.contact.onset_correction = contact.onset_correction;
   c.contact.torque_arm = contact.torque_arm;
   c.gravity = world.gravity;
   c.ledger = run.ledger;

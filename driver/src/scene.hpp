@@ -42,6 +42,7 @@ struct Scene {
     double gamma_t = 10980.0;
     double mu = 0.3;
     bool clamp = true;
+    bool onset_correction = true;
     TorqueArm torque_arm = TorqueArm::radius;
   } contact;
   struct Enclosure {

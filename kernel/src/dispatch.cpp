@@ -61,6 +61,9 @@ void pass_vector(const KernelInput& in, const NeighborList& list, ParticleArrays
     load.power = dot(load.force, Vec3<double>{velocity[0], velocity[1], velocity[2]});
     result.wall_collision_normal[w] = t.wall_collision_normal[w];
     result.wall_friction[w] = {t.wall_friction[w][0], t.wall_friction[w][1], t.wall_friction[w][2]};
+    load.onset_impulse = {t.wall_onset_impulse[w][0], t.wall_onset_impulse[w][1], t.wall_onset_impulse[w][2]};
+    result.wall_onset_collision[w] = t.wall_onset_collision[w];
+    result.wall_onset_friction[w] = {t.wall_onset_friction[w][0], t.wall_onset_friction[w][1], t.wall_onset_friction[w][2]};
   }
   result.overlap_limit_slot = static_cast<std::int32_t>(t.excess_slot);
   result.law = {t.law_evaluations, t.law_contacts};

@@ -50,6 +50,9 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
   const double arm_fraction = law.arm_overlap_fraction();
   const PeriodsNow& periods = in.periods;
   const double half_dt = 0.5 * in.dt;
+  // The impulse where a contact starts (contact_law.hpp): with a kick, and
+  // only where there is a collisional force, whose sqrt onset it corrects.
+  const bool onset = NormalDamping && in.kick && law.onset_correction && law.gamma_n > 0.0;
   double largest_excess = 0.0;  // of an overlap over the guard's limit
   auto note_overlap = [&](double excess, std::size_t i) {
     if (excess > largest_excess) largest_excess = excess, result.overlap_limit_slot = static_cast<std::int32_t>(i);
@@ -65,6 +68,11 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
     // Ledger channels: collisional (F_n - F_el) n and frictional F_t forces, from
     // grains and from walls, and the torque from grains.
     Vec3<double> collision = zero, friction = zero, grain_torque = zero, wall_collision = zero, wall_friction = zero;
+    // The onset impulses of young contacts (contact_law.hpp): in all, their
+    // torque, and their collisional and frictional parts and torque from
+    // grains and from walls.
+    Vec3<double> onset_total = zero, onset_collision = zero, onset_friction = zero, onset_grain_torque = zero;
+    Vec3<double> wall_onset_collision = zero, wall_onset_friction = zero, onset_wall_torque = zero;
 
     for (std::int32_t k = 0; k < neighbors.neighbor_count(i); ++k) {
       const std::int32_t j = neighbors.neighbor(i, k);
@@ -95,6 +103,16 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
         friction = friction + c.tangential_force;
       }
       if constexpr (NormalDamping) collision = collision + (c.normal_force - c.elastic_force) * normal;
+      if (onset) {
+        const OnsetImpulse<double> j = onset_impulse(true, c, overlap, in.dt);
+        if (j.any) {
+          const Vec3<double> tangential = j.tangential_fraction * c.tangential_force;
+          onset_total = onset_total + j.normal * normal + tangential;
+          onset_collision = onset_collision + j.collisional * normal;
+          onset_friction = onset_friction + tangential;
+          onset_grain_torque = onset_grain_torque - arm_i * cross(normal, tangential);
+        }
+      }
       // Each pair is visited from both sides: each visit books half its energy.
       result.contact_energy += 0.5 * c.elastic_energy;
       note_overlap(overlap - in.overlap_limit * std::fmin(radius_i, p.radius[j]), i);
@@ -121,18 +139,34 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
       result.wall_loads[w].force = result.wall_loads[w].force - wall_force;
       result.wall_collision_normal[w] += collision_normal;
       result.wall_friction[w] = result.wall_friction[w] + c.tangential_force;
+      if (onset) {
+        const OnsetImpulse<double> j = onset_impulse(true, c, overlap, in.dt);
+        if (j.any) {
+          const Vec3<double> tangential = j.tangential_fraction * c.tangential_force;
+          const Vec3<double> impulse = j.normal * normal + tangential;
+          onset_total = onset_total + impulse;
+          wall_onset_collision = wall_onset_collision + j.collisional * normal;
+          wall_onset_friction = wall_onset_friction + tangential;
+          onset_wall_torque = onset_wall_torque - arm * cross(normal, tangential);
+          result.wall_loads[w].onset_impulse = result.wall_loads[w].onset_impulse - impulse;
+          result.wall_onset_collision[w] += j.collisional;
+          result.wall_onset_friction[w] = result.wall_onset_friction[w] + tangential;
+        }
+      }
       result.contact_energy += c.elastic_energy;
       note_overlap(overlap - in.overlap_limit * radius_i, i);
     }
 
-    // The second half-kick: v(t+dt) = v_predicted + dt/2 (a(t+dt) - a(t)).
+    // The second half-kick: v(t+dt) = v_predicted + dt/2 (a(t+dt) - a(t)),
+    // and the onset impulses.
     const double inv_mass = p.inv_mass[i], inv_inertia = p.inv_inertia[i];
     const Vec3<double> force_before{p.fx[i], p.fy[i], p.fz[i]};
     const Vec3<double> torque_before{p.tx[i], p.ty[i], p.tz[i]};
     Vec3<double> v = vi, w = wi;
     if (in.kick) {
-      v = vi + (half_dt * inv_mass) * (force - force_before);
-      if constexpr (Tangential) w = wi + (half_dt * inv_inertia) * (torque - torque_before);
+      v = vi + (half_dt * inv_mass) * (force - force_before) + inv_mass * onset_total;
+      if constexpr (Tangential)
+        w = wi + (half_dt * inv_inertia) * (torque - torque_before) + inv_inertia * (onset_grain_torque + onset_wall_torque);
       p.vx_kicked[i] = v.x, p.vy_kicked[i] = v.y, p.vz_kicked[i] = v.z;
       if constexpr (Tangential) p.wx_kicked[i] = w.x, p.wy_kicked[i] = w.y, p.wz_kicked[i] = w.z;
     }
@@ -148,6 +182,13 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
                            dot(wall_friction, along)};
       };
       add(sums.back, terms(step_velocity));
+      // An onset impulse J does the work J . dx over the step, booked in
+      // `back` as the force 2 J / dt (book_transfers takes dt/2 of it).
+      const double two_over_dt = 2.0 / in.dt;
+      sums.back.collision_grain += two_over_dt * dot(onset_collision, step_velocity);
+      sums.back.collision_wall += two_over_dt * dot(wall_onset_collision, step_velocity);
+      sums.back.friction_grain += two_over_dt * dot(onset_friction, step_velocity);
+      sums.back.friction_wall += two_over_dt * dot(wall_onset_friction, step_velocity);
       add(sums.velocity, terms(v));
       add(sums.acceleration, terms(a));
       if constexpr (Tangential) {
@@ -159,6 +200,8 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
           return ChannelWork{0.0, dot(grain_torque, along), 0.0, dot(wall_torque, along)};
         };
         add(sums.back, spin_terms(step_spin));
+        sums.back.friction_grain += two_over_dt * dot(onset_grain_torque, step_spin);
+        sums.back.friction_wall += two_over_dt * dot(onset_wall_torque, step_spin);
         add(sums.velocity, spin_terms(w));
         add(sums.acceleration, spin_terms(b));
       }

@@ -89,6 +89,10 @@ struct VectorTotals {
   // collisional part of the normal force (along the normal) and the
   // frictional force (ForceEvaluation; with the ledger only).
   double wall_force[max_walls][3], wall_collision_normal[max_walls], wall_friction[max_walls][3];
+  // Per wall, after a step: the onset impulse of young contacts on the wall,
+  // and its collisional part along the normal and frictional part on the
+  // grains (with the ledger only).
+  double wall_onset_impulse[max_walls][3], wall_onset_collision[max_walls], wall_onset_friction[max_walls][3];
   // Ledger sums: [back, velocity, acceleration][collision grain, friction grain, collision wall, friction wall].
   double channel[3][4];
   // The grain whose overlap exceeds overlap_limit by most (a - limit min(R_i, R_j)),
@@ -260,11 +264,18 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     }
     const Real largest_coordinate(__DBL_MAX__);
     const bool kick = in.kick, check_outside = in.drift;
+    // The impulse where a contact starts (contact_law.hpp): with a kick, and
+    // only where there is a collisional force, whose sqrt onset it corrects.
+    const bool onset = NormalDamping && kick && law.onset_correction && law.gamma_n > 0.0;
+    const double onset_dt = in.dt;
+    const Real two_over_dt(2.0 / in.dt);
     Real energy = zero;
     Real wall_force[max_walls][3], wall_collision_normal[max_walls], wall_friction[max_walls][3];
+    Real wall_onset_impulse[max_walls][3], wall_onset_collision[max_walls], wall_onset_friction[max_walls][3];
     for (int w = 0; w < wall_count; ++w) {
-      wall_collision_normal[w] = zero;
-      for (int k = 0; k < 3; ++k) wall_force[w][k] = wall_friction[w][k] = zero;
+      wall_collision_normal[w] = wall_onset_collision[w] = zero;
+      for (int k = 0; k < 3; ++k)
+        wall_force[w][k] = wall_friction[w][k] = wall_onset_impulse[w][k] = wall_onset_friction[w][k] = zero;
     }
     std::int64_t outside = 0;
     Real channel[3][4];
@@ -291,6 +302,11 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         const Real reach_squared = reach * reach;
         V force{zero, zero, zero}, grain_torque{zero, zero, zero}, collision{zero, zero, zero},
             friction{zero, zero, zero};
+        // The onset impulses of young contacts (contact_law.hpp): in all, their
+        // torque, and the collisional and frictional parts and torque of those from grains.
+        V onset_total{zero, zero, zero}, onset_torque{zero, zero, zero}, onset_collision{zero, zero, zero},
+            onset_friction{zero, zero, zero}, onset_grain_torque{zero, zero, zero};
+        bool young_contact = false;  // any lane has an onset impulse
         Real excess = zero;
         bool in_contact = false;  // any lane, with a grain or a wall
 
@@ -381,6 +397,26 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
             }
             if constexpr (NormalDamping && Ledger)
               collision = collision + (normal_force - select(touching, c.elastic_force, zero)) * normal;
+            if (onset) {
+              const OnsetImpulse<Real> j = onset_impulse(touching, c, overlap, onset_dt);
+              if (j.any) {
+                young_contact = true;
+                onset_total = onset_total + j.normal * normal;
+                if constexpr (Ledger) onset_collision = onset_collision + j.collisional * normal;
+                if constexpr (Tangential) {
+                  const V tangential{select(touching, j.tangential_fraction * c.tangential_force.x, zero),
+                                     select(touching, j.tangential_fraction * c.tangential_force.y, zero),
+                                     select(touching, j.tangential_fraction * c.tangential_force.z, zero)};
+                  const V spin = arm_i * cross(normal, tangential);
+                  onset_total = onset_total + tangential;
+                  onset_torque = onset_torque - spin;
+                  if constexpr (Ledger) {
+                    onset_friction = onset_friction + tangential;
+                    onset_grain_torque = onset_grain_torque - spin;
+                  }
+                }
+              }
+            }
             // Each pair is visited from both sides: each visit books half its energy.
             energy = energy + Real(0.5) * select(touching, c.elastic_energy, zero);
             excess = fmax(excess, select(touching, overlap - overlap_limit * fmin(radius_i, radius_j), zero));
@@ -392,6 +428,8 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
           contact_rows(std::false_type{});
 
         V torque = grain_torque, wall_collision{zero, zero, zero}, wall_contact_friction{zero, zero, zero};
+        // The collisional and frictional parts of the walls' onset impulses.
+        V wall_onset_collision_on_grain{zero, zero, zero}, wall_onset_friction_on_grain{zero, zero, zero};
         // A wall's distance: one multiply-add for a normal +-e_axis (walls_now.hpp).
         auto wall_distance = [&](const WallNow& wall) __attribute__((always_inline)) {
           const int axis = wall.axis;
@@ -448,16 +486,43 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
           wall_force[w][0] = wall_force[w][0] - on_grain.x;
           wall_force[w][1] = wall_force[w][1] - on_grain.y;
           wall_force[w][2] = wall_force[w][2] - on_grain.z;
+          if (onset) {
+            const OnsetImpulse<Real> j = onset_impulse(touching, c, overlap, onset_dt);
+            if (j.any) {
+              young_contact = true;
+              V impulse = j.normal * n;
+              V tangential_impulse{zero, zero, zero};
+              if constexpr (Tangential) {
+                tangential_impulse = j.tangential_fraction * tangential;
+                impulse = impulse + tangential_impulse;
+                onset_torque = onset_torque - arm * cross(n, tangential_impulse);
+              }
+              onset_total = onset_total + impulse;
+              wall_onset_impulse[w][0] = wall_onset_impulse[w][0] - impulse.x;
+              wall_onset_impulse[w][1] = wall_onset_impulse[w][1] - impulse.y;
+              wall_onset_impulse[w][2] = wall_onset_impulse[w][2] - impulse.z;
+              if constexpr (Ledger) {
+                wall_onset_collision_on_grain = wall_onset_collision_on_grain + j.collisional * n;
+                wall_onset_friction_on_grain = wall_onset_friction_on_grain + tangential_impulse;
+                wall_onset_collision[w] = wall_onset_collision[w] + j.collisional;
+                wall_onset_friction[w][0] = wall_onset_friction[w][0] + tangential_impulse.x;
+                wall_onset_friction[w][1] = wall_onset_friction[w][1] + tangential_impulse.y;
+                wall_onset_friction[w][2] = wall_onset_friction[w][2] + tangential_impulse.z;
+              }
+            }
+          }
           energy = energy + select(touching, c.elastic_energy, zero);
           excess = fmax(excess, select(touching, overlap - overlap_limit * radius_i, zero));
         }
 
-        // The second half-kick: v(t+dt) = v_predicted + dt/2 (a(t+dt) - a(t)).
+        // The second half-kick: v(t+dt) = v_predicted + dt/2 (a(t+dt) - a(t)),
+        // and the onset impulses.
         const Real inv_mass = Real::load(a.inv_mass + base);
         const V force_before{Real::load(a.fx + base), Real::load(a.fy + base), Real::load(a.fz + base)};
         V v = vi;
         if (kick) {
           v = vi + (half_dt * inv_mass) * (force - force_before);
+          if (young_contact) v = v + inv_mass * onset_total;
           v.x.store(a.vx_kicked + base), v.y.store(a.vy_kicked + base), v.z.store(a.vz_kicked + base);
         }
         force.x.store(a.fx + base), force.y.store(a.fy + base), force.z.store(a.fz + base);
@@ -468,6 +533,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
           torque_before = V{Real::load(a.tx + base), Real::load(a.ty + base), Real::load(a.tz + base)};
           if (kick) {
             w = wi + (half_dt * inv_inertia) * (torque - torque_before);
+            if (young_contact) w = w + inv_inertia * onset_torque;
             w.x.store(a.wx_kicked + base), w.y.store(a.wy_kicked + base), w.z.store(a.wz_kicked + base);
           }
           torque.x.store(a.tx + base), torque.y.store(a.ty + base), torque.z.store(a.tz + base);
@@ -485,6 +551,14 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
             channel[kind][2] = channel[kind][2] + dot(wall_collision, *along[kind]);
             channel[kind][3] = channel[kind][3] + dot(wall_contact_friction, *along[kind]);
           }
+          if (young_contact) {
+            // An onset impulse J does the work J . dx over the step, booked in
+            // `back` as the force 2 J / dt (System::book_transfers takes dt/2 of it).
+            channel[0][0] = channel[0][0] + two_over_dt * dot(onset_collision, step_velocity);
+            channel[0][1] = channel[0][1] + two_over_dt * dot(onset_friction, step_velocity);
+            channel[0][2] = channel[0][2] + two_over_dt * dot(wall_onset_collision_on_grain, step_velocity);
+            channel[0][3] = channel[0][3] + two_over_dt * dot(wall_onset_friction_on_grain, step_velocity);
+          }
           if constexpr (Tangential) {
             // The spin part of the frictional work; the walls exert every torque the grains do not.
             const V wall_torque = torque - grain_torque;
@@ -494,6 +568,10 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
             for (int kind = 0; kind < 3; ++kind) {
               channel[kind][1] = channel[kind][1] + dot(grain_torque, *spin_along[kind]);
               channel[kind][3] = channel[kind][3] + dot(wall_torque, *spin_along[kind]);
+            }
+            if (young_contact) {
+              channel[0][1] = channel[0][1] + two_over_dt * dot(onset_grain_torque, step_spin);
+              channel[0][3] = channel[0][3] + two_over_dt * dot(onset_torque - onset_grain_torque, step_spin);
             }
           }
         }
@@ -523,8 +601,11 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     totals.contact_energy = sum(energy);
     for (int w = 0; w < wall_count; ++w) {
       for (int k = 0; k < 3; ++k) totals.wall_force[w][k] = sum(wall_force[w][k]);
+      for (int k = 0; k < 3; ++k) totals.wall_onset_impulse[w][k] = sum(wall_onset_impulse[w][k]);
       if constexpr (Ledger) {
         totals.wall_collision_normal[w] = sum(wall_collision_normal[w]);
+        totals.wall_onset_collision[w] = sum(wall_onset_collision[w]);
+        for (int k = 0; k < 3; ++k) totals.wall_onset_friction[w][k] = sum(wall_onset_friction[w][k]);
         for (int k = 0; k < 3; ++k) totals.wall_friction[w][k] = sum(wall_friction[w][k]);
       }
     }
@@ -553,9 +634,12 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
                                            total.contact_energy += part.contact_energy;
                                            for (int w = 0; w < max_walls; ++w) {
                                              total.wall_collision_normal[w] += part.wall_collision_normal[w];
+                                             total.wall_onset_collision[w] += part.wall_onset_collision[w];
                                              for (int k = 0; k < 3; ++k) {
                                                total.wall_force[w][k] += part.wall_force[w][k];
                                                total.wall_friction[w][k] += part.wall_friction[w][k];
+                                               total.wall_onset_impulse[w][k] += part.wall_onset_impulse[w][k];
+                                               total.wall_onset_friction[w][k] += part.wall_onset_friction[w][k];
                                              }
                                            }
                                            for (int kind = 0; kind < 3; ++kind)

@@ -335,6 +335,10 @@ void System::book_transfers(double dt, const ChannelSums& sums, const ForceEvalu
     collision_along += 0.5 * (start.wall_collision_normal[w] + latest_.wall_collision_normal[w]) * dot(wall.normal, moved);
     friction_along += 0.5 * dot(start.wall_friction[w] + latest_.wall_friction[w], moved);
     wall_work -= 0.5 * dot(start.wall_loads[w].force + latest_.wall_loads[w].force, moved);  // on the grains: -load
+    // The onset impulses (contact_law.hpp) along the same displacement, as the force J / dt.
+    collision_along += latest_.wall_onset_collision[w] * dot(wall.normal, moved) / dt;
+    friction_along += dot(latest_.wall_onset_friction[w], moved) / dt;
+    wall_work -= dot(latest_.wall_loads[w].onset_impulse, moved) / dt;
   }
   collision_grain_.add(-work.collision_grain);
   friction_grain_.add(-work.friction_grain);

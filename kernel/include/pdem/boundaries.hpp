@@ -78,6 +78,12 @@ struct WallFrame {
 struct WallLoad {
   Vec3<double> force{0.0, 0.0, 0.0};  // total force the grains exert on the wall, N
   double power = 0.0;                 // force . wall velocity, W (work the grains do on the wall per second)
+  // After a step: the impulse the grains' contacts that began within the
+  // last steps gave the wall beyond the trapezoid of `force` (contact_law.hpp,
+  // onset_impulse), N s. A host that integrates the wall's motion adds it to
+  // the wall's momentum with the step's closing half-kick; zero after an
+  // evaluation without a step.
+  Vec3<double> onset_impulse{0.0, 0.0, 0.0};
 };
 
 }  // namespace pdem

@@ -25,6 +25,7 @@ struct ContactParameters {
   double gamma_t = 10980.0;  // tangential dissipation, kg m^-1/2 s^-1
   double mu = 0.3;           // dynamic friction coefficient
   bool clamp = true;         // F_n = max(F_n, 0): no attraction
+  bool onset_correction = true;  // the impulse where a contact starts (onset_impulse, below)
   TorqueArm torque_arm = TorqueArm::radius;
 
   bool has_tangential_force() const { return gamma_t > 0.0 && mu > 0.0; }
@@ -39,6 +40,8 @@ struct ContactResponse {
   Vec3<Real> tangential_force;   // F_t on grain i
   Real elastic_force;            // F_el = k_n a^{3/2}; F_n - F_el is the collisional (dissipative) part
   Real elastic_energy;           // (2/5) k_n a^{5/2}
+  Real approach_speed;           // da/dt = -v_n
+  Real sliding;                  // 1 where the Coulomb cap binds |F_t| = mu |F_n|, else 0
 };
 
 inline double select(bool condition, double if_true, double if_false) { return condition ? if_true : if_false; }
@@ -71,6 +74,7 @@ inline ContactResponse<Real> contact_response(const ContactParameters& law, cons
   response.normal_force = normal;
   response.elastic_force = elastic;
   response.elastic_energy = Real(0.4) * elastic * overlap;
+  response.approach_speed = -normal_velocity;
   if constexpr (Tangential) {
     // Viscous tangential force, capped by Coulomb: |F_t| = min(gamma_t sqrt(a) |v_t|, mu |F_n|).
     const Vec3<Real> tangential_velocity = contact_velocity - normal_velocity * n;
@@ -85,10 +89,66 @@ inline ContactResponse<Real> contact_response(const ContactParameters& law, cons
     if (any(capped)) coefficient = select(capped, coulomb * inverse_sqrt(select(capped, speed_squared, Real(1.0))),
                                           viscous_coefficient);
     response.tangential_force = -(coefficient * tangential_velocity);
+    response.sliding = select(capped, Real(1.0), Real(0.0));
   } else {
     response.tangential_force = {Real(0.0), Real(0.0), Real(0.0)};
+    response.sliding = Real(0.0);
   }
   return response;
+}
+
+// Where a contact starts, within the step. The kick applies the trapezoid
+// of the force over each step, which is second order only where the force
+// is smooth: at a contact's start the collisional force gamma_n sqrt(a) da/dt
+// switches on as sqrt(s), s the time since the start, and the restitution's
+// error falls only as dt^{3/2} (perf/contact_onset_model.py). A contact
+// younger than onset_steps steps gets, with the kick, the difference between
+// the integral of its onset over the step and the trapezoid of the same
+// onset. Its age is estimated from the state alone, without contact history:
+// tau = a / (da/dt), since a grows linearly at first. With
+// q = max(1 - dt/tau, 0) (the start of the step, as a fraction of tau),
+//   J_el = F_el [ (2/5) tau (1 - q^{5/2}) - dt/2 (1 + q^{3/2}) ]   (F_el ~ s^{3/2}),
+//   J_c  = F_c  [ (2/3) tau (1 - q^{3/2}) - dt/2 (1 + q^{1/2}) ]   (F_c ~ s^{1/2}),
+// along n, with F_c = F_n - F_el; and the tangential force its share: mu
+// times the normal impulse where it slides (Coulomb's relation then holds
+// for the impulses too), F_t's own sqrt(a) onset, J_t = F_t J_c / F_c, where
+// it does not. Two steps measured better than one and than three
+// (perf/results/contact-onset-*.md). Only where there is a collisional
+// force: a purely elastic contact's onset is second order already, and its
+// errors at the start and the end cancel.
+inline constexpr double onset_steps = 2.0;
+
+template <class Real>
+struct OnsetImpulse {
+  Real normal;                 // J_el + J_c, along n, N s
+  Real collisional;            // J_c: booked in the collisional account
+  Real tangential_fraction;    // J_t = tangential_fraction F_t
+  bool any;                    // some lane has a young contact (else all are zero)
+};
+
+// For the lanes in `touching` whose contact is younger than onset_steps
+// steps of dt (approaching, a < onset_steps (da/dt) dt); zero elsewhere.
+template <class Real, class Mask>
+inline OnsetImpulse<Real> onset_impulse(const Mask& touching, const ContactResponse<Real>& c, const Real& overlap,
+                                        double dt) {
+  const Real zero(0.0), one(1.0), speed = c.approach_speed;
+  const auto young = touching & (speed > zero) & (overlap < Real(onset_steps * dt) * speed);
+  if (!any(young)) return {zero, zero, zero, false};
+  // tau = a^2 / (a u), dt / tau = dt u^2 / (a u): one division.
+  const Real inverse = one / select(young, overlap * speed, one);
+  const Real tau = overlap * overlap * inverse;
+  const Real q = fmax(one - Real(dt) * speed * speed * inverse, zero);
+  const Real root_q = sqrt(q), q_3_2 = q * root_q, q_5_2 = q * q_3_2;
+  const Real half_dt(0.5 * dt);
+  const Real elastic_factor = Real(0.4) * tau * (one - q_5_2) - half_dt * (one + q_3_2);
+  const Real collisional_factor = Real(2.0 / 3.0) * tau * (one - q_3_2) - half_dt * (one + root_q);
+  const Real collisional = collisional_factor * (c.normal_force - c.elastic_force);
+  const Real normal = elastic_factor * c.elastic_force + collisional;
+  // Approaching, F_n > F_el > 0 in a young lane.
+  const Real sliding_fraction = normal / select(young, c.normal_force, one);
+  const Real tangential_fraction = select(c.sliding > zero, sliding_fraction, collisional_factor);
+  return {select(young, normal, zero), select(young, collisional, zero), select(young, tangential_fraction, zero),
+          true};
 }
 
 }  // namespace pdem

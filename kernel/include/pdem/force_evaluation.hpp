@@ -25,9 +25,13 @@ struct ForceEvaluation {
   std::array<WallLoad, max_walls> wall_loads{};
   // What the ledger needs of each wall's contacts, summed over its grains:
   // the collisional part of the normal force on the grains (along the wall's
-  // normal), and the frictional force on them.
+  // normal), and the frictional force on them; and of the impulse of the
+  // contacts that began within the last steps (WallLoad::onset_impulse),
+  // the collisional part along the normal and the frictional part, N s.
   std::array<double, max_walls> wall_collision_normal{};
   std::array<Vec3<double>, max_walls> wall_friction{};
+  std::array<double, max_walls> wall_onset_collision{};
+  std::array<Vec3<double>, max_walls> wall_onset_friction{};
   // The slot of the grain whose overlap exceeds max_overlap_fraction of the
   // smaller radius by most (a - limit min(R_i, R_j), the first slot on ties),
   // or -1 when none does. The guard looks up the overlap itself only then.
@@ -39,7 +43,10 @@ struct ForceEvaluation {
   void reset(int walls) {
     contact_energy = 0.0;
     wall_count = walls;
-    for (int w = 0; w < walls; ++w) wall_loads[w] = WallLoad{}, wall_collision_normal[w] = 0.0, wall_friction[w] = {0.0, 0.0, 0.0};
+    for (int w = 0; w < walls; ++w) {
+      wall_loads[w] = WallLoad{}, wall_collision_normal[w] = 0.0, wall_friction[w] = {0.0, 0.0, 0.0};
+      wall_onset_collision[w] = 0.0, wall_onset_friction[w] = {0.0, 0.0, 0.0};
+    }
     overlap_limit_slot = -1;
     law = ContactLawCounts{};
   }
