@@ -103,9 +103,9 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
         friction = friction + c.tangential_force;
       }
       if constexpr (NormalDamping) collision = collision + (c.normal_force - c.elastic_force) * normal;
-      if (onset) {
-        const OnsetImpulse<double> j = onset_impulse(true, c, overlap, in.dt);
-        if (j.any) {
+      if (onset && young_contacts(true, c, overlap, in.dt)) {
+        const OnsetImpulse<double> j = onset_impulse(law, true, c, overlap, in.dt);
+        {
           const Vec3<double> tangential = j.tangential_fraction * c.tangential_force;
           onset_total = onset_total + j.normal * normal + tangential;
           onset_collision = onset_collision + j.collisional * normal;
@@ -139,9 +139,9 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
       result.wall_loads[w].force = result.wall_loads[w].force - wall_force;
       result.wall_collision_normal[w] += collision_normal;
       result.wall_friction[w] = result.wall_friction[w] + c.tangential_force;
-      if (onset) {
-        const OnsetImpulse<double> j = onset_impulse(true, c, overlap, in.dt);
-        if (j.any) {
+      if (onset && young_contacts(true, c, overlap, in.dt)) {
+        const OnsetImpulse<double> j = onset_impulse(law, true, c, overlap, in.dt);
+        {
           const Vec3<double> tangential = j.tangential_fraction * c.tangential_force;
           const Vec3<double> impulse = j.normal * normal + tangential;
           onset_total = onset_total + impulse;

@@ -176,6 +176,86 @@ struct Drift {
   }
 };
 
+// The onset impulses of a vector of grains' young contacts (contact_law.hpp),
+// summed in memory, not in registers, by functions out of line: few grains
+// have a young contact in a step, and the dense bed, which has none, slowed
+// 0.75x with seven more vectors of three live across the rows loop, and
+// about 0.9x with the impulses' code inline in it (the pass's code grew from
+// 16 to 20 KB; perf/results/onset-correction-*.md). A sum is stored by its
+// first term, so nothing is zeroed.
+template <class Real>
+struct OnsetSums {
+  enum Sum { total, torque, collision, friction, grain_torque, wall_collision, wall_friction, kinds };
+  double lanes[kinds][3][Real::width];
+  unsigned present = 0;  // bit k: sum k has a term
+
+  bool any() const { return present != 0; }
+  void add(Sum sum, const Vec3<Real>& value) {
+    const unsigned bit = 1u << sum;
+    Vec3<Real> total = value;
+    if (present & bit) total = total + (*this)[sum];
+    present |= bit;
+    total.x.store(lanes[sum][0]), total.y.store(lanes[sum][1]), total.z.store(lanes[sum][2]);
+  }
+  Vec3<Real> operator[](Sum sum) const {
+    if (!(present & (1u << sum))) return {Real(0.0), Real(0.0), Real(0.0)};
+    return {Real::load(lanes[sum][0]), Real::load(lanes[sum][1]), Real::load(lanes[sum][2])};
+  }
+
+  // The young lanes of a row of grain-grain contacts: normal n towards the
+  // grain, arm its torque arm.
+  template <bool Tangential, bool Ledger, class Mask>
+  __attribute__((noinline)) void add_pairs(const ContactParameters& law, const Mask& young,
+                                           const ContactResponse<Real>& c, const Real& overlap, double dt,
+                                           const Vec3<Real>& n, const Real& arm) {
+    const OnsetImpulse<Real> j = onset_impulse(law, young, c, overlap, dt);
+    Vec3<Real> impulse = j.normal * n;
+    if constexpr (Ledger) add(collision, j.collisional * n);
+    if constexpr (Tangential) {
+      const Real zero(0.0);
+      const Vec3<Real> tangential{select(young, j.tangential_fraction * c.tangential_force.x, zero),
+                                  select(young, j.tangential_fraction * c.tangential_force.y, zero),
+                                  select(young, j.tangential_fraction * c.tangential_force.z, zero)};
+      const Vec3<Real> spin = -(arm * cross(n, tangential));
+      impulse = impulse + tangential;
+      add(torque, spin);
+      if constexpr (Ledger) {
+        add(friction, tangential);
+        add(grain_torque, spin);
+      }
+    }
+    add(total, impulse);
+  }
+
+  // The young lanes of a wall's contacts (tangential: their tangential
+  // force), and that wall's sums of the impulses on it and of their
+  // collisional (along n) and frictional parts on the grains.
+  template <bool Tangential, bool Ledger, class Mask>
+  __attribute__((noinline)) void add_wall(const ContactParameters& law, const Mask& young,
+                                          const ContactResponse<Real>& c, const Real& overlap, double dt,
+                                          const Vec3<Real>& n, const Real& arm, const Vec3<Real>& tangential,
+                                          Real (&on_wall)[3], Real& wall_collision_part, Real (&wall_friction_part)[3]) {
+    const OnsetImpulse<Real> j = onset_impulse(law, young, c, overlap, dt);
+    Vec3<Real> impulse = j.normal * n;
+    Vec3<Real> tangential_impulse{Real(0.0), Real(0.0), Real(0.0)};
+    if constexpr (Tangential) {
+      tangential_impulse = j.tangential_fraction * tangential;
+      impulse = impulse + tangential_impulse;
+      add(torque, -(arm * cross(n, tangential_impulse)));
+    }
+    add(total, impulse);
+    on_wall[0] = on_wall[0] - impulse.x, on_wall[1] = on_wall[1] - impulse.y, on_wall[2] = on_wall[2] - impulse.z;
+    if constexpr (Ledger) {
+      add(wall_collision, j.collisional * n);
+      add(wall_friction, tangential_impulse);
+      wall_collision_part = wall_collision_part + j.collisional;
+      wall_friction_part[0] = wall_friction_part[0] + tangential_impulse.x;
+      wall_friction_part[1] = wall_friction_part[1] + tangential_impulse.y;
+      wall_friction_part[2] = wall_friction_part[2] + tangential_impulse.z;
+    }
+  }
+};
+
 template <class Real, bool NormalDamping, bool Tangential, bool Ledger>
 VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
   using V = Vec3<Real>;
@@ -302,11 +382,10 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         const Real reach_squared = reach * reach;
         V force{zero, zero, zero}, grain_torque{zero, zero, zero}, collision{zero, zero, zero},
             friction{zero, zero, zero};
-        // The onset impulses of young contacts (contact_law.hpp): in all, their
-        // torque, and the collisional and frictional parts and torque of those from grains.
-        V onset_total{zero, zero, zero}, onset_torque{zero, zero, zero}, onset_collision{zero, zero, zero},
-            onset_friction{zero, zero, zero}, onset_grain_torque{zero, zero, zero};
-        bool young_contact = false;  // any lane has an onset impulse
+        // The onset impulses of young contacts: in all, their torque, and the
+        // collisional and frictional parts (and torque) of those from grains and from walls.
+        using Onset = OnsetSums<Real>;
+        Onset onset_sums;
         Real excess = zero;
         bool in_contact = false;  // any lane, with a grain or a wall
 
@@ -398,24 +477,9 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
             if constexpr (NormalDamping && Ledger)
               collision = collision + (normal_force - select(touching, c.elastic_force, zero)) * normal;
             if (onset) {
-              const OnsetImpulse<Real> j = onset_impulse(touching, c, overlap, onset_dt);
-              if (j.any) {
-                young_contact = true;
-                onset_total = onset_total + j.normal * normal;
-                if constexpr (Ledger) onset_collision = onset_collision + j.collisional * normal;
-                if constexpr (Tangential) {
-                  const V tangential{select(touching, j.tangential_fraction * c.tangential_force.x, zero),
-                                     select(touching, j.tangential_fraction * c.tangential_force.y, zero),
-                                     select(touching, j.tangential_fraction * c.tangential_force.z, zero)};
-                  const V spin = arm_i * cross(normal, tangential);
-                  onset_total = onset_total + tangential;
-                  onset_torque = onset_torque - spin;
-                  if constexpr (Ledger) {
-                    onset_friction = onset_friction + tangential;
-                    onset_grain_torque = onset_grain_torque - spin;
-                  }
-                }
-              }
+              const auto young = young_contacts(touching, c, overlap, onset_dt);
+              if (any(young)) [[unlikely]]
+                onset_sums.template add_pairs<Tangential, Ledger>(law, young, c, overlap, onset_dt, normal, arm_i);
             }
             // Each pair is visited from both sides: each visit books half its energy.
             energy = energy + Real(0.5) * select(touching, c.elastic_energy, zero);
@@ -428,8 +492,6 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
           contact_rows(std::false_type{});
 
         V torque = grain_torque, wall_collision{zero, zero, zero}, wall_contact_friction{zero, zero, zero};
-        // The collisional and frictional parts of the walls' onset impulses.
-        V wall_onset_collision_on_grain{zero, zero, zero}, wall_onset_friction_on_grain{zero, zero, zero};
         // A wall's distance: one multiply-add for a normal +-e_axis (walls_now.hpp).
         auto wall_distance = [&](const WallNow& wall) __attribute__((always_inline)) {
           const int axis = wall.axis;
@@ -487,29 +549,11 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
           wall_force[w][1] = wall_force[w][1] - on_grain.y;
           wall_force[w][2] = wall_force[w][2] - on_grain.z;
           if (onset) {
-            const OnsetImpulse<Real> j = onset_impulse(touching, c, overlap, onset_dt);
-            if (j.any) {
-              young_contact = true;
-              V impulse = j.normal * n;
-              V tangential_impulse{zero, zero, zero};
-              if constexpr (Tangential) {
-                tangential_impulse = j.tangential_fraction * tangential;
-                impulse = impulse + tangential_impulse;
-                onset_torque = onset_torque - arm * cross(n, tangential_impulse);
-              }
-              onset_total = onset_total + impulse;
-              wall_onset_impulse[w][0] = wall_onset_impulse[w][0] - impulse.x;
-              wall_onset_impulse[w][1] = wall_onset_impulse[w][1] - impulse.y;
-              wall_onset_impulse[w][2] = wall_onset_impulse[w][2] - impulse.z;
-              if constexpr (Ledger) {
-                wall_onset_collision_on_grain = wall_onset_collision_on_grain + j.collisional * n;
-                wall_onset_friction_on_grain = wall_onset_friction_on_grain + tangential_impulse;
-                wall_onset_collision[w] = wall_onset_collision[w] + j.collisional;
-                wall_onset_friction[w][0] = wall_onset_friction[w][0] + tangential_impulse.x;
-                wall_onset_friction[w][1] = wall_onset_friction[w][1] + tangential_impulse.y;
-                wall_onset_friction[w][2] = wall_onset_friction[w][2] + tangential_impulse.z;
-              }
-            }
+            const auto young = young_contacts(touching, c, overlap, onset_dt);
+            if (any(young)) [[unlikely]]
+              onset_sums.template add_wall<Tangential, Ledger>(law, young, c, overlap, onset_dt, n, arm, tangential,
+                                                               wall_onset_impulse[w], wall_onset_collision[w],
+                                                               wall_onset_friction[w]);
           }
           energy = energy + select(touching, c.elastic_energy, zero);
           excess = fmax(excess, select(touching, overlap - overlap_limit * radius_i, zero));
@@ -522,7 +566,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
         V v = vi;
         if (kick) {
           v = vi + (half_dt * inv_mass) * (force - force_before);
-          if (young_contact) v = v + inv_mass * onset_total;
+          if (onset_sums.any()) v = v + inv_mass * onset_sums[Onset::total];
           v.x.store(a.vx_kicked + base), v.y.store(a.vy_kicked + base), v.z.store(a.vz_kicked + base);
         }
         force.x.store(a.fx + base), force.y.store(a.fy + base), force.z.store(a.fz + base);
@@ -533,7 +577,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
           torque_before = V{Real::load(a.tx + base), Real::load(a.ty + base), Real::load(a.tz + base)};
           if (kick) {
             w = wi + (half_dt * inv_inertia) * (torque - torque_before);
-            if (young_contact) w = w + inv_inertia * onset_torque;
+            if (onset_sums.any()) w = w + inv_inertia * onset_sums[Onset::torque];
             w.x.store(a.wx_kicked + base), w.y.store(a.wy_kicked + base), w.z.store(a.wz_kicked + base);
           }
           torque.x.store(a.tx + base), torque.y.store(a.ty + base), torque.z.store(a.tz + base);
@@ -551,13 +595,13 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
             channel[kind][2] = channel[kind][2] + dot(wall_collision, *along[kind]);
             channel[kind][3] = channel[kind][3] + dot(wall_contact_friction, *along[kind]);
           }
-          if (young_contact) {
+          if (onset_sums.any()) {
             // An onset impulse J does the work J . dx over the step, booked in
             // `back` as the force 2 J / dt (System::book_transfers takes dt/2 of it).
-            channel[0][0] = channel[0][0] + two_over_dt * dot(onset_collision, step_velocity);
-            channel[0][1] = channel[0][1] + two_over_dt * dot(onset_friction, step_velocity);
-            channel[0][2] = channel[0][2] + two_over_dt * dot(wall_onset_collision_on_grain, step_velocity);
-            channel[0][3] = channel[0][3] + two_over_dt * dot(wall_onset_friction_on_grain, step_velocity);
+            channel[0][0] = channel[0][0] + two_over_dt * dot(onset_sums[Onset::collision], step_velocity);
+            channel[0][1] = channel[0][1] + two_over_dt * dot(onset_sums[Onset::friction], step_velocity);
+            channel[0][2] = channel[0][2] + two_over_dt * dot(onset_sums[Onset::wall_collision], step_velocity);
+            channel[0][3] = channel[0][3] + two_over_dt * dot(onset_sums[Onset::wall_friction], step_velocity);
           }
           if constexpr (Tangential) {
             // The spin part of the frictional work; the walls exert every torque the grains do not.
@@ -569,9 +613,10 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
               channel[kind][1] = channel[kind][1] + dot(grain_torque, *spin_along[kind]);
               channel[kind][3] = channel[kind][3] + dot(wall_torque, *spin_along[kind]);
             }
-            if (young_contact) {
-              channel[0][1] = channel[0][1] + two_over_dt * dot(onset_grain_torque, step_spin);
-              channel[0][3] = channel[0][3] + two_over_dt * dot(onset_torque - onset_grain_torque, step_spin);
+            if (onset_sums.any()) {
+              const V grain_part = onset_sums[Onset::grain_torque];
+              channel[0][1] = channel[0][1] + two_over_dt * dot(grain_part, step_spin);
+              channel[0][3] = channel[0][3] + two_over_dt * dot(onset_sums[Onset::torque] - grain_part, step_spin);
             }
           }
         }

@@ -41,7 +41,6 @@ struct ContactResponse {
   Real elastic_force;            // F_el = k_n a^{3/2}; F_n - F_el is the collisional (dissipative) part
   Real elastic_energy;           // (2/5) k_n a^{5/2}
   Real approach_speed;           // da/dt = -v_n
-  Real sliding;                  // 1 where the Coulomb cap binds |F_t| = mu |F_n|, else 0
 };
 
 inline double select(bool condition, double if_true, double if_false) { return condition ? if_true : if_false; }
@@ -89,10 +88,8 @@ inline ContactResponse<Real> contact_response(const ContactParameters& law, cons
     if (any(capped)) coefficient = select(capped, coulomb * inverse_sqrt(select(capped, speed_squared, Real(1.0))),
                                           viscous_coefficient);
     response.tangential_force = -(coefficient * tangential_velocity);
-    response.sliding = select(capped, Real(1.0), Real(0.0));
   } else {
     response.tangential_force = {Real(0.0), Real(0.0), Real(0.0)};
-    response.sliding = Real(0.0);
   }
   return response;
 }
@@ -120,20 +117,23 @@ inline constexpr double onset_steps = 2.0;
 
 template <class Real>
 struct OnsetImpulse {
-  Real normal;                 // J_el + J_c, along n, N s
-  Real collisional;            // J_c: booked in the collisional account
-  Real tangential_fraction;    // J_t = tangential_fraction F_t
-  bool any;                    // some lane has a young contact (else all are zero)
+  Real normal;               // J_el + J_c, along n, N s
+  Real collisional;          // J_c: booked in the collisional account
+  Real tangential_fraction;  // J_t = tangential_fraction F_t
 };
 
-// For the lanes in `touching` whose contact is younger than onset_steps
-// steps of dt (approaching, a < onset_steps (da/dt) dt); zero elsewhere.
+// The lanes in `touching` whose contact is younger than onset_steps steps
+// of dt: a < onset_steps (da/dt) dt, which with a > 0 needs da/dt > 0.
 template <class Real, class Mask>
-inline OnsetImpulse<Real> onset_impulse(const Mask& touching, const ContactResponse<Real>& c, const Real& overlap,
-                                        double dt) {
+inline Mask young_contacts(const Mask& touching, const ContactResponse<Real>& c, const Real& overlap, double dt) {
+  return touching & (overlap < Real(onset_steps * dt) * c.approach_speed);
+}
+
+// The impulses of the `young` lanes (young_contacts); zero elsewhere.
+template <class Real, class Mask>
+inline OnsetImpulse<Real> onset_impulse(const ContactParameters& law, const Mask& young, const ContactResponse<Real>& c,
+                                        const Real& overlap, double dt) {
   const Real zero(0.0), one(1.0), speed = c.approach_speed;
-  const auto young = touching & (speed > zero) & (overlap < Real(onset_steps * dt) * speed);
-  if (!any(young)) return {zero, zero, zero, false};
   // tau = a^2 / (a u), dt / tau = dt u^2 / (a u): one division.
   const Real inverse = one / select(young, overlap * speed, one);
   const Real tau = overlap * overlap * inverse;
@@ -144,11 +144,13 @@ inline OnsetImpulse<Real> onset_impulse(const Mask& touching, const ContactRespo
   const Real collisional_factor = Real(2.0 / 3.0) * tau * (one - q_3_2) - half_dt * (one + root_q);
   const Real collisional = collisional_factor * (c.normal_force - c.elastic_force);
   const Real normal = elastic_factor * c.elastic_force + collisional;
-  // Approaching, F_n > F_el > 0 in a young lane.
+  // Approaching, F_n > F_el > 0 in a young lane. Sliding where the cap
+  // binds, |F_t| = mu F_n (to round-off: compared with a margin).
   const Real sliding_fraction = normal / select(young, c.normal_force, one);
-  const Real tangential_fraction = select(c.sliding > zero, sliding_fraction, collisional_factor);
-  return {select(young, normal, zero), select(young, collisional, zero), select(young, tangential_fraction, zero),
-          true};
+  const Real coulomb = Real(law.mu) * c.normal_force;
+  const auto sliding = dot(c.tangential_force, c.tangential_force) > Real(1.0 - 1e-9) * coulomb * coulomb;
+  const Real tangential_fraction = select(sliding, sliding_fraction, collisional_factor);
+  return {select(young, normal, zero), select(young, collisional, zero), select(young, tangential_fraction, zero)};
 }
 
 }  // namespace pdem
