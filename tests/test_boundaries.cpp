@@ -273,21 +273,46 @@ TEST(Boundaries, APeriodicShiftChangesNoForce) {
   }
 }
 
+// 300 steps of 2e-7 s; the sum over them of each wall's onset impulse
+// (WallLoad::onset_impulse), and of their magnitudes.
+struct OnsetTotals {
+  std::vector<Vec3<double>> per_wall;
+  double magnitude = 0.0;
+};
+OnsetTotals run_300_steps(pdem::System& system) {
+  OnsetTotals t;
+  t.per_wall.assign(system.wall_loads().size(), {0.0, 0.0, 0.0});
+  for (int k = 0; k < 300; ++k) {
+    system.step(2e-7);
+    for (std::size_t w = 0; w < t.per_wall.size(); ++w) {
+      t.per_wall[w] = t.per_wall[w] + system.wall_loads()[w].onset_impulse;
+      t.magnitude += norm(system.wall_loads()[w].onset_impulse);
+    }
+  }
+  return t;
+}
+
 // The vector kernels against the scalar one, with the paper's law (damping,
 // friction, spin), over 300 steps of t_c/35: as tests/test_vector_kernels.cpp,
 // round-off amplified by the dense contacts' chaos. (Over many collision
 // times the runs part: a dense gas at 0.3 m/s doubles a perturbation every
-// few collisions.)
+// few collisions.) The walls' onset impulses too, which reach the ledger
+// only through moving walls and which a host integrating a wall applies.
 TEST(Boundaries, VectorKernelsAgreeWithTheScalarKernel) {
+  double onsets_seen = 0.0;
   for (const Scene& scene : scenes(pdem::ContactParameters{})) {
     pdem::System reference = make_system(scene, InstructionSet::scalar);
-    for (int k = 0; k < 300; ++k) reference.step(2e-7);
+    const OnsetTotals expected_onsets = run_300_steps(reference);
+    onsets_seen += expected_onsets.magnitude;
     const pdem::EnergyLedger expected = reference.ledger();
     for (InstructionSet set : instruction_sets()) {
       if (set == InstructionSet::scalar) continue;
       const std::string what = scene.name + ", " + pdem::instruction_set_name(set);
       pdem::System system = make_system(scene, set);
-      for (int k = 0; k < 300; ++k) system.step(2e-7);
+      const OnsetTotals onsets = run_300_steps(system);
+      for (std::size_t w = 0; w < onsets.per_wall.size(); ++w)
+        EXPECT_LT(norm(onsets.per_wall[w] - expected_onsets.per_wall[w]), 1e-9 * expected_onsets.magnitude)
+            << what << " wall " << w;
       double scale = 0.0;
       for (int i = 0; i < static_cast<int>(system.size()); ++i) scale = std::max(scale, norm(reference.contact_force(i)));
       for (int i = 0; i < static_cast<int>(system.size()); ++i) {
@@ -306,6 +331,7 @@ TEST(Boundaries, VectorKernelsAgreeWithTheScalarKernel) {
       EXPECT_NEAR(e.wall_work, expected.wall_work, tolerance) << what;
     }
   }
+  EXPECT_GT(onsets_seen, 0.0);  // the scenes' grains do hit walls
 }
 
 // Runs a scene for `duration` seconds in steps of dt; its ledger, and the
@@ -341,9 +367,10 @@ LedgerRun run_ledger(const Scene& scene, InstructionSet set, double dt, double d
 // loads report (the ledger books the trapezoid of each wall's force along its
 // displacement: with the frame at rest the same sum, so this checks that the
 // loads and the ledger see one velocity, not the physics); and the residual
-// is the integrator's: it falls as dt^2 (measured 4.0x for each halving from
-// t_c/35 to t_c/140), which a channel booked wrongly, or energy lost across
-// a period, would not.
+// is the integrator's: it falls as dt^2 (measured 3.9x from t_c/35 to
+// t_c/70, with the onset correction; its contacts are mostly old, and the
+// correction's share of the residual small), which a channel booked
+// wrongly, or energy lost across a period, would not.
 TEST(Boundaries, LedgerClosesWithWallsThatMoveOnTheirOwn) {
   for (const Scene& scene : scenes(pdem::ContactParameters{})) {
     for (InstructionSet set : instruction_sets()) {

@@ -32,6 +32,14 @@ TEST(ResolvedScene, RebuildsTheSceneThatRan) {
   EXPECT_EQ(pdem::damper::resolved_scene_json(back), pdem::damper::resolved_scene_json(s));
   EXPECT_EQ(back.grain_diameter(), s.grain_diameter());
   EXPECT_EQ(back.hertz_stiffness(), s.hertz_stiffness());
+  EXPECT_TRUE(back.contact.onset_correction);
+}
+
+// A result from before contact.onset_correction ran without it, and is rerun so.
+TEST(ResolvedScene, ReadsAResultWithoutTheOnsetCorrectionAsPlainVerlet) {
+  nlohmann::json resolved = pdem::damper::resolved_scene_json(Scene{});
+  resolved.at("contact").erase("onset_correction");
+  EXPECT_FALSE(pdem::damper::scene_of_result({{"scene_resolved", resolved}}).contact.onset_correction);
 }
 
 PointResult point(double z_amp, double energy) {

@@ -78,7 +78,7 @@ TEST(NormalRestitution, ClampChangesRestitutionAtStrongDamping) {
 // starting at 8 phases within it, against 1/16 of the step. The restitution
 // error is made where the force switches on inside a step. Measured at the
 // automatic t_c / 25 and at 2.5 times that step (AMD EPYC, g++ 12):
-// with the onset correction, e_n 4.8e-4 and 1.8e-3, residual 1.4e-3 and
+// with the onset correction, e_n 5.0e-4 and 1.8e-3, residual 1.4e-3 and
 // 1.3e-2; without, e_n 1.9e-3 and 1.0e-2, residual 1.1e-3 and 7.6e-3. The
 // bounds allow a factor 2.5 around the measured errors and an order of
 // convergence between 1 and 3.
@@ -86,7 +86,7 @@ TEST(TimeStepAdvice, BoundsTheErrorOfTheSceneStepOverImpactPhases) {
   for (const bool onset_correction : {true, false}) {
     pdem::damper::Scene s;
     s.contact.onset_correction = onset_correction;
-    const double e_n_error = onset_correction ? 4.8e-4 : 1.9e-3;
+    const double e_n_error = onset_correction ? 5.0e-4 : 1.9e-3;
     const double residual = onset_correction ? 1.4e-3 : 1.1e-3;
     const auto automatic = pdem::damper::time_step_advice(s);
     EXPECT_NEAR(automatic.contact_time / automatic.dt, 25.0, 1.0);
@@ -151,7 +151,7 @@ TEST(OnsetCorrection, KeepsRestitutionWithinOneInTenThousandAtOneHundredStepsPer
 // A contact that begins inside a step (start_phase) is the same collision:
 // its contact time is counted from its start, and a fine step gives the same
 // restitution whatever the phase: within 1e-5 at t_c / 2000, where the
-// switch-on error, scaled as dt^1.5 from 1.9e-3 at t_c / 25, is about 3e-6.
+// switch-on error, scaled as dt^1.5 from 5.0e-4 at t_c / 25, is below 1e-6.
 TEST(TimeStepAdvice, StartPhaseShiftsOnlyTheContactsStart) {
   pdem::damper::Scene s;
   pdem::damper::CollisionSetup setup;
@@ -166,9 +166,9 @@ TEST(TimeStepAdvice, StartPhaseShiftsOnlyTheContactsStart) {
 }
 
 // run.accuracy: the coarsest step whose collision errors stay within it.
-// The errors fall as dt^1.5 to dt^2, so ten times the accuracy buys a step
-// 10^(1/2) to 10^(2/3) times longer (measured 3.6x for the paper's grains);
-// the bounds allow orders 1 to 3. The advice at the chosen step, against
+// Ten times the accuracy buys a step 2.4 times longer for the paper's
+// grains with the onset correction (3.6x without: errors falling as dt^1.5
+// to dt^2); the bounds allow orders 1 to 3. The advice at the chosen step, against
 // dt / 16 rather than the search's t_c / 4000, agrees within 20 %.
 TEST(AccuracyTimeStep, IsTheCoarsestStepWithinTheAccuracy) {
   pdem::damper::Scene s;

@@ -83,6 +83,10 @@ Scene scene_of_result(const nlohmann::json& meta) {
       if (!unset(name, value)) apply_override(scene, name + "=" + value_text(value));
     }
   }
+  // A result written before contact.onset_correction existed ran plain
+  // velocity Verlet: rerun it so.
+  if (resolved.contains("contact") && !resolved.at("contact").contains("onset_correction"))
+    scene.contact.onset_correction = false;
   return scene;
 }
 

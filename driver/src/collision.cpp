@@ -228,8 +228,9 @@ double accuracy_time_step(const Scene& scene) {
   const double reference_e_n = run_collision(collision_scene(scene, contact_time / 4000.0), head_on()).e_n;
   // From t_c / 1000 to t_c / 10 in steps of 5 %: the coarsest step whose
   // errors, and those of every finer step tried, stay within the accuracy
-  // (the errors fall as dt^1.5 to dt^2, but not smoothly: the phases sample
-  // where in a step the force switches on).
+  // (the errors fall as dt^1.5 to dt^2.5, but not smoothly: the phases
+  // sample where in a step the force switches on, and with the onset
+  // correction the residual's parts of either sign can cancel).
   double chosen = 0.0, finest_error = 0.0;
   for (double per_contact = 1000.0; per_contact >= 10.0; per_contact /= 1.05) {
     const PhaseErrors e = phase_errors(scene, contact_time / per_contact, reference_e_n);

@@ -183,7 +183,7 @@ void Damper::update_wall_force() {
   double total = 0.0, onset = 0.0;
   for (const WallLoad& load : system_.wall_loads()) total += load.force.z, onset += load.onset_impulse.z;
   wall_force_on_grains_ = -total;
-  onset_impulse_on_enclosure_ = onset;
+  wall_onset_impulse_on_grains_ = -onset;
 }
 
 SettleResult Damper::settle() {
@@ -335,9 +335,9 @@ void Damper::step() {
   dashpot_.add(0.5 * C * (relative_velocity_ + relative_velocity) * (displacement - base_displacement));
   suspension_force_ = suspension;
   relative_velocity_ = relative_velocity;
-  // The impulse of the contacts that began within the step, beyond the
-  // trapezoid, as the grains got its opposite.
-  v_ += 0.5 * dt_ * (a_ + a_end) + onset_impulse_on_enclosure_ / M;
+  // The onset impulses of the walls' young contacts: the enclosure gets the
+  // opposite of the grains'.
+  v_ += 0.5 * dt_ * (a_ + a_end) - wall_onset_impulse_on_grains_ / M;
   z_ = z_end;
   a_ = a_end;
 }

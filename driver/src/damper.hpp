@@ -88,6 +88,10 @@ class Damper {
   double base_velocity() const;
   // z component of the total force the walls exert on the grains, N.
   double wall_force_on_grains() const { return wall_force_on_grains_; }
+  // z component of the impulse the walls gave the grains in the last step
+  // beyond the trapezoid of that force: the onset impulses of contacts
+  // younger than two steps (pdem::WallLoad::onset_impulse), N s.
+  double wall_onset_impulse_on_grains() const { return wall_onset_impulse_on_grains_; }
   DamperLedger ledger();
   System& grains() { return system_; }
   const Scene& scene() const { return scene_; }
@@ -118,7 +122,7 @@ class Damper {
   std::int64_t drive_steps_ = 0;
   double z_ = 0.0, v_ = 0.0, a_ = 0.0;  // enclosure floor height, velocity, acceleration
   double wall_force_on_grains_ = 0.0;
-  double onset_impulse_on_enclosure_ = 0.0;  // z, of the last step (pdem::WallLoad::onset_impulse)
+  double wall_onset_impulse_on_grains_ = 0.0;
   // Spring plus dashpot force magnitude f = K (z - z_b) + C (v - v_b) and the
   // dashpot's relative velocity at the latest evaluation (force on the enclosure is -f).
   double suspension_force_ = 0.0, relative_velocity_ = 0.0;

@@ -72,8 +72,10 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
       z_max = std::max(z_max, z);
       // Rectangle rule over a whole period: spectrally accurate for a periodic integrand.
       const double phase = omega * damper.time();
-      force_cos += damper.wall_force_on_grains() * std::cos(phase) * damper.dt();
-      force_sin += damper.wall_force_on_grains() * std::sin(phase) * damper.dt();
+      // The step's impulse: the force's, and the walls' onset impulses.
+      const double impulse = damper.wall_force_on_grains() * damper.dt() + damper.wall_onset_impulse_on_grains();
+      force_cos += impulse * std::cos(phase);
+      force_sin += impulse * std::sin(phase);
     }
     const DamperLedger previous_end = cycles.empty() ? at_start : cycles.back().ledger;
     cycles.push_back({0.5 * (z_max - z_min), damper.ledger(), force_cos, force_sin});

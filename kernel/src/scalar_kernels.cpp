@@ -73,6 +73,7 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
     // grains and from walls.
     Vec3<double> onset_total = zero, onset_collision = zero, onset_friction = zero, onset_grain_torque = zero;
     Vec3<double> wall_onset_collision = zero, wall_onset_friction = zero, onset_wall_torque = zero;
+    bool has_onset = false;
 
     for (std::int32_t k = 0; k < neighbors.neighbor_count(i); ++k) {
       const std::int32_t j = neighbors.neighbor(i, k);
@@ -104,14 +105,13 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
       }
       if constexpr (NormalDamping) collision = collision + (c.normal_force - c.elastic_force) * normal;
       if (onset && young_contacts(true, c, overlap, in.dt)) {
-        const OnsetImpulse<double> j = onset_impulse(law, true, c, overlap, in.dt);
-        {
-          const Vec3<double> tangential = j.tangential_fraction * c.tangential_force;
-          onset_total = onset_total + j.normal * normal + tangential;
-          onset_collision = onset_collision + j.collisional * normal;
-          onset_friction = onset_friction + tangential;
-          onset_grain_torque = onset_grain_torque - arm_i * cross(normal, tangential);
-        }
+        const OnsetImpulse<double> young = onset_impulse(law, true, c, overlap, in.dt);
+        const Vec3<double> tangential = young.tangential_fraction * c.tangential_force;
+        onset_total = onset_total + young.normal * normal + tangential;
+        onset_collision = onset_collision + young.collisional * normal;
+        onset_friction = onset_friction + tangential;
+        onset_grain_torque = onset_grain_torque - arm_i * cross(normal, tangential);
+        has_onset = true;
       }
       // Each pair is visited from both sides: each visit books half its energy.
       result.contact_energy += 0.5 * c.elastic_energy;
@@ -140,18 +140,17 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
       result.wall_collision_normal[w] += collision_normal;
       result.wall_friction[w] = result.wall_friction[w] + c.tangential_force;
       if (onset && young_contacts(true, c, overlap, in.dt)) {
-        const OnsetImpulse<double> j = onset_impulse(law, true, c, overlap, in.dt);
-        {
-          const Vec3<double> tangential = j.tangential_fraction * c.tangential_force;
-          const Vec3<double> impulse = j.normal * normal + tangential;
-          onset_total = onset_total + impulse;
-          wall_onset_collision = wall_onset_collision + j.collisional * normal;
-          wall_onset_friction = wall_onset_friction + tangential;
-          onset_wall_torque = onset_wall_torque - arm * cross(normal, tangential);
-          result.wall_loads[w].onset_impulse = result.wall_loads[w].onset_impulse - impulse;
-          result.wall_onset_collision[w] += j.collisional;
-          result.wall_onset_friction[w] = result.wall_onset_friction[w] + tangential;
-        }
+        const OnsetImpulse<double> young = onset_impulse(law, true, c, overlap, in.dt);
+        const Vec3<double> tangential = young.tangential_fraction * c.tangential_force;
+        const Vec3<double> impulse = young.normal * normal + tangential;
+        onset_total = onset_total + impulse;
+        wall_onset_collision = wall_onset_collision + young.collisional * normal;
+        wall_onset_friction = wall_onset_friction + tangential;
+        onset_wall_torque = onset_wall_torque - arm * cross(normal, tangential);
+        result.wall_loads[w].onset_impulse = result.wall_loads[w].onset_impulse - impulse;
+        result.wall_onset_collision[w] += young.collisional;
+        result.wall_onset_friction[w] = result.wall_onset_friction[w] + tangential;
+        has_onset = true;
       }
       result.contact_energy += c.elastic_energy;
       note_overlap(overlap - in.overlap_limit * radius_i, i);
@@ -184,11 +183,14 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
       add(sums.back, terms(step_velocity));
       // An onset impulse J does the work J . dx over the step, booked in
       // `back` as the force 2 J / dt (book_transfers takes dt/2 of it).
-      const double two_over_dt = 2.0 / in.dt;
-      sums.back.collision_grain += two_over_dt * dot(onset_collision, step_velocity);
-      sums.back.collision_wall += two_over_dt * dot(wall_onset_collision, step_velocity);
-      sums.back.friction_grain += two_over_dt * dot(onset_friction, step_velocity);
-      sums.back.friction_wall += two_over_dt * dot(wall_onset_friction, step_velocity);
+      // (Only with a kick, hence a step: dt > 0.)
+      const double two_over_dt = has_onset ? 2.0 / in.dt : 0.0;
+      if (has_onset) {
+        sums.back.collision_grain += two_over_dt * dot(onset_collision, step_velocity);
+        sums.back.collision_wall += two_over_dt * dot(wall_onset_collision, step_velocity);
+        sums.back.friction_grain += two_over_dt * dot(onset_friction, step_velocity);
+        sums.back.friction_wall += two_over_dt * dot(wall_onset_friction, step_velocity);
+      }
       add(sums.velocity, terms(v));
       add(sums.acceleration, terms(a));
       if constexpr (Tangential) {
@@ -200,8 +202,10 @@ void pass(const KernelInput& in, const NeighborList& neighbors, ParticleArrays& 
           return ChannelWork{0.0, dot(grain_torque, along), 0.0, dot(wall_torque, along)};
         };
         add(sums.back, spin_terms(step_spin));
-        sums.back.friction_grain += two_over_dt * dot(onset_grain_torque, step_spin);
-        sums.back.friction_wall += two_over_dt * dot(onset_wall_torque, step_spin);
+        if (has_onset) {
+          sums.back.friction_grain += two_over_dt * dot(onset_grain_torque, step_spin);
+          sums.back.friction_wall += two_over_dt * dot(onset_wall_torque, step_spin);
+        }
         add(sums.velocity, spin_terms(w));
         add(sums.acceleration, spin_terms(b));
       }

@@ -347,7 +347,7 @@ VectorTotals step_pass_simd(const VectorInput& in, const GroupArrays& arrays) {
     // The impulse where a contact starts (contact_law.hpp): with a kick, and
     // only where there is a collisional force, whose sqrt onset it corrects.
     const bool onset = NormalDamping && kick && law.onset_correction && law.gamma_n > 0.0;
-    const double onset_dt = in.dt;
+    const double onset_dt = in.dt;  // a local copy, as those above, for the rows loop
     const Real two_over_dt(2.0 / in.dt);
     Real energy = zero;
     Real wall_force[max_walls][3], wall_collision_normal[max_walls], wall_friction[max_walls][3];

@@ -24,7 +24,7 @@ std::string dump(const Scene& s) {
     << s.grains.total_mass << ' ' << s.grains.seed << '\n'
     << s.contact.kn << ' ' << s.contact.young << ' ' << s.contact.poisson << ' ' << s.contact.kn_scaling << ' '
     << s.contact.gamma_n << ' ' << s.contact.gamma_t << ' ' << s.contact.mu << ' ' << s.contact.clamp << ' '
-    << static_cast<int>(s.contact.torque_arm) << '\n'
+    << s.contact.onset_correction << ' ' << static_cast<int>(s.contact.torque_arm) << '\n'
     << s.enclosure.mass << ' ' << s.enclosure.side << ' ' << s.enclosure.height << ' ' << s.enclosure.spring << ' '
     << s.enclosure.dashpot << '\n'
     << s.drive.mode << ' ' << s.drive.amplitude << ' ' << s.drive.frequency << ' ' << s.world.gravity << '\n'

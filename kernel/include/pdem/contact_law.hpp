@@ -25,8 +25,8 @@ struct ContactParameters {
   double gamma_t = 10980.0;  // tangential dissipation, kg m^-1/2 s^-1
   double mu = 0.3;           // dynamic friction coefficient
   bool clamp = true;         // F_n = max(F_n, 0): no attraction
-  bool onset_correction = true;  // the impulse where a contact starts (onset_impulse, below)
   TorqueArm torque_arm = TorqueArm::radius;
+  bool onset_correction = true;  // the impulse where a contact starts (onset_impulse, below)
 
   bool has_tangential_force() const { return gamma_t > 0.0 && mu > 0.0; }
   // Fraction of the overlap subtracted from a grain's radius to get its torque arm
