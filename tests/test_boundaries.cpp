@@ -334,6 +334,56 @@ TEST(Boundaries, VectorKernelsAgreeWithTheScalarKernel) {
   EXPECT_GT(onsets_seen, 0.0);  // the scenes' grains do hit walls
 }
 
+// The grains' momentum changes, step by step, by exactly what the walls
+// gave them (Newton's third law cancels the pairs, their onset impulses
+// included): the trapezoid of the walls' forces, their onset impulses
+// (WallLoad::onset_impulse: what a host that integrates a wall, as the
+// damper's enclosure, must apply) and gravity, to round-off. Every kernel,
+// every scene, 300 steps.
+TEST(Boundaries, GrainsMomentumChangesByWhatTheWallsGave) {
+  for (const Scene& scene : scenes(pdem::ContactParameters{})) {
+    for (InstructionSet set : instruction_sets()) {
+      const std::string what = scene.name + ", " + pdem::instruction_set_name(set);
+      pdem::System system = make_system(scene, set);
+      const double dt = 2e-7;
+      auto momentum = [&] {
+        Vec3<double> p{0.0, 0.0, 0.0};
+        for (int i = 0; i < static_cast<int>(system.size()); ++i)
+          p = p + system.particle(i).mass * system.particle(i).velocity;
+        return p;
+      };
+      auto walls_force = [&] {  // on the grains
+        Vec3<double> f{0.0, 0.0, 0.0};
+        for (const pdem::WallLoad& load : system.wall_loads()) f = f - load.force;
+        return f;
+      };
+      double mass = 0.0;
+      for (int i = 0; i < static_cast<int>(system.size()); ++i) mass += system.particle(i).mass;
+      const Vec3<double> weight{0.0, 0.0, -mass * scene.config.gravity};
+      // Round-off is relative to the grains' momenta, or to the walls'
+      // impulses where they are larger.
+      double worst = 0.0, scale = 0.0, onsets = 0.0;
+      for (int i = 0; i < static_cast<int>(system.size()); ++i)
+        scale += system.particle(i).mass * norm(system.particle(i).velocity);
+      for (int k = 0; k < 300; ++k) {
+        const Vec3<double> p0 = momentum(), f0 = walls_force();
+        system.step(dt);
+        Vec3<double> given = 0.5 * dt * (f0 + walls_force()) + dt * weight;
+        for (const pdem::WallLoad& load : system.wall_loads()) {
+          given = given - load.onset_impulse;
+          onsets += norm(load.onset_impulse);
+        }
+        worst = std::max(worst, norm(momentum() - p0 - given));
+        scale = std::max(scale, norm(given));
+      }
+      if (!scene.config.walls.empty()) EXPECT_GT(onsets, 0.0) << what;
+      EXPECT_LT(worst, 1e-12 * scale) << what;
+      std::printf("%s: largest momentum error %.3g of %.3g kg m/s; onset impulses %.3g N s in all\n", what.c_str(), worst,
+                  scale, onsets);
+    }
+  }
+}
+
 // Runs a scene for `duration` seconds in steps of dt; its ledger, and the
 // walls' work as the time integral (trapezoid) of the power the wall loads
 // report, plus the work of each step's onset impulse at the wall's velocity.
