@@ -178,11 +178,11 @@ struct Drift {
 
 // The onset impulses of a vector of grains' young contacts (contact_law.hpp),
 // summed in memory, not in registers, by functions out of line: few grains
-// have a young contact in a step, and the dense bed, which has none, slowed
-// 0.75x with seven more vectors of three live across the rows loop, and
-// about 0.9x with the impulses' code inline in it (the pass's code grew from
-// 16 to 20 KB; perf/results/onset-correction-*.md). A sum is stored by its
-// first term, so nothing is zeroed.
+// have a young contact in a step, and with seven more vectors of three live
+// across the rows loop the dense bed, which has none, slowed 0.75x. Out of
+// line, the rows loop keeps only the test for a young contact, which still
+// costs the bed 0.89x (perf/results/onset-correction-cost-20261218.md). A
+// sum is stored by its first term, so nothing is zeroed.
 template <class Real>
 struct OnsetSums {
   enum Sum { total, torque, collision, friction, grain_torque, wall_collision, wall_friction, kinds };
