@@ -30,6 +30,7 @@ pdem_test(test_resonance)
 pdem_test(test_portable_random)
 pdem_test(test_check)
 pdem_test(test_state_file)
+pdem_test(test_state_arrays)
 
 # parse_scene, the fuzz target's entry, against load_scene on the scenes and the fuzz corpus.
 add_executable(test_parse_scene fuzz/test_parse_scene.cpp)

@@ -114,8 +114,19 @@ ParticleState System::particle(std::int32_t id) const {
 void System::set_particle(std::int32_t id, const ParticleState& state) {
   const std::int32_t s = slot_of(id);
   validate_particle(state, config_, walls_now_.data());
+  const double old_radius = particles_.radius[s], old_mass = particles_.mass[s];
   write_particle(static_cast<std::size_t>(s), state);
-  // The extremes set the cell size, the skin and the time-step limit.
+  // The extremes set the cell size, the skin and the time-step limit. Only
+  // where this grain held one and gave it up are all grains scanned again:
+  // a host that sets every grain in turn then pays O(N), not O(N^2).
+  if ((old_radius == max_radius_ && state.radius < old_radius) || (old_mass == min_mass_ && state.mass > old_mass))
+    update_extremes();
+  max_radius_ = std::max(max_radius_, state.radius);
+  min_mass_ = std::min(min_mass_, state.mass);
+  update_limits();
+}
+
+void System::update_extremes() {
   const ParticleArrays& p = particles_;
   max_radius_ = 0.0;
   min_mass_ = std::numeric_limits<double>::infinity();
@@ -123,7 +134,6 @@ void System::set_particle(std::int32_t id, const ParticleState& state) {
     max_radius_ = std::max(max_radius_, p.radius[i]);
     min_mass_ = std::min(min_mass_, p.mass[i]);
   }
-  update_limits();
 }
 
 void System::update_limits() {
@@ -239,6 +249,7 @@ void System::refresh_forces() {
       report_deep_overlap(static_cast<std::int32_t>(i), placed, ErrorKind::invalid_argument);
   pending_ = {report.sums.velocity, report.sums.acceleration};
   forces_current_ = true;
+  forces_saw_predicted_velocities_ = false;
   if (baseline_pending_) reset_ledger();
 }
 
@@ -396,6 +407,7 @@ void System::advance(double dt, const WallFrame& frame_end) {
   }
   PassReport report;
   run_pass(dt, !drifted_here, true, report);
+  forces_saw_predicted_velocities_ = true;
   // A deep overlap first: it is the cause where a grain then leaves the box
   // (or, where two coincide, its state becomes NaN).
   if (latest_.overlap_limit_slot >= 0)
@@ -485,13 +497,17 @@ std::vector<Contact> System::touching_pairs() const {
       if (p.id[j] < p.id[i]) continue;  // each pair once
       const Vec3<double> d = separation(static_cast<std::int32_t>(i), j);
       const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dot(d, d));
-      if (overlap > 0.0) found.push_back({p.id[i], p.id[j], -1, overlap});
+      if (overlap <= 0.0) continue;
+      found.push_back({p.id[i], p.id[j], -1, overlap});
+      describe_contact(i, j, found.back());
     }
   }
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t w = 0; w < config_.walls.size(); ++w) {
       const double overlap = p.radius[i] - wall_distance(walls_now_[w], p, i);
-      if (overlap > 0.0) found.push_back({p.id[i], -1, static_cast<std::int32_t>(w), overlap});
+      if (overlap <= 0.0) continue;
+      found.push_back({p.id[i], -1, static_cast<std::int32_t>(w), overlap});
+      describe_contact(i, -1 - static_cast<std::int32_t>(w), found.back());
     }
   }
   return found;

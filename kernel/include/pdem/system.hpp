@@ -84,12 +84,28 @@ struct ParticleState {
   double inertia = 0.0;  // moment of inertia; 0 means a solid sphere, (2/5) m R^2
 };
 
-// A contact present at the latest force evaluation.
+// A contact present at the latest force evaluation, as the contact law saw
+// it there: the forces are those the evaluation added to `particle`'s force
+// (the other grain gets their opposite), at the velocities that evaluation
+// used (within a step, the predicted ones of velocity Verlet).
 struct Contact {
   std::int32_t particle;  // stable id
   std::int32_t other;     // stable id of the other grain, or -1 for a wall
   std::int32_t wall;      // the wall's index in SystemConfig::walls when other == -1, else -1
-  double overlap;
+  double overlap;         // a, m
+  Vec3<double> normal{0.0, 0.0, 0.0};            // unit, from the other body towards `particle`
+  double normal_force = 0.0;                     // F_n along `normal` (after the clamp), N
+  Vec3<double> tangential_force{0.0, 0.0, 0.0};  // F_t on `particle`, N
+  // The contact's dissipation rates by ledger account (PHYSICS.md section 4), W:
+  // collisional (F_n - F_el) da/dt and frictional -F_t . v_t.
+  double collision_power = 0.0, friction_power = 0.0;
+};
+
+// Each grain's share of the dissipation rates, by ledger account: half of
+// each of its grain-grain contacts' rates, all of its wall contacts'. Summed
+// over the grains, each account's rate of dissipation, W.
+struct GrainDissipation {
+  double collision_grain = 0.0, friction_grain = 0.0, collision_wall = 0.0, friction_wall = 0.0;
 };
 
 class System {
@@ -106,6 +122,41 @@ class System {
   // Replaces a grain's state. Energy put in or taken out this way is outside the
   // ledger: call reset_ledger() afterwards when the ledger must close.
   void set_particle(std::int32_t id, const ParticleState& state);
+
+  // Every grain's state at once, in id order, O(N), for a host that keeps
+  // its own arrays (state_arrays.cpp). A vector quantity is N x 3, row-major
+  // (grain k's x, y, z at 3k, 3k + 1, 3k + 2: what an
+  // Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>
+  // or a NumPy (N, 3) array holds), a scalar one N long; a span of another
+  // length is refused. A setter checks every value before it writes any, so
+  // a refused call changes nothing; like set_particle, it is outside the
+  // ledger. set_positions keeps the neighbour list while every grain stays
+  // within half the skin of where the list was built (after a common
+  // translation), as a step does; set_radii rebuilds it.
+  void get_positions(std::span<double> xyz) const;
+  void get_velocities(std::span<double> xyz) const;
+  void get_angular_velocities(std::span<double> xyz) const;
+  void get_radii(std::span<double> radii) const;
+  void get_masses(std::span<double> masses) const;
+  void get_inertias(std::span<double> inertias) const;
+  void set_positions(std::span<const double> xyz);
+  void set_velocities(std::span<const double> xyz);
+  void set_angular_velocities(std::span<const double> xyz);
+  // Radii alone: the masses and inertias stay (set_masses after, to make
+  // them a solid sphere's again).
+  void set_radii(std::span<const double> radii);
+  // Inertias empty (or an entry 0): solid spheres, (2/5) m R^2 at the current radii.
+  void set_masses(std::span<const double> masses, std::span<const double> inertias = {});
+  // The contact forces and torques at the current state (evaluated if the
+  // state changed since the latest evaluation), N x 3 in id order.
+  void get_forces(std::span<double> xyz);
+  void get_torques(std::span<double> xyz);
+  // Each grain's GrainDissipation at the latest force evaluation, in id order.
+  void get_dissipation_rates(std::span<GrainDissipation> rates);
+  // Evaluates the forces at the current state, without stepping, where the
+  // state changed since the latest evaluation: for a host that integrates
+  // the grains itself and asks pdem for forces only.
+  void evaluate_forces() { refresh_forces(); }
 
   // The walls' frame now (boundaries.hpp): its translation and velocity.
   void set_wall_frame(const WallFrame& frame);
@@ -141,7 +192,8 @@ class System {
     refresh_forces();
     return {latest_.wall_loads.data(), static_cast<std::size_t>(latest_.wall_count)};
   }
-  // Contacts present at the latest force evaluation, found through the neighbour list.
+  // Contacts present at the latest force evaluation, found through the
+  // neighbour list: each pair once, with its forces and dissipation rates.
   std::vector<Contact> contacts();
   // Contact force and torque on a grain at the latest force evaluation.
   Vec3<double> contact_force(std::int32_t id);
@@ -175,6 +227,11 @@ class System {
   void refresh_forces();  // evaluates forces at the current state if anything changed since
   void rebuild_neighbors();
   std::vector<Contact> touching_pairs() const;  // contacts() at forces already current
+  // The contact law's view of a contact, filling in `contact`'s forces and
+  // powers (slots i and j; j < 0: wall -1 - j), at the velocities the latest evaluation used.
+  void describe_contact(std::size_t i, std::int32_t j, Contact& contact) const;
+  void check_length(const char* what, std::size_t length, std::size_t per_grain) const;
+  void update_extremes();  // max_radius_ and min_mass_ from every grain
   // The pass at the current floor: drift by dt (or not), forces, kick (or not).
   void run_pass(double dt, bool drift, bool kick, PassReport& report);
   struct DriftBound {
@@ -225,6 +282,9 @@ class System {
   std::int64_t steps_ = 0;
   double accepted_dt_ = std::numeric_limits<double>::quiet_NaN();  // the last time step check_time_step passed
   bool forces_current_ = false;
+  // The latest evaluation was a step's, whose forces saw the predicted
+  // velocities (since kept in ParticleArrays' kicked arrays), not the current ones.
+  bool forces_saw_predicted_velocities_ = false;
   bool neighbors_current_ = false;
   bool failed_ = false;
   std::string failure_;

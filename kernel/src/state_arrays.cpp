@@ -1,0 +1,236 @@
+// The System's state and results as whole arrays in id order (system.hpp:
+// "Every grain's state at once"), and the contact law's view of each
+// contact (System::contacts). The grains' slots are reordered at every
+// neighbour-list build; slot_of_id_ maps a host's id to its slot, so each
+// call is one pass over the grains.
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "pdem/system.hpp"
+#include "step_kernels.hpp"
+#include "validation.hpp"
+
+namespace pdem {
+
+void System::check_length(const char* what, std::size_t length, std::size_t per_grain) const {
+  if (length == per_grain * particles_.size()) return;
+  std::ostringstream s;
+  s << what << ": the array must hold " << per_grain * particles_.size() << " values (" << particles_.size()
+    << " grains";
+  if (per_grain > 1) s << " x " << per_grain;
+  s << ") (got " << length << ")";
+  throw Error(ErrorKind::invalid_argument, s.str());
+}
+
+namespace {
+
+// Copies per-slot arrays out in id order.
+void gather(std::span<double> out, const std::vector<std::int32_t>& slot_of_id, const double* a, const double* b,
+            const double* c) {
+  for (std::size_t k = 0; k < slot_of_id.size(); ++k) {
+    const std::int32_t s = slot_of_id[k];
+    out[3 * k] = a[s], out[3 * k + 1] = b[s], out[3 * k + 2] = c[s];
+  }
+}
+
+}  // namespace
+
+void System::get_positions(std::span<double> xyz) const {
+  check_length("get_positions", xyz.size(), 3);
+  gather(xyz, slot_of_id_, particles_.x.data(), particles_.y.data(), particles_.z.data());
+}
+
+void System::get_velocities(std::span<double> xyz) const {
+  check_length("get_velocities", xyz.size(), 3);
+  gather(xyz, slot_of_id_, particles_.vx.data(), particles_.vy.data(), particles_.vz.data());
+}
+
+void System::get_angular_velocities(std::span<double> xyz) const {
+  check_length("get_angular_velocities", xyz.size(), 3);
+  gather(xyz, slot_of_id_, particles_.wx.data(), particles_.wy.data(), particles_.wz.data());
+}
+
+void System::get_radii(std::span<double> radii) const {
+  check_length("get_radii", radii.size(), 1);
+  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) radii[k] = particles_.radius[slot_of_id_[k]];
+}
+
+void System::get_masses(std::span<double> masses) const {
+  check_length("get_masses", masses.size(), 1);
+  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) masses[k] = particles_.mass[slot_of_id_[k]];
+}
+
+void System::get_inertias(std::span<double> inertias) const {
+  check_length("get_inertias", inertias.size(), 1);
+  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) inertias[k] = 1.0 / particles_.inv_inertia[slot_of_id_[k]];
+}
+
+void System::get_forces(std::span<double> xyz) {
+  check_length("get_forces", xyz.size(), 3);
+  refresh_forces();
+  gather(xyz, slot_of_id_, particles_.fx.data(), particles_.fy.data(), particles_.fz.data());
+}
+
+void System::get_torques(std::span<double> xyz) {
+  check_length("get_torques", xyz.size(), 3);
+  refresh_forces();
+  gather(xyz, slot_of_id_, particles_.tx.data(), particles_.ty.data(), particles_.tz.data());
+}
+
+namespace {
+
+// Checks every grain's would-be state with validate_particle before anything
+// is written; a refusal names the call and the grain.
+template <class Changed>
+void validate_all(const char* what, const System& system, const std::vector<std::int32_t>& slot_of_id,
+                  const SystemConfig& config, const WallNow* walls, Changed&& changed) {
+  for (std::size_t k = 0; k < slot_of_id.size(); ++k) {
+    ParticleState state = system.particle(static_cast<std::int32_t>(k));
+    changed(k, state);
+    try {
+      validate_particle(state, config, walls);
+    } catch (const Error& e) {
+      throw Error(e.kind(), std::string(what) + ": grain " + std::to_string(k) + ": " + e.what());
+    }
+  }
+}
+
+}  // namespace
+
+void System::set_positions(std::span<const double> xyz) {
+  check_length("set_positions", xyz.size(), 3);
+  validate_all("set_positions", *this, slot_of_id_, config_, walls_now_.data(),
+               [&](std::size_t k, ParticleState& s) { s.position = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; });
+  ParticleArrays& p = particles_;
+  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
+    const std::int32_t s = slot_of_id_[k];
+    p.x[s] = xyz[3 * k], p.y[s] = xyz[3 * k + 1], p.z[s] = xyz[3 * k + 2];
+  }
+  forces_current_ = false;
+  predicted_dt_ = std::numeric_limits<double>::quiet_NaN();  // the next drift's criterion starts from here
+  // The list holds while it would for a drift to here (System::drift_bound
+  // with dt = 0: each grain's displacement from the build, less the
+  // midpoint of their range).
+  if (neighbors_current_) neighbors_current_ = holds_for_skin(drift_bound(0.0, true).largest_squared);
+}
+
+void System::set_velocities(std::span<const double> xyz) {
+  check_length("set_velocities", xyz.size(), 3);
+  validate_all("set_velocities", *this, slot_of_id_, config_, walls_now_.data(),
+               [&](std::size_t k, ParticleState& s) { s.velocity = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; });
+  ParticleArrays& p = particles_;
+  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
+    const std::int32_t s = slot_of_id_[k];
+    p.vx[s] = xyz[3 * k], p.vy[s] = xyz[3 * k + 1], p.vz[s] = xyz[3 * k + 2];
+  }
+  forces_current_ = false;  // the damping and friction forces depend on the velocities
+  predicted_dt_ = std::numeric_limits<double>::quiet_NaN();
+}
+
+void System::set_angular_velocities(std::span<const double> xyz) {
+  check_length("set_angular_velocities", xyz.size(), 3);
+  validate_all("set_angular_velocities", *this, slot_of_id_, config_, walls_now_.data(),
+               [&](std::size_t k, ParticleState& s) {
+                 s.angular_velocity = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]};
+               });
+  ParticleArrays& p = particles_;
+  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
+    const std::int32_t s = slot_of_id_[k];
+    p.wx[s] = xyz[3 * k], p.wy[s] = xyz[3 * k + 1], p.wz[s] = xyz[3 * k + 2];
+  }
+  forces_current_ = false;
+}
+
+void System::set_radii(std::span<const double> radii) {
+  check_length("set_radii", radii.size(), 1);
+  validate_all("set_radii", *this, slot_of_id_, config_, walls_now_.data(),
+               [&](std::size_t k, ParticleState& s) { s.radius = radii[k]; });
+  ParticleArrays& p = particles_;
+  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) p.radius[slot_of_id_[k]] = radii[k];
+  update_extremes();
+  update_limits();  // the skin and cells follow the largest radius: the list is rebuilt
+}
+
+void System::set_masses(std::span<const double> masses, std::span<const double> inertias) {
+  check_length("set_masses", masses.size(), 1);
+  if (!inertias.empty()) check_length("set_masses (inertias)", inertias.size(), 1);
+  validate_all("set_masses", *this, slot_of_id_, config_, walls_now_.data(), [&](std::size_t k, ParticleState& s) {
+    s.mass = masses[k];
+    s.inertia = inertias.empty() ? 0.0 : inertias[k];
+  });
+  ParticleArrays& p = particles_;
+  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
+    const std::int32_t s = slot_of_id_[k];
+    p.mass[s] = masses[k];
+    p.inv_mass[s] = 1.0 / masses[k];
+    const double inertia = inertias.empty() || inertias[k] == 0.0 ? 0.4 * masses[k] * p.radius[s] * p.radius[s]
+                                                                   : inertias[k];
+    p.inv_inertia[s] = 1.0 / inertia;
+  }
+  update_extremes();
+  // The lightest grain sets the time-step limit; the list does not depend on masses.
+  accepted_dt_ = std::numeric_limits<double>::quiet_NaN();
+  forces_current_ = false;
+  predicted_dt_ = std::numeric_limits<double>::quiet_NaN();
+}
+
+void System::describe_contact(std::size_t i, std::int32_t j, Contact& contact) const {
+  const ParticleArrays& p = particles_;
+  const ContactParameters& law = config_.contact;
+  const double arm_fraction = law.arm_overlap_fraction();
+  // The velocities the latest evaluation saw (ParticleArrays: after a step's
+  // kick the predicted ones sit in the kicked arrays).
+  const bool predicted = forces_saw_predicted_velocities_;
+  auto velocity = [&](std::size_t s) {
+    return predicted ? Vec3<double>{p.vx_kicked[s], p.vy_kicked[s], p.vz_kicked[s]}
+                     : Vec3<double>{p.vx[s], p.vy[s], p.vz[s]};
+  };
+  auto spin = [&](std::size_t s) {
+    return predicted ? Vec3<double>{p.wx_kicked[s], p.wy_kicked[s], p.wz_kicked[s]}
+                     : Vec3<double>{p.wx[s], p.wy[s], p.wz[s]};
+  };
+  const double a = contact.overlap;
+  Vec3<double> normal, contact_velocity;
+  if (j >= 0) {
+    const Vec3<double> d = separation(static_cast<std::int32_t>(i), j);
+    normal = (1.0 / std::sqrt(dot(d, d))) * d;
+    contact_velocity = velocity(i) - velocity(static_cast<std::size_t>(j));
+    if (law.has_tangential_force())  // the pass's expression (scalar_kernels.cpp)
+      contact_velocity = contact_velocity - cross((p.radius[i] - arm_fraction * a) * spin(i) +
+                                                      (p.radius[j] - arm_fraction * a) * spin(static_cast<std::size_t>(j)),
+                                                  normal);
+  } else {
+    const WallNow& wall = walls_now_[static_cast<std::size_t>(-1 - j)];
+    normal = {wall.normal[0], wall.normal[1], wall.normal[2]};
+    contact_velocity = velocity(i) - Vec3<double>{wall.velocity[0], wall.velocity[1], wall.velocity[2]};
+    if (law.has_tangential_force())
+      contact_velocity = contact_velocity - (p.radius[i] - 2.0 * arm_fraction * a) * cross(spin(i), normal);
+  }
+  const ContactResponse<double> c = contact_response<double>(law, a, normal, contact_velocity);
+  contact.normal = normal;
+  contact.normal_force = c.normal_force;
+  contact.tangential_force = c.tangential_force;
+  contact.collision_power = (c.normal_force - c.elastic_force) * c.approach_speed;
+  const Vec3<double> tangential_velocity = contact_velocity - dot(contact_velocity, normal) * normal;
+  contact.friction_power = -dot(c.tangential_force, tangential_velocity);
+}
+
+void System::get_dissipation_rates(std::span<GrainDissipation> rates) {
+  check_length("get_dissipation_rates", rates.size(), 1);
+  const std::vector<Contact> found = contacts();
+  for (GrainDissipation& r : rates) r = GrainDissipation{};
+  for (const Contact& c : found) {
+    if (c.other >= 0) {
+      for (const std::int32_t id : {c.particle, c.other}) {
+        rates[id].collision_grain += 0.5 * c.collision_power;
+        rates[id].friction_grain += 0.5 * c.friction_power;
+      }
+    } else {
+      rates[c.particle].collision_wall += c.collision_power;
+      rates[c.particle].friction_wall += c.friction_power;
+    }
+  }
+}
+
+}  // namespace pdem
