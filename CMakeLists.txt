@@ -58,3 +58,12 @@ configure_package_config_file(cmake/pdemConfig.cmake.in ${CMAKE_CURRENT_BINARY_D
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pdemConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pdemConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/pdemConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pdem)
+# pkg-config for the C interface, relocatable: its prefix is the path from
+# its own folder up to the install prefix.
+file(RELATIVE_PATH PDEM_PC_TO_PREFIX "/root/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/root")
+string(REGEX REPLACE "/$" "" PDEM_PC_TO_PREFIX "${PDEM_PC_TO_PREFIX}")
+configure_file(cmake/pdem.pc.in ${CMAKE_CURRENT_BINARY_DIR}/pdem.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pdem.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+# The Fortran module's source: a module file is specific to the compiler
+# that writes it, so the consumer compiles this with its own.
+install(FILES bindings/fortran/pdem.f90 DESTINATION ${CMAKE_INSTALL_DATADIR}/pdem/fortran)

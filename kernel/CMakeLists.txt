@@ -16,7 +16,8 @@ target_include_directories(pdem_kernel PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(pdem_kernel PUBLIC cxx_std_20)
 find_package(OpenMP REQUIRED)
-target_link_libraries(pdem_kernel PUBLIC OpenMP::OpenMP_CXX)
+# Private: a consumer links the OpenMP runtime but is not compiled with -fopenmp.
+target_link_libraries(pdem_kernel PRIVATE OpenMP::OpenMP_CXX)
 target_compile_options(pdem_kernel PRIVATE ${PDEM_WARNINGS})
 # One translation unit per instruction set; dispatch.cpp picks at run time.
 set_source_files_properties(src/simd_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;${PDEM_INTRINSICS_WARNINGS}")
@@ -25,7 +26,24 @@ if(PDEM_NATIVE)
   target_compile_options(pdem_kernel PRIVATE -march=native)
 endif()
 
-install(TARGETS pdem_kernel EXPORT pdemTargets
+# The C interface (include/pdem.h): a shared library, libpdem.so, whose only
+# visible symbols are the pdem_* functions (the kernel inside it is hidden).
+add_library(pdem_c SHARED src/c_api.cpp)
+add_library(pdem::c ALIAS pdem_c)
+set_target_properties(pdem_c PROPERTIES OUTPUT_NAME pdem EXPORT_NAME c VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_compile_definitions(pdem_c PRIVATE PDEM_BUILDING_LIBRARY PDEM_VERSION="${PROJECT_VERSION}")
+target_include_directories(pdem_c PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pdem_c PRIVATE pdem_kernel)
+target_link_options(pdem_c PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/pdem.map -Wl,--no-undefined)
+set_target_properties(pdem_c PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/pdem.map)
+target_compile_options(pdem_c PRIVATE ${PDEM_WARNINGS})
+
+install(TARGETS pdem_kernel pdem_c EXPORT pdemTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/pdem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES include/pdem.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

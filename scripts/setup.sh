@@ -6,6 +6,8 @@ set -euo pipefail
 
 packages=(
   cmake g++ make
+  # the Fortran and pkg-config consumers of the C interface (tests/consumer)
+  gfortran pkg-config
   libomp-dev
   libeigen3-dev
   libbenchmark-dev

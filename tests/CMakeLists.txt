@@ -31,6 +31,9 @@ pdem_test(test_portable_random)
 pdem_test(test_check)
 pdem_test(test_state_file)
 pdem_test(test_state_arrays)
+# The C interface, through the shared library as a C host links it.
+pdem_test(test_c_api)
+target_link_libraries(test_c_api PRIVATE pdem::c)
 
 # parse_scene, the fuzz target's entry, against load_scene on the scenes and the fuzz corpus.
 add_executable(test_parse_scene fuzz/test_parse_scene.cpp)

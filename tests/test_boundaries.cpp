@@ -376,7 +376,9 @@ TEST(Boundaries, GrainsMomentumChangesByWhatTheWallsGave) {
         worst = std::max(worst, norm(momentum() - p0 - given));
         scale = std::max(scale, norm(given));
       }
-      if (!scene.config.walls.empty()) EXPECT_GT(onsets, 0.0) << what;
+      if (!scene.config.walls.empty()) {
+        EXPECT_GT(onsets, 0.0) << what;
+      }
       EXPECT_LT(worst, 1e-12 * scale) << what;
       std::printf("%s: largest momentum error %.3g of %.3g kg m/s; onset impulses %.3g N s in all\n", what.c_str(), worst,
                   scale, onsets);

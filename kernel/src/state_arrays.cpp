@@ -23,6 +23,25 @@ void System::check_length(const char* what, std::size_t length, std::size_t per_
   throw Error(ErrorKind::invalid_argument, s.str());
 }
 
+std::int32_t System::add_particles(std::span<const ParticleState> states) {
+  const std::size_t limit = static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
+  if (states.size() > limit - particles_.size())
+    throw Error(ErrorKind::invalid_argument, "add_particles: at most 2^31 - 1 particles in all (have " +
+                                                 std::to_string(particles_.size()) + ", adding " +
+                                                 std::to_string(states.size()) + ")");
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    try {
+      validate_particle(states[k], config_, walls_now_.data());
+    } catch (const Error& e) {
+      throw Error(e.kind(), "add_particles: grain " + std::to_string(k) + " of those added: " + e.what());
+    }
+  }
+  reserve(particles_.size() + states.size());  // then adding allocates nothing, and cannot fail half-way
+  const auto first = static_cast<std::int32_t>(particles_.size());
+  for (const ParticleState& state : states) add_particle(state);
+  return first;
+}
+
 namespace {
 
 // Copies per-slot arrays out in id order.

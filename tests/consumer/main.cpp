@@ -1,11 +1,16 @@
-// Two grains collide head-on at 1 m/s without damping: they must come apart
-// at 1 m/s (restitution 1 to 1e-6) and the ledger must close; a bad mass must
-// be refused with a pdem::Error. Exit code 0 on success.
+// An outside C++ program against the installed pdem::kernel. Two grains
+// collide head-on at 1 m/s without damping: they must come apart at 1 m/s
+// (restitution 1 to 1e-6) and the ledger must close; the whole-array state
+// must read into and write from Eigen's N x 3 row-major maps; a bad mass
+// must be refused with a pdem::Error. Exit code 0 on success.
 #include <pdem/error.hpp>
 #include <pdem/system.hpp>
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdio>
+
+using Rows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 int main() {
   pdem::SystemConfig config;
@@ -15,13 +20,19 @@ int main() {
   pdem::System system(config);
   pdem::ParticleState a, b;
   a.position = {0.05, 0.05, 0.053};
-  a.velocity = {0.0, 0.0, -0.5};
   b.position = {0.05, 0.05, 0.047};
-  b.velocity = {0.0, 0.0, 0.5};
   system.add_particle(a);
   system.add_particle(b);
+  // The velocities from an Eigen array, in id order.
+  Rows velocities(2, 3);
+  velocities << 0.0, 0.0, -0.5, 0.0, 0.0, 0.5;
+  system.set_velocities({velocities.data(), static_cast<std::size_t>(velocities.size())});
   for (int k = 0; k < 2000; ++k) system.step(1e-7);
-  const double separation_speed = system.particle(0).velocity.z - system.particle(1).velocity.z;
+  Rows v(system.size(), 3), x(system.size(), 3);
+  system.get_velocities({v.data(), static_cast<std::size_t>(v.size())});
+  system.get_positions({x.data(), static_cast<std::size_t>(x.size())});
+  const double separation_speed = v(0, 2) - v(1, 2);
+  const bool maps_agree = x(1, 2) == system.particle(1).position.z && v(0, 2) == system.particle(0).velocity.z;
   const double residual = std::fabs(system.ledger().residual());
   bool refused = false;
   try {
@@ -31,7 +42,7 @@ int main() {
   } catch (const pdem::Error&) {
     refused = true;
   }
-  std::printf("separation speed %.9f m/s, ledger residual %.3g J, bad mass refused: %s\n", separation_speed, residual,
-              refused ? "yes" : "no");
-  return std::fabs(separation_speed - 1.0) < 1e-6 && residual < 1e-9 && refused ? 0 : 1;
+  std::printf("C++: separation speed %.9f m/s, ledger residual %.3g J, Eigen maps agree: %s, bad mass refused: %s\n",
+              separation_speed, residual, maps_agree ? "yes" : "no", refused ? "yes" : "no");
+  return std::fabs(separation_speed - 1.0) < 1e-6 && residual < 1e-9 && maps_agree && refused ? 0 : 1;
 }

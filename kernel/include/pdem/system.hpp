@@ -114,6 +114,9 @@ class System {
 
   // Adds a grain; returns its stable id (0, 1, 2, ... in order of addition).
   std::int32_t add_particle(const ParticleState& state);
+  // Adds grains, all or none: each is checked first, and the room for all
+  // made before any is added. Returns the first one's id (the others follow).
+  std::int32_t add_particles(std::span<const ParticleState> states);
   // Makes room for `count` grains in all, so that adding them allocates once
   // (the arrays otherwise grow geometrically and may keep up to twice the room).
   void reserve(std::size_t count);
