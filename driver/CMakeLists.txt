@@ -28,7 +28,11 @@ add_library(pdem_damper
   src/scene_bench.cpp
 )
 add_library(pdem::damper ALIAS pdem_damper)
-target_include_directories(pdem_damper PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(pdem_damper PROPERTIES EXPORT_NAME damper)
+# Installed, its headers sit in include/pdem/damper and are included by their own names ("damper.hpp").
+target_include_directories(pdem_damper PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pdem/damper>)
 target_link_libraries(pdem_damper PUBLIC pdem::kernel nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Eigen3::Eigen)
 target_compile_options(pdem_damper PRIVATE ${PDEM_WARNINGS})
 # The commit every output names (meta.commit), read when CMake configures;
@@ -46,3 +50,14 @@ target_compile_definitions(pdem PRIVATE PDEM_VERSION="${PROJECT_VERSION}" PDEM_C
 target_link_libraries(pdem PRIVATE pdem::damper CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pdem PRIVATE ${PDEM_WARNINGS})
 install(TARGETS pdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The damper library for other programs (find_package(pdem COMPONENTS damper)),
+# its own export set so that a kernel-only consumer needs none of its dependencies.
+install(TARGETS pdem_damper EXPORT pdemDamperTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT pdemDamperTargets NAMESPACE pdem:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pdem)
+file(GLOB PDEM_DAMPER_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.hpp)
+install(FILES ${PDEM_DAMPER_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pdem/damper)
+# What `pdem --plot` runs and the scenes the guide names, beside the executable.
+install(FILES ${PROJECT_SOURCE_DIR}/perf/plot_sweep.py ${PROJECT_SOURCE_DIR}/perf/plot_trace.py
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/pdem/plot)
+file(GLOB PDEM_SCENES ${PROJECT_SOURCE_DIR}/scenes/*.toml)
+install(FILES ${PDEM_SCENES} DESTINATION ${CMAKE_INSTALL_DATADIR}/pdem/scenes)

@@ -78,11 +78,28 @@ nlohmann::json meta(const CommonOptions& o, const Scene& s) {
           {"amplitude", s.drive.amplitude}};
 }
 
-// Runs a plot script of perf/ with Debian's python3 (matplotlib), its
-// arguments passed as they are (no shell); a missing interpreter or library
-// is reported, not fatal.
+// This executable's path, for plot scripts that run pdem themselves and to find them.
+std::string own_executable() {
+  std::error_code error;
+  const auto path = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::string("pdem") : path.string();
+}
+
+// A plot script: installed beside this executable (PREFIX/bin/pdem reads
+// PREFIX/share/pdem/plot), else in the source tree it was built from.
+std::string plot_script(const std::string& script) {
+  const std::filesystem::path installed =
+      std::filesystem::path(own_executable()).parent_path().parent_path() / "share" / "pdem" / "plot" / script;
+  std::error_code error;
+  if (std::filesystem::exists(installed, error)) return installed.string();
+  return std::string(PDEM_PLOT_SCRIPTS) + "/" + script;
+}
+
+// Runs a plot script with Debian's python3 (matplotlib), its arguments
+// passed as they are (no shell); a missing interpreter or library is
+// reported, not fatal.
 void plot(const std::string& script, const std::vector<std::string>& arguments) {
-  const std::string python = "/usr/bin/python3", path = std::string(PDEM_PLOT_SCRIPTS) + "/" + script;
+  const std::string python = "/usr/bin/python3", path = plot_script(script);
   if (!std::filesystem::exists(python) || !std::filesystem::exists(path)) {
     std::cerr << "pdem: no plot: needs " << python << " and " << path << "\n";
     return;
@@ -131,13 +148,6 @@ int kernel_threads(std::int64_t threads) {
   // The kernel takes at most 256.
   const auto cores = static_cast<std::int64_t>(std::thread::hardware_concurrency());
   return static_cast<int>(std::clamp<std::int64_t>(threads > 0 ? threads : cores, 1, 256));
-}
-
-// This executable's path, for plot scripts that run pdem themselves.
-std::string own_executable() {
-  std::error_code error;
-  const auto path = std::filesystem::read_symlink("/proc/self/exe", error);
-  return error ? std::string("pdem") : path.string();
 }
 
 void print_points(const std::vector<SweepPoint>& points) {

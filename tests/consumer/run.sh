@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs pdem from the build tree into a temporary prefix, then builds and
 # runs outside programs against it, as other simulators would:
-#   - C++: the CMake project here (find_package(pdem), pdem::kernel, Eigen
-#     maps of the whole-array state), with the same compiler (OpenMP
-#     runtimes differ between compilers);
+#   - C++: the CMake project here (find_package(pdem), pdem::kernel with
+#     Eigen maps of the whole-array state, pdem::damper on an installed
+#     scene), with the same compiler (OpenMP runtimes differ between compilers);
+#   - the installed pdem, plotting a short run with its installed scripts;
 #   - C: tests/consumer/collision.c with the system's cc and pkg-config;
 #   - Fortran: the installed module source and collision.f90 with gfortran;
 # and checks that libpdem.so exports pdem.h's functions only.
@@ -20,6 +21,21 @@ cmake -S "$source_dir" -B "$work/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CX
   -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/build" >/dev/null
 "$work/build/consumer"
+"$work/build/damper_consumer" "$prefix/share/pdem/scenes/paper-optimum.toml"
+
+# The installed pdem plots with its installed scripts (not the source
+# tree's, which this machine also has): a short trace, through a stand-in for
+# the installed plot_trace.py that notes its use and runs the real one.
+plot_dir=$prefix/share/pdem/plot
+mv "$plot_dir/plot_trace.py" "$plot_dir/real_plot_trace.py"
+printf '%s\n' 'import pathlib, runpy, sys' \
+  "pathlib.Path('$work/installed-script-ran').touch()" \
+  "sys.argv[0] = '$plot_dir/real_plot_trace.py'" \
+  "runpy.run_path(sys.argv[0], run_name='__main__')" >"$plot_dir/plot_trace.py"
+(cd "$work" && "$prefix/bin/pdem" trace "$prefix/share/pdem/scenes/paper-optimum.toml" --f 15 --cycles 1 \
+  --set grains.count=30 --set run.max_cycles=3 --out "$work/trace" --plot >/dev/null)
+[ -f "$work/installed-script-ran" ] && [ -s "$work/trace/trace.png" ] ||
+  { echo "pdem trace --plot from the installed prefix did not plot with the installed script"; exit 1; }
 
 export PKG_CONFIG_PATH=$(find "$prefix" -name pdem.pc -printf '%h')
 libdir=$(pkg-config --variable=libdir pdem)
@@ -40,4 +56,4 @@ if [ -n "$others" ]; then
 fi
 soname=$(readelf -d "$libdir/libpdem.so" | sed -n 's/.*(SONAME).*\[\(.*\)\]/\1/p')
 [ "$soname" = "libpdem.so.0.1" ] || { echo "unexpected SONAME '$soname'"; exit 1; }
-echo "4 passed, 0 failed"
+echo "6 passed, 0 failed"
