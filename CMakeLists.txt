@@ -13,6 +13,12 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 option(PDEM_NATIVE "Build for this machine's instruction set only (-march=native), for benchmarking" OFF)
 option(PDEM_BUILD_DRIVER "Build the damper driver and the pdem executable" ON)
 option(PDEM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(PDEM_BUILD_PYTHON "Build the Python module (import pdem) where pybind11 and NumPy are found" ON)
+# Debian's Python, for which scripts/setup.sh installs NumPy, pybind11 and
+# matplotlib, rather than another python3 first on the PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for and the tests run")
+endif()
 # scripts/test's sanitizer and fuzz stages (clang): every target, the
 # per-instruction-set kernels included, gets the sanitizers; PDEM_FUZZ adds
 # libFuzzer's coverage instrumentation and the targets in tests/fuzz.
@@ -42,6 +48,9 @@ endif()
 add_subdirectory(kernel)
 if(PDEM_BUILD_DRIVER)
   add_subdirectory(driver)
+endif()
+if(PDEM_BUILD_PYTHON AND PDEM_BUILD_DRIVER)
+  add_subdirectory(bindings/python)
 endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)

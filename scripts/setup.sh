@@ -16,6 +16,8 @@ packages=(
   libtomlplusplus-dev
   nlohmann-json3-dev
   python3-matplotlib
+  # the Python module (bindings/python)
+  pybind11-dev python3-dev python3-numpy
   python3-scipy
   # scripts/test's sanitizer and fuzz stages: clang++, its sanitizer and
   # libFuzzer runtimes, and llvm-symbolizer for the reports' stacks.

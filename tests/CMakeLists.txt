@@ -72,3 +72,10 @@ set_tests_properties(resonance_search_on_the_analytic_oscillator sweep_shards_me
 if(PDEM_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# `import pdem` (bindings/python), where it is built.
+if(PDEM_PYTHON_BUILT)
+  add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py
+    ${PROJECT_SOURCE_DIR}/scenes)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT "PYTHONPATH=${PDEM_PYTHON_MODULE_DIR}")
+endif()

@@ -17,7 +17,6 @@
 #include <optional>
 
 #include "collision.hpp"
-#include "csv_header.hpp"
 #include "damper.hpp"
 #include "measurement.hpp"
 #include "merge.hpp"
@@ -487,24 +486,9 @@ namespace {
 // The empty enclosure (M) and the primary-mass-corrected (M + m_p) oscillators, exact.
 int sdof_model(const CommonOptions& o, const Scene& s, const std::vector<double>& f) {
   OutputFolder out(o.out, {"model.csv", "model.json"});
-  const double grains = static_cast<double>(s.grains.count) * s.grain_mass();
-  nlohmann::json rows = nlohmann::json::array();
-  std::string csv = csv_header({"f", "ratio_empty", "z_amp_empty", "ratio_mass_corrected", "z_amp_mass_corrected"});
-  for (const double x : f) {
-    const double empty = sdof_amplitude_ratio(s.enclosure.mass, s.enclosure.spring, s.enclosure.dashpot, x);
-    const double corrected = sdof_amplitude_ratio(s.enclosure.mass + grains, s.enclosure.spring, s.enclosure.dashpot, x);
-    rows.push_back({{"f", x}, {"ratio_empty", empty}, {"z_amp_empty", empty * s.drive.amplitude},
-                    {"ratio_mass_corrected", corrected}, {"z_amp_mass_corrected", corrected * s.drive.amplitude}});
-    char line[160];
-    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g\n", x, empty, empty * s.drive.amplitude,
-                  corrected, corrected * s.drive.amplitude);
-    csv += line;
-  }
-  const nlohmann::json document{{"meta", meta(o, s)},
-                                {"natural_frequency_empty", sdof_natural_frequency(s.enclosure.mass, s.enclosure.spring)},
-                                {"natural_frequency_mass_corrected",
-                                 sdof_natural_frequency(s.enclosure.mass + grains, s.enclosure.spring)},
-                                {"points", rows}};
+  nlohmann::json document = sdof_json(s, f);
+  document["meta"] = meta(o, s);
+  const std::string csv = sdof_csv(document);
   out.write({{"model.csv", csv}, {"model.json", document.dump(2) + "\n"}});
   if (o.json) std::cout << document.dump(2) << "\n";
   else std::cout << csv;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "csv_header.hpp"
+#include "sdof.hpp"
 
 namespace pdem::damper {
 
@@ -36,6 +37,33 @@ std::string model_points_csv(const std::vector<ZeroRestitutionPoint>& points) {
     s << line;
   }
   return s.str();
+}
+
+nlohmann::json sdof_json(const Scene& s, const std::vector<double>& frequencies) {
+  const double grains = static_cast<double>(s.grains.count) * s.grain_mass();
+  nlohmann::json rows = nlohmann::json::array();
+  for (const double f : frequencies) {
+    const double empty = sdof_amplitude_ratio(s.enclosure.mass, s.enclosure.spring, s.enclosure.dashpot, f);
+    const double corrected = sdof_amplitude_ratio(s.enclosure.mass + grains, s.enclosure.spring, s.enclosure.dashpot, f);
+    rows.push_back({{"f", f}, {"ratio_empty", empty}, {"z_amp_empty", empty * s.drive.amplitude},
+                    {"ratio_mass_corrected", corrected}, {"z_amp_mass_corrected", corrected * s.drive.amplitude}});
+  }
+  return {{"natural_frequency_empty", sdof_natural_frequency(s.enclosure.mass, s.enclosure.spring)},
+          {"natural_frequency_mass_corrected", sdof_natural_frequency(s.enclosure.mass + grains, s.enclosure.spring)},
+          {"points", rows}};
+}
+
+std::string sdof_csv(const nlohmann::json& sdof) {
+  const char* fields[5] = {"f", "ratio_empty", "z_amp_empty", "ratio_mass_corrected", "z_amp_mass_corrected"};
+  std::string csv = csv_header({fields[0], fields[1], fields[2], fields[3], fields[4]});
+  for (const nlohmann::json& p : sdof.at("points")) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g\n", p.at(fields[0]).get<double>(),
+                  p.at(fields[1]).get<double>(), p.at(fields[2]).get<double>(), p.at(fields[3]).get<double>(),
+                  p.at(fields[4]).get<double>());
+    csv += line;
+  }
+  return csv;
 }
 
 }  // namespace pdem::damper

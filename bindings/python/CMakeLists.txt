@@ -1,0 +1,21 @@
+# `import pdem` (pdem_module.cpp), built where pybind11 and NumPy are found
+# for the Python of FindPython3 (scripts/setup.sh installs Debian's; the top
+# CMakeLists.txt prefers /usr/bin/python3, whose packages they are).
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 CONFIG QUIET)
+if(NOT Python3_FOUND OR NOT Python3_NumPy_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "pdem: the Python module is not built (needs pybind11, NumPy and Python's headers: "
+    "scripts/setup.sh installs them)")
+  return()
+endif()
+# NO_EXTRAS: no link-time optimisation, whose serial link the CI machine would pay for nothing measured.
+pybind11_add_module(pdem_python MODULE NO_EXTRAS pdem_module.cpp)
+set_target_properties(pdem_python PROPERTIES OUTPUT_NAME pdem)
+target_link_libraries(pdem_python PRIVATE pdem::damper)
+target_compile_definitions(pdem_python PRIVATE PDEM_VERSION="${PROJECT_VERSION}")
+target_compile_options(pdem_python PRIVATE ${PDEM_WARNINGS})
+set(PDEM_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+  CACHE STRING "Where `import pdem` is installed, relative to the prefix")
+install(TARGETS pdem_python LIBRARY DESTINATION ${PDEM_PYTHON_INSTALL_DIR})
+set(PDEM_PYTHON_MODULE_DIR $<TARGET_FILE_DIR:pdem_python> PARENT_SCOPE)
+set(PDEM_PYTHON_BUILT ON PARENT_SCOPE)

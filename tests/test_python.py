@@ -1,0 +1,151 @@
+"""`import pdem` (bindings/python): the System's arrays and physics, its
+refusals, and the driver's functions against the exact models.
+
+Run by ctest with the built module on PYTHONPATH; argument: the scenes folder.
+"""
+import math
+import sys
+import unittest
+
+import numpy as np
+
+import pdem
+
+SCENES = sys.argv.pop(1) if len(sys.argv) > 1 else "scenes"
+
+
+def head_on(gamma_n, gamma_t=0.0):
+    """Two grains 0.2 mm apart closing at 1 m/s along z, inside a 5 cm box without gravity."""
+    system = pdem.System(walls=pdem.box_walls(0.05, 0.05, 0.05), gravity=0.0,
+                         contact={"gamma_n": gamma_n, "gamma_t": gamma_t})
+    system.add_particles(np.array([[0.025, 0.025, 0.0281], [0.025, 0.025, 0.0219]]), np.full(2, 0.003),
+                         np.full(2, 9.08e-4), velocities=np.array([[0, 0, -0.5], [0, 0, 0.5]]))
+    system.reset_ledger()
+    return system
+
+
+class SystemPhysics(unittest.TestCase):
+    def test_an_elastic_collision_rebounds_at_its_approach_speed(self):
+        s = head_on(0.0)
+        s.run(1e-7, 10000)
+        v = s.velocities
+        self.assertAlmostEqual(v[0, 2] - v[1, 2], 1.0, delta=1e-6)
+        self.assertLess(abs(s.ledger()["residual"]), 1e-9)
+
+    def test_a_damped_collision_loses_what_the_collisional_account_holds(self):
+        s = head_on(3660.0)
+        kinetic_in = 0.5 * 9.08e-4 * 0.25 * 2
+        s.run(1e-7, 10000)
+        ledger = s.ledger()
+        rebound = s.velocities[0, 2] - s.velocities[1, 2]
+        self.assertTrue(0.5 < rebound < 1.0, rebound)
+        lost = kinetic_in - ledger["kinetic_translational"]
+        self.assertAlmostEqual(lost, ledger["collision_grain"], delta=1e-4 * lost)
+
+    def test_contact_forces_add_up_to_the_grains_forces(self):
+        # 64 grains on a lattice closer than their diameter: every neighbour touches.
+        s = pdem.System(walls=pdem.box_walls(0.05, 0.05, 0.05), gravity=0.0)
+        g = np.arange(4) * 0.00598 + 0.01
+        x = np.array([[a, b, c] for a in g for b in g for c in g])
+        rng = np.random.default_rng(3)
+        s.add_particles(x, np.full(len(x), 0.003), np.full(len(x), 9.08e-4),
+                        velocities=rng.normal(0, 0.1, x.shape), angular_velocities=rng.normal(0, 50, x.shape))
+        c = s.contacts()
+        self.assertGreater(len(c["particle"]), 100)
+        total = np.zeros_like(x)
+        pair = c["normal_force"][:, None] * c["normal"] + c["tangential_force"]
+        np.add.at(total, c["particle"], pair)
+        grains = c["other"] >= 0
+        np.add.at(total, c["other"][grains], -pair[grains])
+        f = s.forces()
+        self.assertLess(np.abs(total - f).max(), 1e-12 * np.abs(f).max())
+        rates = s.dissipation_rates()
+        self.assertAlmostEqual(rates["collision_grain"].sum(), c["collision_power"][grains].sum(),
+                               delta=1e-12 * abs(c["collision_power"]).sum())
+        self.assertGreaterEqual(c["friction_power"].min(), 0.0)
+
+    def test_setting_positions_within_the_skin_keeps_the_neighbour_list(self):
+        s = head_on(3660.0)
+        s.evaluate_forces()
+        builds = s.neighbor_list_builds
+        x = s.positions
+        x[:, 0] += 1e-5
+        x[0, 1] += 2e-5
+        s.positions = x
+        s.evaluate_forces()
+        self.assertEqual(s.neighbor_list_builds, builds)
+        np.testing.assert_array_equal(s.positions, x)
+        x[0, 1] += 0.002  # beyond the skin
+        s.positions = x
+        s.evaluate_forces()
+        self.assertEqual(s.neighbor_list_builds, builds + 1)
+
+
+class SystemRefusals(unittest.TestCase):
+    def test_bad_input_raises_and_changes_nothing(self):
+        s = head_on(3660.0)
+        before = s.positions
+        with self.assertRaisesRegex(ValueError, r"positions must have shape \(2, 3\) \(got \(3, 3\)\)"):
+            s.positions = np.zeros((3, 3))
+        bad = before.copy()
+        bad[1, 2] = -1.0
+        with self.assertRaisesRegex(ValueError, "set_positions: grain 1"):
+            s.positions = bad
+        np.testing.assert_array_equal(s.positions, before)
+        with self.assertRaisesRegex(ValueError, "time step dt must be finite"):
+            s.run(1.0, 1)
+        with self.assertRaisesRegex(TypeError, "unexpected setting 'gravty'"):
+            pdem.System(gravty=1.0)
+        with self.assertRaisesRegex(ValueError, r"contact.mu must be finite and in \[0, inf\)"):
+            pdem.System(contact={"mu": -1.0})
+
+    def test_an_unstable_step_raises_and_the_system_stays_stopped(self):
+        s = pdem.System(walls=pdem.box_walls(0.05, 0.05, 0.05), gravity=0.0)
+        s.add_particles(np.array([[0.02, 0.025, 0.025], [0.0262, 0.025, 0.025]]), np.full(2, 0.003),
+                        np.full(2, 9.08e-4), velocities=np.array([[80.0, 0, 0], [-80.0, 0, 0]]))
+        dt = s.max_time_step()
+        with self.assertRaisesRegex(pdem.UnstableError, "overlap of grain"):
+            s.run(dt, 2000)
+        with self.assertRaises(pdem.UnstableError):
+            s.run(dt, 1)
+
+
+class DriverFunctions(unittest.TestCase):
+    empty = SCENES + "/paper-empty.toml"
+
+    def test_sdof_is_the_exact_oscillator(self):
+        r = pdem.model("sdof", [10.0, 15.0, 20.0], scene=self.empty)
+        enclosure = r["meta"]["scene_resolved"]["enclosure"]
+        m, k, c = enclosure["mass"], enclosure["spring"], enclosure["dashpot"]
+        self.assertAlmostEqual(r["natural_frequency_empty"], math.sqrt(k / m) / (2 * math.pi), places=12)
+        for f, ratio in zip(r["columns"]["f"], r["columns"]["ratio_empty"]):
+            w = 2 * math.pi * f  # base excitation: |X / Y| = |k + i w c| / |k - m w^2 + i w c|
+            self.assertAlmostEqual(ratio, abs(complex(k, w * c)) / abs(complex(k - m * w * w, w * c)), places=10)
+
+    def test_run_and_sweep_of_the_empty_enclosure_follow_the_oscillator(self):
+        exact = pdem.model("sdof", [14.0, 15.0], scene=self.empty)["columns"]["z_amp_empty"]
+        point = pdem.run(scene=self.empty, frequency=15.0)["point"]
+        self.assertAlmostEqual(point["z_amp"], exact[1], delta=1e-3 * exact[1])
+        sweep = pdem.sweep(scene=self.empty, frequencies=[14.0, 15.0], threads=2)
+        np.testing.assert_allclose(sweep["columns"]["f"], [14.0, 15.0])
+        np.testing.assert_allclose(sweep["columns"]["z_amp"], exact, rtol=1e-3)
+        self.assertEqual(len(sweep["points"]), 2)
+
+    def test_the_zero_restitution_model_closes_its_energy_balance(self):
+        r = pdem.model("zero-restitution", [15.0], clearance=0.03, cycles=200)
+        p = r["points"][0]
+        self.assertEqual(r["meta"]["clearance"], 0.03)
+        self.assertLess(abs(p["energy_residual"]), 1e-9 * p["W_base"])
+        self.assertGreater(p["E_imp"], 0.0)
+
+    def test_bad_driver_input_raises(self):
+        with self.assertRaisesRegex(ValueError, "frequency must be in"):
+            pdem.run(scene=self.empty, frequency=-1.0)
+        with self.assertRaisesRegex(ValueError, "model must be 'sdof' or 'zero-restitution'"):
+            pdem.model("sdf", [15.0])
+        with self.assertRaises(ValueError):
+            pdem.run(scene=self.empty, overrides=["drive.amplitude=-1"])
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
