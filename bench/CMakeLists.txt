@@ -15,3 +15,7 @@ target_link_libraries(bench_list_layouts PRIVATE pdem::damper benchmark::benchma
 target_include_directories(bench_list_layouts PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
 target_compile_options(bench_list_layouts PRIVATE ${PDEM_WARNINGS})
 set_source_files_properties(list_layouts_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512dq;-mfma;${PDEM_INTRINSICS_WARNINGS}")
+
+add_executable(bench_state_arrays bench_state_arrays.cpp)
+target_link_libraries(bench_state_arrays PRIVATE pdem::kernel benchmark::benchmark)
+target_compile_options(bench_state_arrays PRIVATE ${PDEM_WARNINGS})

@@ -11,32 +11,18 @@
 #include <random>
 #include <string>
 
+#include "lattice_bed.hpp"
 #include "pdem/instruction_set.hpp"
 #include "pdem/neighbor_list.hpp"
 #include "pdem/system.hpp"
 
 namespace {
 
-constexpr double diameter = 0.006, pitch = 0.999 * diameter;
-
-std::int64_t lattice_side(std::int64_t count) {
-  return static_cast<std::int64_t>(std::ceil(std::cbrt(static_cast<double>(count))));
-}
-
-// Site k of a simple cubic lattice of `side` sites a side and the given
-// spacing, displaced by up to `jitter` along each axis.
-pdem::Vec3<double> lattice_site(std::int64_t k, std::int64_t side, double spacing, double jitter,
-                                std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> offset(-jitter, jitter);
-  return {(static_cast<double>(k % side) + 0.5) * spacing + offset(rng),
-          (static_cast<double>((k / side) % side) + 0.5) * spacing + offset(rng),
-          (static_cast<double>(k / (side * side)) + 0.5) * spacing + offset(rng)};
-}
-
-pdem::BoxGeometry lattice_box(std::int64_t side, double spacing) {
-  const double length = static_cast<double>(side) * spacing + 0.001 * diameter;
-  return {length, length, length};
-}
+using pdem::bench::diameter;
+using pdem::bench::lattice_box;
+using pdem::bench::lattice_side;
+using pdem::bench::lattice_site;
+using pdem::bench::pitch;
 
 void bed_step(benchmark::State& state) {
   const std::int64_t count = state.range(0);

@@ -19,6 +19,7 @@ struct pdem_config {
 struct pdem_system {
   explicit pdem_system(const pdem::SystemConfig& config) : system(config) {}
   pdem::System system;
+  std::vector<pdem::Contact> contacts;  // pdem_get_contacts' scratch, its room kept between calls
 };
 
 namespace {
@@ -323,7 +324,8 @@ int pdem_get_contacts(pdem_system* system, int64_t capacity, int64_t* count, int
                       double* collision_power, double* friction_power) {
   return guarded("pdem_get_contacts", [&] {
     require_pointer(system, "system"), require_pointer(count, "count");
-    const std::vector<pdem::Contact> contacts = system->system.contacts();
+    std::vector<pdem::Contact>& contacts = system->contacts;
+    system->system.contacts(contacts);
     const auto found = static_cast<int64_t>(contacts.size());
     if (capacity != 0 && capacity < found)
       throw pdem::Error(pdem::ErrorKind::invalid_argument,

@@ -102,10 +102,12 @@ namespace {
 // Checks every grain's would-be state with validate_particle before anything
 // is written; a refusal names the call and the grain.
 template <class Changed>
-void validate_all(const char* what, const System& system, const std::vector<std::int32_t>& slot_of_id,
+void validate_all(const char* what, const ParticleArrays& p, const std::vector<std::int32_t>& slot_of_id,
                   const SystemConfig& config, const WallNow* walls, Changed&& changed) {
   for (std::size_t k = 0; k < slot_of_id.size(); ++k) {
-    ParticleState state = system.particle(static_cast<std::int32_t>(k));
+    const std::int32_t s = slot_of_id[k];
+    ParticleState state{{p.x[s], p.y[s], p.z[s]}, {p.vx[s], p.vy[s], p.vz[s]}, {p.wx[s], p.wy[s], p.wz[s]},
+                        p.radius[s], p.mass[s], 1.0 / p.inv_inertia[s]};
     changed(k, state);
     try {
       validate_particle(state, config, walls);
@@ -119,7 +121,7 @@ void validate_all(const char* what, const System& system, const std::vector<std:
 
 void System::set_positions(std::span<const double> xyz) {
   check_length("set_positions", xyz.size(), 3);
-  validate_all("set_positions", *this, slot_of_id_, config_, walls_now_.data(),
+  validate_all("set_positions", particles_, slot_of_id_, config_, walls_now_.data(),
                [&](std::size_t k, ParticleState& s) { s.position = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; });
   ParticleArrays& p = particles_;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
@@ -134,9 +136,20 @@ void System::set_positions(std::span<const double> xyz) {
   if (neighbors_current_) neighbors_current_ = holds_for_skin(drift_bound(0.0, true).largest_squared);
 }
 
+namespace {
+
+bool all_finite(std::span<const double> values) {
+  bool finite = true;
+  for (const double v : values) finite = finite && std::isfinite(v);
+  return finite;
+}
+
+}  // namespace
+
 void System::set_velocities(std::span<const double> xyz) {
   check_length("set_velocities", xyz.size(), 3);
-  validate_all("set_velocities", *this, slot_of_id_, config_, walls_now_.data(),
+  // Any finite velocity is allowed: the check runs only to name a grain that is not.
+  if (!all_finite(xyz)) validate_all("set_velocities", particles_, slot_of_id_, config_, walls_now_.data(),
                [&](std::size_t k, ParticleState& s) { s.velocity = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; });
   ParticleArrays& p = particles_;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
@@ -149,7 +162,7 @@ void System::set_velocities(std::span<const double> xyz) {
 
 void System::set_angular_velocities(std::span<const double> xyz) {
   check_length("set_angular_velocities", xyz.size(), 3);
-  validate_all("set_angular_velocities", *this, slot_of_id_, config_, walls_now_.data(),
+  if (!all_finite(xyz)) validate_all("set_angular_velocities", particles_, slot_of_id_, config_, walls_now_.data(),
                [&](std::size_t k, ParticleState& s) {
                  s.angular_velocity = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]};
                });
@@ -163,7 +176,7 @@ void System::set_angular_velocities(std::span<const double> xyz) {
 
 void System::set_radii(std::span<const double> radii) {
   check_length("set_radii", radii.size(), 1);
-  validate_all("set_radii", *this, slot_of_id_, config_, walls_now_.data(),
+  validate_all("set_radii", particles_, slot_of_id_, config_, walls_now_.data(),
                [&](std::size_t k, ParticleState& s) { s.radius = radii[k]; });
   ParticleArrays& p = particles_;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) p.radius[slot_of_id_[k]] = radii[k];
@@ -174,7 +187,7 @@ void System::set_radii(std::span<const double> radii) {
 void System::set_masses(std::span<const double> masses, std::span<const double> inertias) {
   check_length("set_masses", masses.size(), 1);
   if (!inertias.empty()) check_length("set_masses (inertias)", inertias.size(), 1);
-  validate_all("set_masses", *this, slot_of_id_, config_, walls_now_.data(), [&](std::size_t k, ParticleState& s) {
+  validate_all("set_masses", particles_, slot_of_id_, config_, walls_now_.data(), [&](std::size_t k, ParticleState& s) {
     s.mass = masses[k];
     s.inertia = inertias.empty() ? 0.0 : inertias[k];
   });

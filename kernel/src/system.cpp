@@ -484,13 +484,20 @@ void System::reset_ledger() {
 }
 
 std::vector<Contact> System::contacts() {
-  refresh_forces();
-  return reporting_allocation_failures("contacts", [&] { return touching_pairs(); });
+  std::vector<Contact> found;
+  contacts(found);
+  return found;
 }
 
-std::vector<Contact> System::touching_pairs() const {
+void System::contacts(std::vector<Contact>& found) {
+  refresh_forces();
+  reporting_allocation_failures("contacts", [&] { touching_pairs(found); });
+}
+
+void System::touching_pairs(std::vector<Contact>& found) const {
   const ParticleArrays& p = particles_;
-  std::vector<Contact> found;
+  found.clear();
+  found.reserve(neighbors_.pair_count() / 2);  // each listed pair once: at most this many grain contacts
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::int32_t k = 0; k < neighbors_.neighbor_count(i); ++k) {
       const std::int32_t j = neighbors_.neighbor(i, k);
@@ -510,7 +517,6 @@ std::vector<Contact> System::touching_pairs() const {
       describe_contact(i, -1 - static_cast<std::int32_t>(w), found.back());
     }
   }
-  return found;
 }
 
 std::size_t System::memory_bytes() const {

@@ -118,7 +118,32 @@ void validate_frame(std::string_view name, const WallFrame& frame) {
   require_finite_vector(std::string(name) + " velocity", frame.velocity);
 }
 
+namespace {
+
+// validate_particle's conditions, tested without building a message: the
+// whole-array setters check every grain, and a message's strings cost ten
+// times the test.
+bool particle_acceptable(const ParticleState& p, const SystemConfig& c, const WallNow* walls) {
+  const auto finite = [](const Vec3<double>& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  if (!(std::isfinite(p.radius) && p.radius > 0.0 && std::isfinite(p.mass) && p.mass > 0.0 &&
+        std::isfinite(p.inertia) && p.inertia >= 0.0 && finite(p.position) && finite(p.velocity) &&
+        finite(p.angular_velocity)))
+    return false;
+  for (std::size_t w = 0; w < c.walls.size(); ++w) {
+    const WallNow& wall = walls[w];
+    const double distance = wall.normal[0] * p.position.x + wall.normal[1] * p.position.y +
+                            wall.normal[2] * p.position.z - wall.offset;
+    if (!(distance >= 0.0) || p.radius - distance > c.max_overlap_fraction * p.radius) return false;
+  }
+  for (int k = 0; k < 3; ++k)
+    if (c.periodic[k].periodic() && !(p.radius <= c.periodic[k].length / (6.0 * (1.0 + c.skin_fraction)))) return false;
+  return true;
+}
+
+}  // namespace
+
 void validate_particle(const ParticleState& p, const SystemConfig& c, const WallNow* walls) {
+  if (particle_acceptable(p, c, walls)) return;
   require_in_range("particle radius", p.radius, 0.0, infinity, true);
   require_in_range("particle mass", p.mass, 0.0, infinity, true);
   require_in_range("particle inertia", p.inertia, 0.0, infinity);

@@ -198,6 +198,10 @@ class System {
   // Contacts present at the latest force evaluation, found through the
   // neighbour list: each pair once, with its forces and dissipation rates.
   std::vector<Contact> contacts();
+  // The same into `found`, whose room is reused: a host that asks every
+  // step then allocates nothing (a fresh vector of a large bed's contacts
+  // costs more in page faults than finding them).
+  void contacts(std::vector<Contact>& found);
   // Contact force and torque on a grain at the latest force evaluation.
   Vec3<double> contact_force(std::int32_t id);
   Vec3<double> contact_torque(std::int32_t id);
@@ -229,7 +233,7 @@ class System {
   void update_limits();  // after a grain changed: skin, time-step check, lists and forces
   void refresh_forces();  // evaluates forces at the current state if anything changed since
   void rebuild_neighbors();
-  std::vector<Contact> touching_pairs() const;  // contacts() at forces already current
+  void touching_pairs(std::vector<Contact>& found) const;  // contacts() at forces already current
   // The contact law's view of a contact, filling in `contact`'s forces and
   // powers (slots i and j; j < 0: wall -1 - j), at the velocities the latest evaluation used.
   void describe_contact(std::size_t i, std::int32_t j, Contact& contact) const;
