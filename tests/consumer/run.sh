@@ -5,6 +5,7 @@
 #     Eigen maps of the whole-array state, pdem::damper on an installed
 #     scene), with the same compiler (OpenMP runtimes differ between compilers);
 #   - the installed pdem, plotting a short run with its installed scripts;
+#   - the C example of docs/library.md and the README's Python example;
 #   - C: tests/consumer/collision.c with the system's cc and pkg-config;
 #   - Fortran: the installed module source and collision.f90 with gfortran;
 # and checks that libpdem.so exports pdem.h's functions only.
@@ -43,6 +44,17 @@ cc -std=c99 -Wall -Wextra -pedantic -Werror "$source_dir/collision.c" $(pkg-conf
   -o "$work/c_collision"
 LD_LIBRARY_PATH=$libdir "$work/c_collision"
 
+# The C example of docs/library.md and the Python example of the README, as written there.
+awk '/^```c$/{on=1; next} /^```$/{on=0} on' "$source_dir/../../docs/library.md" >"$work/guide.c"
+cc -std=c99 -Wall -Werror "$work/guide.c" $(pkg-config --cflags --libs pdem) -o "$work/guide"
+LD_LIBRARY_PATH=$libdir "$work/guide" | grep '^rebound 0\.85' >/dev/null || { echo "docs/library.md's C example failed"; exit 1; }
+python_dir=$(find "$prefix" -name 'pdem.cpython-*.so' -printf '%h' -quit)
+if [ -n "$python_dir" ]; then
+  awk '/^```python$/{on=1; next} /^```$/{on=0} on' "$source_dir/../../README.md" >"$work/example.py"
+  (cd "$source_dir/../.." && PYTHONPATH=$python_dir /usr/bin/python3 "$work/example.py") | grep '^restitution 0\.85' >/dev/null ||
+    { echo "the README's Python example failed against the installed module"; exit 1; }
+fi
+
 (cd "$work" && gfortran -std=f2008 -Wall -Werror "$prefix/share/pdem/fortran/pdem.f90" "$source_dir/collision.f90" \
   $(pkg-config --libs pdem) -o "$work/fortran_collision")
 LD_LIBRARY_PATH=$libdir "$work/fortran_collision"
@@ -56,4 +68,4 @@ if [ -n "$others" ]; then
 fi
 soname=$(readelf -d "$libdir/libpdem.so" | sed -n 's/.*(SONAME).*\[\(.*\)\]/\1/p')
 [ "$soname" = "libpdem.so.0.1" ] || { echo "unexpected SONAME '$soname'"; exit 1; }
-echo "6 passed, 0 failed"
+echo "8 passed, 0 failed"
