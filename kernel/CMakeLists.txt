@@ -26,7 +26,7 @@ if(PDEM_NATIVE)
   target_compile_options(pdem_kernel PRIVATE -march=native)
 endif()
 
-# The C interface (include/pdem.h): a shared library, libpdem.so, whose only
+# The C interface (include/pdem/pdem.h): a shared library, libpdem.so, whose only
 # visible symbols are the pdem_* functions (the kernel inside it is hidden).
 add_library(pdem_c SHARED src/c_api.cpp)
 add_library(pdem::c ALIAS pdem_c)
@@ -46,4 +46,3 @@ install(TARGETS pdem_kernel pdem_c EXPORT pdemTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/pdem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES include/pdem.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

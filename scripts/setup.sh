@@ -16,7 +16,7 @@ packages=(
   libtomlplusplus-dev
   nlohmann-json3-dev
   python3-matplotlib
-  # the Python module (bindings/python)
+  # the Python module (python)
   pybind11-dev python3-dev python3-numpy
   python3-scipy
   # scripts/test's sanitizer and fuzz stages: clang++, its sanitizer and

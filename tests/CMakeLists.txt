@@ -73,7 +73,7 @@ if(PDEM_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-# `import pdem` (bindings/python), where it is built.
+# `import pdem` (python), where it is built.
 if(PDEM_PYTHON_BUILT)
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py
     ${PROJECT_SOURCE_DIR}/scenes)

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "pdem.h"
+#include "pdem/pdem.h"
 #include "pdem/system.hpp"
 
 namespace {

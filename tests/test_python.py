@@ -1,4 +1,4 @@
-"""`import pdem` (bindings/python): the System's arrays and physics, its
+"""`import pdem` (python): the System's arrays and physics, its
 refusals, and the driver's functions against the exact models.
 
 Run by ctest with the built module on PYTHONPATH; argument: the scenes folder.

@@ -8,7 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include <pdem.h>
+#include <pdem/pdem.h>
 
 #define CHECK(call)                                                         \
   do {                                                                      \

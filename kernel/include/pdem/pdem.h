@@ -1,5 +1,5 @@
 /* pdem's C interface: the kernel (pdem/system.hpp) behind opaque handles,
- * for C, Fortran (bindings/fortran/pdem.f90) and any language with a C
+ * for C, Fortran (fortran/pdem.f90) and any language with a C
  * foreign-function interface. Link with -lpdem (pkg-config pdem).
  *
  * Every function that can fail returns a status, PDEM_OK (0) on success,
