@@ -31,6 +31,8 @@ pdem_test(test_portable_random)
 pdem_test(test_check)
 pdem_test(test_state_file)
 pdem_test(test_state_arrays)
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_link_libraries(test_state_arrays PRIVATE Eigen3::Eigen)  # pdem/eigen.hpp
 # The C interface, through the shared library as a C host links it.
 pdem_test(test_c_api)
 target_link_libraries(test_c_api PRIVATE pdem::c)

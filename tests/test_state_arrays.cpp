@@ -1,11 +1,12 @@
 // The whole-array state and results in id order (System::get_positions and
-// the rest), the contacts' forces and dissipation rates, and a host that
-// integrates the grains itself with pdem's forces.
+// the rest, and their Eigen forms), the contacts' forces and dissipation
+// rates, and a host that integrates the grains itself with pdem's forces.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
+#include "pdem/eigen.hpp"
 #include "pdem/instruction_set.hpp"
 #include "pdem/system.hpp"
 #include "random_grains.hpp"
@@ -33,12 +34,12 @@ void fill_and_shake(pdem::System& system) {
   pdem::testing::shake(system, 500, 2e-7, 0.002, 40);
 }
 
-std::vector<double> positions(pdem::System& s) {
+std::vector<double> positions_of(pdem::System& s) {
   std::vector<double> a(3 * s.size());
   s.get_positions(a);
   return a;
 }
-std::vector<double> forces(pdem::System& s) {
+std::vector<double> forces_of(pdem::System& s) {
   std::vector<double> a(3 * s.size());
   s.get_forces(a);
   return a;
@@ -75,6 +76,29 @@ TEST_P(StateArrays, GetReturnsEachGrainInIdOrder) {
   }
 }
 
+// pdem/eigen.hpp: the same arrays as Eigen matrices, contiguous or not.
+TEST(EigenArrays, ReadAndWriteRowsInIdOrder) {
+  pdem::System system(dense_box(InstructionSet::automatic));
+  fill_and_shake(system);
+  const std::size_t n = system.size();
+  const pdem::Rows3 x = pdem::positions(system);
+  EXPECT_EQ(std::vector<double>(x.data(), x.data() + x.size()), positions_of(system));
+  // Velocities from columns 2..4 of a wider matrix (rows not contiguous), and back into another such block.
+  Eigen::MatrixXd wide = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), 6);
+  wide.middleCols(2, 3) = 0.5 * pdem::velocities(system);
+  pdem::set_velocities(system, wide.middleCols(2, 3));
+  Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor> out =
+      Eigen::Matrix<double, Eigen::Dynamic, 6, Eigen::RowMajor>::Zero(static_cast<Eigen::Index>(n), 6);
+  pdem::get_velocities(system, out.middleCols(1, 3));
+  EXPECT_EQ(out.middleCols(1, 3), wide.middleCols(2, 3));
+  EXPECT_EQ(system.particle(7).velocity.y, wide(7, 3));
+  EXPECT_EQ(pdem::radii(system)(3), system.particle(3).radius);
+  EXPECT_EQ(pdem::masses(system)(3), system.particle(3).mass);
+  EXPECT_EQ(pdem::forces(system)(5, 2), system.contact_force(5).z);
+  pdem::Rows3 short_rows(static_cast<Eigen::Index>(n - 1), 3);
+  EXPECT_THROW(pdem::get_positions(system, short_rows), pdem::Error);
+}
+
 // Forces at positions set in bulk equal those of a System built from
 // scratch at the same state: with the list kept (small moves) and rebuilt.
 TEST_P(StateArrays, SetPositionsKeepsTheListWithinTheSkinAndGivesTheForcesOfThatState) {
@@ -84,7 +108,7 @@ TEST_P(StateArrays, SetPositionsKeepsTheListWithinTheSkinAndGivesTheForcesOfThat
   const double half_skin = 0.5 * system.config().skin_fraction * 2.0 * 0.0025;
   for (const bool rebuild : {false, true}) {
     const std::size_t builds = system.neighbor_list_builds();
-    std::vector<double> x = positions(system);
+    std::vector<double> x = positions_of(system);
     if (!rebuild) {  // each grain by 2 % of the half skin, alternately forwards and back along an axis
       for (std::size_t k = 0; k < system.size(); ++k) x[3 * k + k % 3] += (k % 2 ? 1.0 : -1.0) * 0.02 * half_skin;
     } else {  // the upper grains lifted by 2.5 half skins: 1.25 from the common translation
@@ -92,14 +116,14 @@ TEST_P(StateArrays, SetPositionsKeepsTheListWithinTheSkinAndGivesTheForcesOfThat
         if (x[3 * k + 2] > 0.012) x[3 * k + 2] += 2.5 * half_skin;
     }
     system.set_positions(x);
-    const std::vector<double> f = forces(system);
+    const std::vector<double> f = forces_of(system);
     EXPECT_EQ(system.neighbor_list_builds(), builds + (rebuild ? 1u : 0u));
 
     pdem::SystemConfig config = dense_box(GetParam());
     pdem::System fresh(config);
     fresh.set_wall_frame(system.wall_frame());
     for (pdem::ParticleState p : pdem::testing::grain_states(system)) fresh.add_particle(p);
-    const std::vector<double> expected = forces(fresh);
+    const std::vector<double> expected = forces_of(fresh);
     double scale = 0.0;
     for (std::size_t k = 0; k < system.size(); ++k) scale = std::max(scale, norm(row(expected, k)));
     ASSERT_GT(scale, 0.0);
@@ -112,7 +136,7 @@ TEST_P(StateArrays, SetPositionsKeepsTheListWithinTheSkinAndGivesTheForcesOfThat
 TEST_P(StateArrays, ARefusedSetChangesNothing) {
   pdem::System system(dense_box(GetParam()));
   fill_and_shake(system);
-  const std::vector<double> before = positions(system), f_before = forces(system);
+  const std::vector<double> before = positions_of(system), f_before = forces_of(system);
   std::vector<double> x = before;
   x[3 * 7 + 2] = -0.001;  // grain 7 below the floor
   try {
@@ -131,8 +155,8 @@ TEST_P(StateArrays, ARefusedSetChangesNothing) {
   std::vector<double> radii(system.size(), 0.0025);
   radii[5] = std::nan("");
   EXPECT_THROW(system.set_radii(radii), pdem::Error);
-  EXPECT_EQ(positions(system), before);
-  EXPECT_EQ(forces(system), f_before);
+  EXPECT_EQ(positions_of(system), before);
+  EXPECT_EQ(forces_of(system), f_before);
   system.step(2e-7);  // and it still steps
 }
 
@@ -252,7 +276,7 @@ TEST(HostIntegration, FollowsPdemsOwnSteps) {
   for (pdem::ParticleState p : pdem::testing::grain_states(own)) host.add_particle(p);
   const std::size_t n = own.size();
   const double dt = 2e-7, g = config.gravity;
-  std::vector<double> x = positions(host), v(3 * n), inv_mass(n), f = forces(host);
+  std::vector<double> x = positions_of(host), v(3 * n), inv_mass(n), f = forces_of(host);
   host.get_velocities(v), host.get_masses(inv_mass);
   for (double& m : inv_mass) m = 1.0 / m;
   // pdem's own expressions (scalar_kernels.cpp), so that the two agree to the last bit where their sums do.
@@ -265,11 +289,11 @@ TEST(HostIntegration, FollowsPdemsOwnSteps) {
         v[3 * k + c] += dt * a;  // predicted; corrected below with the new forces
       }
     host.set_positions(x), host.set_velocities(v);
-    const std::vector<double> f_new = forces(host);
+    const std::vector<double> f_new = forces_of(host);
     for (std::size_t k = 0; k < 3 * n; ++k) v[k] = v[k] + (0.5 * dt * inv_mass[k / 3]) * (f_new[k] - f[k]);
     f = f_new;
   }
-  const std::vector<double> x_own = positions(own);
+  const std::vector<double> x_own = positions_of(own);
   double worst = 0.0;
   for (std::size_t k = 0; k < 3 * n; ++k) worst = std::max(worst, std::fabs(x[k] - x_own[k]));
   EXPECT_LT(worst, 1e-12);  // m, against grains of 2.5 mm

@@ -3,14 +3,12 @@
 // (restitution 1 to 1e-6) and the ledger must close; the whole-array state
 // must read into and write from Eigen's N x 3 row-major maps; a bad mass
 // must be refused with a pdem::Error. Exit code 0 on success.
+#include <pdem/eigen.hpp>
 #include <pdem/error.hpp>
 #include <pdem/system.hpp>
 
-#include <Eigen/Core>
 #include <cmath>
 #include <cstdio>
-
-using Rows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 int main() {
   pdem::SystemConfig config;
@@ -24,13 +22,11 @@ int main() {
   system.add_particle(a);
   system.add_particle(b);
   // The velocities from an Eigen array, in id order.
-  Rows velocities(2, 3);
+  pdem::Rows3 velocities(2, 3);
   velocities << 0.0, 0.0, -0.5, 0.0, 0.0, 0.5;
-  system.set_velocities({velocities.data(), static_cast<std::size_t>(velocities.size())});
+  pdem::set_velocities(system, velocities);
   for (int k = 0; k < 2000; ++k) system.step(1e-7);
-  Rows v(system.size(), 3), x(system.size(), 3);
-  system.get_velocities({v.data(), static_cast<std::size_t>(v.size())});
-  system.get_positions({x.data(), static_cast<std::size_t>(x.size())});
+  const pdem::Rows3 v = pdem::velocities(system), x = pdem::positions(system);
   const double separation_speed = v(0, 2) - v(1, 2);
   const bool maps_agree = x(1, 2) == system.particle(1).position.z && v(0, 2) == system.particle(0).velocity.z;
   const double residual = std::fabs(system.ledger().residual());
