@@ -45,16 +45,20 @@ void PairPdem::allocate()
 
 void PairPdem::settings(int narg, char **arg)
 {
-  if (narg < 4)
+  // No arguments: the paper's steel grains (pdem's defaults, SI units).
+  law_ = pdem::ContactParameters{};
+  if (narg != 0 && narg < 4)
     error->all(FLERR, "Illegal pair_style pdem command: needs kn gamma_n gamma_t mu "
-               "[clamp yes|no] [torque_arm radius|contact_point]");
-  law_.kn = utils::numeric(FLERR, arg[0], false, lmp);
-  law_.gamma_n = utils::numeric(FLERR, arg[1], false, lmp);
-  law_.gamma_t = utils::numeric(FLERR, arg[2], false, lmp);
-  law_.mu = utils::numeric(FLERR, arg[3], false, lmp);
+               "[clamp yes|no] [torque_arm radius|contact_point], or nothing for the paper's law");
+  if (narg >= 4) {
+    law_.kn = utils::numeric(FLERR, arg[0], false, lmp);
+    law_.gamma_n = utils::numeric(FLERR, arg[1], false, lmp);
+    law_.gamma_t = utils::numeric(FLERR, arg[2], false, lmp);
+    law_.mu = utils::numeric(FLERR, arg[3], false, lmp);
+  }
   // The onset impulse needs the kick of pdem's own integrator; LAMMPS integrates here.
   law_.onset_correction = false;
-  for (int k = 4; k < narg; k += 2) {
+  for (int k = narg >= 4 ? 4 : narg; k < narg; k += 2) {
     if (k + 1 >= narg) error->all(FLERR, "Illegal pair_style pdem command: {} needs a value", arg[k]);
     if (strcmp(arg[k], "clamp") == 0) {
       if (strcmp(arg[k + 1], "yes") != 0 && strcmp(arg[k + 1], "no") != 0)

@@ -1,4 +1,5 @@
-// pair_style pdem kn gamma_n gamma_t mu [clamp yes|no] [torque_arm radius|contact_point]
+// pair_style pdem [kn gamma_n gamma_t mu [clamp yes|no] [torque_arm radius|contact_point]]
+// (no arguments: the paper's law in SI units, pdem's defaults)
 // The paper's Hertz-Kuwabara-Kono normal force and Coulomb-capped viscous
 // tangential force between spheres (atom_style sphere), as pdem computes
 // them, without contact history; it integrates the collisional and
