@@ -212,9 +212,10 @@ py::list box_walls(double length_x, double length_y, double height) {
   return walls;
 }
 
-// Array getters and setters of the System, as (N, 3) or (N,) arrays.
-template <void (pdem::System::*Get)(std::span<double>) const>
-py::array_t<double> get_rows(const pdem::System& s, std::size_t columns) {
+// Array getters and setters of the System, as (N, 3) or (N,) arrays (the
+// forces and torques' getters evaluate them where stale, hence not const).
+template <auto Get, class System>
+py::array_t<double> get_rows(System& s, std::size_t columns) {
   py::array_t<double> a = new_rows(s.size(), columns);
   (s.*Get)(span_of(a));
   return a;
@@ -329,20 +330,10 @@ PYBIND11_MODULE(pdem, m) {
           },
           py::arg("masses"), py::arg("inertias") = py::none(), "Masses (and inertias; default: solid spheres).")
       .def(
-          "forces",
-          [](pdem::System& s) {
-            py::array_t<double> a = new_rows(s.size(), 3);
-            s.get_forces(span_of(a));
-            return a;
-          },
+          "forces", [](pdem::System& s) { return get_rows<&pdem::System::get_forces>(s, 3); },
           "Contact forces at the current state, (N, 3), N (evaluated if the state changed).")
       .def(
-          "torques",
-          [](pdem::System& s) {
-            py::array_t<double> a = new_rows(s.size(), 3);
-            s.get_torques(span_of(a));
-            return a;
-          },
+          "torques", [](pdem::System& s) { return get_rows<&pdem::System::get_torques>(s, 3); },
           "Contact torques, (N, 3), N m.")
       .def(
           "dissipation_rates",

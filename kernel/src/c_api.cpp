@@ -237,38 +237,64 @@ int pdem_particle_count(const pdem_system* system, int64_t* count) {
   });
 }
 
-// The whole-array calls: count checked, then the System's span call.
-#define PDEM_ARRAY_GET(function, member, per)                                            \
-  int function(const pdem_system* system, int64_t count, double* values) {               \
-    return guarded(#function, [&] {                                                      \
-      require_pointer(system, "system");                                                 \
-      const std::size_t n = checked_count(system->system, count);             \
-      if (n > 0) require_pointer(values, "the array");                                   \
-      system->system.member(std::span<double>(values, per * n));                         \
-    });                                                                                  \
-  }
-#define PDEM_ARRAY_SET(function, member, per)                                            \
-  int function(pdem_system* system, int64_t count, const double* values) {               \
-    return guarded(#function, [&] {                                                      \
-      require_pointer(system, "system");                                                 \
-      const std::size_t n = checked_count(system->system, count);             \
-      if (n > 0) require_pointer(values, "the array");                                   \
-      system->system.member(std::span<const double>(values, per * n));                   \
-    });                                                                                  \
-  }
+}  // extern "C"
 
-PDEM_ARRAY_GET(pdem_get_positions, get_positions, 3)
-PDEM_ARRAY_GET(pdem_get_velocities, get_velocities, 3)
-PDEM_ARRAY_GET(pdem_get_angular_velocities, get_angular_velocities, 3)
-PDEM_ARRAY_GET(pdem_get_radii, get_radii, 1)
-PDEM_ARRAY_GET(pdem_get_masses, get_masses, 1)
-PDEM_ARRAY_GET(pdem_get_inertias, get_inertias, 1)
-PDEM_ARRAY_SET(pdem_set_positions, set_positions, 3)
-PDEM_ARRAY_SET(pdem_set_velocities, set_velocities, 3)
-PDEM_ARRAY_SET(pdem_set_angular_velocities, set_angular_velocities, 3)
-PDEM_ARRAY_SET(pdem_set_radii, set_radii, 1)
-#undef PDEM_ARRAY_GET
-#undef PDEM_ARRAY_SET
+namespace {
+
+// A whole-array call: the handle and the count checked, then the System's
+// span call on the caller's array (`per` values a grain).
+template <class Handle, class Value, class Call>
+int whole_array(const char* function, Handle* system, int64_t count, Value* values, std::size_t per, Call&& call) {
+  return guarded(function, [&] {
+    require_pointer(system, "system");
+    const std::size_t n = checked_count(system->system, count);
+    if (n > 0) require_pointer(values, "the array");
+    call(system->system, std::span<Value>(values, per * n));
+  });
+}
+
+}  // namespace
+
+extern "C" {
+
+int pdem_get_positions(const pdem_system* s, int64_t count, double* xyz) {
+  return whole_array("pdem_get_positions", s, count, xyz, 3, [](auto& sys, auto a) { sys.get_positions(a); });
+}
+int pdem_get_velocities(const pdem_system* s, int64_t count, double* xyz) {
+  return whole_array("pdem_get_velocities", s, count, xyz, 3, [](auto& sys, auto a) { sys.get_velocities(a); });
+}
+int pdem_get_angular_velocities(const pdem_system* s, int64_t count, double* xyz) {
+  return whole_array("pdem_get_angular_velocities", s, count, xyz, 3,
+                     [](auto& sys, auto a) { sys.get_angular_velocities(a); });
+}
+int pdem_get_radii(const pdem_system* s, int64_t count, double* radii) {
+  return whole_array("pdem_get_radii", s, count, radii, 1, [](auto& sys, auto a) { sys.get_radii(a); });
+}
+int pdem_get_masses(const pdem_system* s, int64_t count, double* masses) {
+  return whole_array("pdem_get_masses", s, count, masses, 1, [](auto& sys, auto a) { sys.get_masses(a); });
+}
+int pdem_get_inertias(const pdem_system* s, int64_t count, double* inertias) {
+  return whole_array("pdem_get_inertias", s, count, inertias, 1, [](auto& sys, auto a) { sys.get_inertias(a); });
+}
+int pdem_set_positions(pdem_system* s, int64_t count, const double* xyz) {
+  return whole_array("pdem_set_positions", s, count, xyz, 3, [](auto& sys, auto a) { sys.set_positions(a); });
+}
+int pdem_set_velocities(pdem_system* s, int64_t count, const double* xyz) {
+  return whole_array("pdem_set_velocities", s, count, xyz, 3, [](auto& sys, auto a) { sys.set_velocities(a); });
+}
+int pdem_set_angular_velocities(pdem_system* s, int64_t count, const double* xyz) {
+  return whole_array("pdem_set_angular_velocities", s, count, xyz, 3,
+                     [](auto& sys, auto a) { sys.set_angular_velocities(a); });
+}
+int pdem_set_radii(pdem_system* s, int64_t count, const double* radii) {
+  return whole_array("pdem_set_radii", s, count, radii, 1, [](auto& sys, auto a) { sys.set_radii(a); });
+}
+int pdem_get_forces(pdem_system* s, int64_t count, double* xyz) {
+  return whole_array("pdem_get_forces", s, count, xyz, 3, [](auto& sys, auto a) { sys.get_forces(a); });
+}
+int pdem_get_torques(pdem_system* s, int64_t count, double* xyz) {
+  return whole_array("pdem_get_torques", s, count, xyz, 3, [](auto& sys, auto a) { sys.get_torques(a); });
+}
 
 int pdem_set_masses(pdem_system* system, int64_t count, const double* masses, const double* inertias) {
   return guarded("pdem_set_masses", [&] {
@@ -284,24 +310,6 @@ int pdem_evaluate_forces(pdem_system* system) {
   return guarded("pdem_evaluate_forces", [&] {
     require_pointer(system, "system");
     system->system.evaluate_forces();
-  });
-}
-
-int pdem_get_forces(pdem_system* system, int64_t count, double* xyz) {
-  return guarded("pdem_get_forces", [&] {
-    require_pointer(system, "system");
-    const std::size_t n = checked_count(system->system, count);
-    if (n > 0) require_pointer(xyz, "xyz");
-    system->system.get_forces(std::span<double>(xyz, 3 * n));
-  });
-}
-
-int pdem_get_torques(pdem_system* system, int64_t count, double* xyz) {
-  return guarded("pdem_get_torques", [&] {
-    require_pointer(system, "system");
-    const std::size_t n = checked_count(system->system, count);
-    if (n > 0) require_pointer(xyz, "xyz");
-    system->system.get_torques(std::span<double>(xyz, 3 * n));
   });
 }
 
