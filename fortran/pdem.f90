@@ -6,7 +6,9 @@
 ! order then puts grain k's x, y, z side by side, as pdem.h's count x 3
 ! row-major arrays do. Optional arrays of pdem.h (those that may be NULL)
 ! are type(c_ptr), value: pass c_null_ptr, or c_loc of a target array.
-! pdem_config_set_f and pdem_last_error_f take and give Fortran strings.
+! pdem_config_set_f, pdem_config_get_f, pdem_config_add_wall_f and
+! pdem_last_error_f take and give Fortran strings (pass those, not a Fortran
+! string to the C names, which need a terminating c_null_char).
 module pdem
   use, intrinsic :: iso_c_binding
   implicit none
@@ -266,6 +268,31 @@ contains
     character(len=*), intent(in) :: key
     real(c_double), intent(in) :: value
     pdem_config_set_f = pdem_config_set(config, c_string(key), value)
+  end function
+
+  integer(c_int) function pdem_config_get_f(config, key, value)
+    type(c_ptr), intent(in) :: config
+    character(len=*), intent(in) :: key
+    real(c_double), intent(out) :: value
+    pdem_config_get_f = pdem_config_get(config, c_string(key), value)
+  end function
+
+  ! A wall with an optional velocity (default: at rest) and name.
+  integer(c_int) function pdem_config_add_wall_f(config, normal, point, velocity, name)
+    type(c_ptr), intent(in) :: config
+    real(c_double), intent(in) :: normal(3), point(3)
+    real(c_double), intent(in), optional, target :: velocity(3)
+    character(len=*), intent(in), optional :: name
+    character(kind=c_char, len=:), allocatable, target :: c_name
+    type(c_ptr) :: velocity_ptr, name_ptr
+    velocity_ptr = c_null_ptr
+    name_ptr = c_null_ptr
+    if (present(velocity)) velocity_ptr = c_loc(velocity)
+    if (present(name)) then
+      c_name = c_string(name)
+      name_ptr = c_loc(c_name)
+    end if
+    pdem_config_add_wall_f = pdem_config_add_wall(config, normal, point, velocity_ptr, name_ptr)
   end function
 
   ! The latest failure's text in this thread, as a Fortran string.

@@ -38,7 +38,12 @@ target_include_directories(pdem_c PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pdem_c PRIVATE pdem_kernel)
-target_link_options(pdem_c PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/pdem.map -Wl,--no-undefined)
+target_link_options(pdem_c PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/src/pdem.map)
+# Every symbol resolved at link time, but for the sanitizers' runtime, which
+# the executable that loads the library brings.
+if(NOT PDEM_SANITIZE AND NOT PDEM_FUZZ)
+  target_link_options(pdem_c PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(pdem_c PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/pdem.map)
 target_compile_options(pdem_c PRIVATE ${PDEM_WARNINGS})
 

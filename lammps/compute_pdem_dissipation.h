@@ -1,8 +1,9 @@
 // compute ID all pdem/dissipation
-// The energy the grains have dissipated since the run began, J, by pdem's
+// The energy the grains have dissipated, J, by pdem's
 // ledger accounts: collisional grain-grain, frictional grain-grain (pair
 // style pdem), collisional grain-wall, frictional grain-wall (every fix
-// wall/pdem), summed over MPI ranks. A global vector of 4, extensive.
+// wall/pdem), summed over MPI ranks, since those styles were defined (over
+// every run since). A global vector of 4, extensive.
 #ifdef COMPUTE_CLASS
 #else
 #ifndef LMP_COMPUTE_PDEM_DISSIPATION_H

@@ -25,6 +25,8 @@ FixWallPdem::FixWallPdem(LAMMPS *lmp, int narg, char **arg) :
     if (axis < 0 || k + 2 >= narg)
       error->all(FLERR, "Illegal fix wall/pdem command: expected xplane, yplane or zplane followed by lo hi "
                  "(each a number or NULL), got {}", arg[k]);
+    for (int p = 0; p < plane_count_; p++)
+      if (planes_[p].axis == axis) error->all(FLERR, "Illegal fix wall/pdem command: {} given twice", arg[k]);
     for (int end = 0; end < 2; end++) {
       const char *value = arg[k + 1 + end];
       if (strcmp(value, "NULL") == 0) continue;

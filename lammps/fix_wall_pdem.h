@@ -3,7 +3,7 @@
 // the grains of the group feel pair style pdem's contact law, as pdem's own
 // walls do (torque arm R - 2 f a). It integrates the grain-wall collisional
 // and frictional dissipation for compute pdem/dissipation; its global vector
-// is those two, J, summed over ranks.
+// is those two, J, summed over ranks, since the fix was defined.
 #ifdef FIX_CLASS
 #else
 #ifndef LMP_FIX_WALL_PDEM_H
@@ -29,7 +29,7 @@ class FixWallPdem : public Fix {
     double side;   // +1: the lower wall (normal +e_axis), -1: the upper one
     double coordinate;
   };
-  Plane planes_[6];
+  Plane planes_[6];  // each axis at most once (refused otherwise), two ends each
   int plane_count_;
   class PairPdem *pair_;
   double dissipated_[2];  // this rank's: collisional, frictional, J

@@ -16,7 +16,8 @@
 
 using namespace LAMMPS_NS;
 
-PairPdem::PairPdem(LAMMPS *lmp) : Pair(lmp), max_radius_(nullptr), dissipated_{0.0, 0.0}, last_rate_{0.0, 0.0}
+PairPdem::PairPdem(LAMMPS *lmp) :
+    Pair(lmp), max_radius_(nullptr), radius_floor_(0.0), dissipated_{0.0, 0.0}, last_rate_{0.0, 0.0}
 {
   single_enable = 0;
   no_virial_fdotr_compute = 1;
@@ -47,9 +48,10 @@ void PairPdem::settings(int narg, char **arg)
 {
   // No arguments: the paper's steel grains (pdem's defaults, SI units).
   law_ = pdem::ContactParameters{};
+  radius_floor_ = 0.0;
   if (narg != 0 && narg < 4)
     error->all(FLERR, "Illegal pair_style pdem command: needs kn gamma_n gamma_t mu "
-               "[clamp yes|no] [torque_arm radius|contact_point], or nothing for the paper's law");
+               "[clamp yes|no] [torque_arm radius|contact_point] [max_radius R], or nothing for the paper's law");
   if (narg >= 4) {
     law_.kn = utils::numeric(FLERR, arg[0], false, lmp);
     law_.gamma_n = utils::numeric(FLERR, arg[1], false, lmp);
@@ -64,6 +66,10 @@ void PairPdem::settings(int narg, char **arg)
       if (strcmp(arg[k + 1], "yes") != 0 && strcmp(arg[k + 1], "no") != 0)
         error->all(FLERR, "Illegal pair_style pdem command: clamp must be yes or no");
       law_.clamp = strcmp(arg[k + 1], "yes") == 0;
+    } else if (strcmp(arg[k], "max_radius") == 0) {
+      radius_floor_ = utils::numeric(FLERR, arg[k + 1], false, lmp);
+      if (!(radius_floor_ > 0.0) || !std::isfinite(radius_floor_))
+        error->all(FLERR, "Illegal pair_style pdem command: max_radius must be finite and > 0");
     } else if (strcmp(arg[k], "torque_arm") == 0) {
       if (strcmp(arg[k + 1], "radius") == 0) law_.torque_arm = pdem::TorqueArm::radius;
       else if (strcmp(arg[k + 1], "contact_point") == 0) law_.torque_arm = pdem::TorqueArm::contact_point;
@@ -99,13 +105,21 @@ void PairPdem::init_style()
     error->all(FLERR, "Pair pdem requires ghost atoms store velocity: comm_modify vel yes");
   const int irequest = neighbor->request(this, instance_me);
   neighbor->requests[irequest]->size = 1;
-  // Each type's largest radius over all ranks: the cutoff of a pair of types is their sum.
+  // Each type's largest radius over all ranks, at least max_radius: the
+  // cutoff of a pair of types is their sum. A type without grains yet takes
+  // the largest of any type.
   const int n = atom->ntypes;
   double *local = new double[n + 1];
   for (int t = 0; t <= n; t++) local[t] = 0.0;
   for (int i = 0; i < atom->nlocal; i++) local[atom->type[i]] = MAX(local[atom->type[i]], atom->radius[i]);
   MPI_Allreduce(local, max_radius_, n + 1, MPI_DOUBLE, MPI_MAX, world);
   delete[] local;
+  double largest = radius_floor_;
+  for (int t = 1; t <= n; t++) largest = MAX(largest, max_radius_[t]);
+  if (!(largest > 0.0))
+    error->all(FLERR, "Pair pdem: no grains when the run starts; give pair_style pdem ... max_radius R "
+               "for grains inserted later");
+  for (int t = 1; t <= n; t++) max_radius_[t] = max_radius_[t] > 0.0 ? MAX(max_radius_[t], radius_floor_) : largest;
 }
 
 double PairPdem::init_one(int i, int j)
@@ -146,8 +160,9 @@ void PairPdem::compute(int eflag, int vflag)
       const pdem_lammps::ContactResult c = pdem_lammps::contact(law_, a, n, v_c);
       for (int k = 0; k < 3; k++) f[i][k] += c.force[k], torque[i][k] += arm_i * c.torque_lever[k];
       // A pair across ranks is computed on both without newton_pair: each books half.
-      const double share = (newton_pair || j < nlocal) ? 1.0 : 0.5;
-      if (newton_pair || j < nlocal)
+      const bool owns_j = newton_pair || j < nlocal;
+      const double share = owns_j ? 1.0 : 0.5;
+      if (owns_j)
         for (int k = 0; k < 3; k++) f[j][k] -= c.force[k], torque[j][k] += arm_j * c.torque_lever[k];
       rate[0] += share * c.collision_power;
       rate[1] += share * c.friction_power;

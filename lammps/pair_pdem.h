@@ -1,5 +1,6 @@
-// pair_style pdem [kn gamma_n gamma_t mu [clamp yes|no] [torque_arm radius|contact_point]]
-// (no arguments: the paper's law in SI units, pdem's defaults)
+// pair_style pdem [kn gamma_n gamma_t mu [clamp yes|no] [torque_arm radius|contact_point] [max_radius R]]
+// (no arguments: the paper's law in SI units, pdem's defaults; max_radius:
+// the largest grain to come, for grains inserted after the run starts)
 // The paper's Hertz-Kuwabara-Kono normal force and Coulomb-capped viscous
 // tangential force between spheres (atom_style sphere), as pdem computes
 // them, without contact history; it integrates the collisional and
@@ -30,9 +31,11 @@ class PairPdem : public Pair {
  private:
   void allocate();
   pdem::ContactParameters law_;
-  double *max_radius_;  // per type, over all ranks, at init
-  // This rank's grain-grain dissipation, J: collisional, frictional,
-  // integrated by the trapezoid of the rates between force evaluations.
+  double *max_radius_;   // per type, over all ranks, at init
+  double radius_floor_;  // max_radius: no type's cutoff radius is below it
+  // This rank's grain-grain dissipation, J, since the pair style was
+  // defined (over every run): collisional, frictional, integrated by the
+  // trapezoid of the rates between force evaluations.
   double dissipated_[2];
   double last_rate_[2];  // this rank's rates at the previous evaluation, W
 };

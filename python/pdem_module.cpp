@@ -1,14 +1,14 @@
 // `import pdem`: the kernel's System with NumPy arrays, and the driver's
 // run, sweep, resonance search and reference models as functions that
 // return dictionaries (the JSON documents of docs/output.md, with each
-// list of points also given as NumPy columns). docs/python.md is the
+// list of points also given as NumPy columns). docs/library.md is the
 // user's page.
 //
 // Arrays: pdem keeps the grains in cell-sorted structure-of-arrays slots, so
 // an (N, 3) array in id order is always a new array, filled in place by
 // the System's whole-array calls (one copy, no temporary). Inputs are read
 // where they lie when they are C-contiguous float64, else converted once.
-// The heavy calls release the GIL.
+// The heavy calls release the GIL; a System is for one thread at a time.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -242,7 +242,7 @@ py::dict ledger_dict(const pdem::EnergyLedger& e) {
 }  // namespace
 
 PYBIND11_MODULE(pdem, m) {
-  m.doc() = "pdem: a discrete element kernel for granular dampers, and the paper's damper (docs/python.md)";
+  m.doc() = "pdem: a discrete element kernel for granular dampers, and the paper's damper (docs/library.md)";
   m.attr("__version__") = PDEM_VERSION;
 
   // pdem::Error by kind, and the driver's SceneError, as Python exceptions.
@@ -301,7 +301,7 @@ PYBIND11_MODULE(pdem, m) {
       .def_property(
           "positions", [](const pdem::System& s) { return get_rows<&pdem::System::get_positions>(s, 3); },
           [](pdem::System& s, const Input& a) { set_rows<&pdem::System::set_positions>(s, a, 3, "positions"); },
-          "(N, 3), m, in id order. Setting keeps the neighbour list while the grains stay within the skin.")
+          "(N, 3), m, in id order. Setting keeps the neighbour list while the grains stay within half the skin.")
       .def_property(
           "velocities", [](const pdem::System& s) { return get_rows<&pdem::System::get_velocities>(s, 3); },
           [](pdem::System& s, const Input& a) { set_rows<&pdem::System::set_velocities>(s, a, 3, "velocities"); },

@@ -162,16 +162,39 @@ TEST(CInterface, ContactsAndDissipationRatesAsTheSystemGivesThem) {
   EXPECT_DOUBLE_EQ(rates[0] + rates[4], collision);
   EXPECT_DOUBLE_EQ(rates[1] + rates[5], friction);
   EXPECT_EQ(rates[2] + rates[3] + rates[6] + rates[7], 0.0);
-  int64_t small = 0;
-  EXPECT_EQ(pdem_get_contacts(system, 1, &small, &particle, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
-                              nullptr, nullptr),
-            PDEM_OK);
   int walls = 0;
   ASSERT_EQ(pdem_wall_count(system, &walls), PDEM_OK);
   EXPECT_EQ(walls, 6);
   std::vector<double> loads(3 * walls);
   EXPECT_EQ(pdem_get_wall_loads(system, walls, loads.data(), nullptr, nullptr), PDEM_OK);
   EXPECT_EQ(pdem_get_wall_loads(system, 5, loads.data(), nullptr, nullptr), PDEM_ERROR_INVALID_ARGUMENT);
+  pdem_system_destroy(system);
+}
+
+// Two grains resting on the floor and on each other: three contacts, which
+// a smaller capacity refuses, still giving their number.
+TEST(CInterface, RefusesASmallerCapacityAndGivesTheCount) {
+  pdem_config* config = nullptr;
+  ASSERT_EQ(pdem_config_create(&config), PDEM_OK);
+  pdem_system* system = nullptr;
+  ASSERT_EQ(pdem_system_create(config, &system), PDEM_OK);
+  pdem_config_destroy(config);
+  const double x[6] = {0.015, 0.018, 0.00299, 0.02099, 0.018, 0.00299}, r[2] = {0.003, 0.003}, m[2] = {9e-4, 9e-4};
+  ASSERT_EQ(pdem_add_particles(system, 2, x, nullptr, nullptr, r, m, nullptr, nullptr), PDEM_OK);
+  int64_t count = -1;
+  int32_t particle[3], other[3];
+  EXPECT_EQ(pdem_get_contacts(system, 2, &count, particle, other, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
+                              nullptr),
+            PDEM_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(count, 3);
+  EXPECT_NE(std::string(pdem_last_error()).find("capacity 2 is below the 3 contacts"), std::string::npos)
+      << pdem_last_error();
+  ASSERT_EQ(pdem_get_contacts(system, 3, &count, particle, other, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
+                              nullptr),
+            PDEM_OK);
+  int pairs = 0;
+  for (int k = 0; k < 3; ++k) pairs += other[k] >= 0 ? 1 : 0;
+  EXPECT_EQ(pairs, 1);
   pdem_system_destroy(system);
 }
 

@@ -176,8 +176,13 @@ TEST(InputValidation, ReportsCoincidentGrainsAsAnOverlapNotAsOutsideTheBox) {
   s.add_particle(grain_at(0.018, 0.018, 0.02));
   // Their normal was 0/0: NaN forces, reported as a grain "behind a wall (or not finite)".
   expect_refused([&] { s.step(1e-6); }, ErrorKind::invalid_argument, "is 2 of the radius");
-  // Then the system stays failed, naming the cause, with the cause's kind.
+  // The placement is refused as long as it stands, naming the cause; nothing was stepped.
   expect_refused([&] { s.step(1e-6); }, ErrorKind::invalid_argument, "at the same position");
+  EXPECT_EQ(s.steps(), 0);
+  // Moved apart, the grains step on.
+  s.set_particle(1, grain_at(0.018, 0.018, 0.03));
+  s.step(1e-6);
+  EXPECT_EQ(s.steps(), 1);
 }
 
 TEST(InputValidation, KeepsTheCellsOfAHugeBoxOfTheOrderOfItsGrains) {

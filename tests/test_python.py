@@ -60,8 +60,13 @@ class SystemPhysics(unittest.TestCase):
         f = s.forces()
         self.assertLess(np.abs(total - f).max(), 1e-12 * np.abs(f).max())
         rates = s.dissipation_rates()
-        self.assertAlmostEqual(rates["collision_grain"].sum(), c["collision_power"][grains].sum(),
-                               delta=1e-12 * abs(c["collision_power"]).sum())
+        for account, power, which in (("collision_grain", "collision_power", grains),
+                                      ("friction_grain", "friction_power", grains),
+                                      ("collision_wall", "collision_power", ~grains),
+                                      ("friction_wall", "friction_power", ~grains)):
+            self.assertAlmostEqual(rates[account].sum(), c[power][which].sum(),
+                                   delta=1e-12 * abs(c[power]).sum() + 1e-300, msg=account)
+        self.assertGreater(c["friction_power"][grains].sum(), 0.0)
         self.assertGreaterEqual(c["friction_power"].min(), 0.0)
 
     def test_setting_positions_within_the_skin_keeps_the_neighbour_list(self):

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "pdem/eigen.hpp"
@@ -137,6 +138,21 @@ TEST_P(StateArrays, ARefusedSetChangesNothing) {
   pdem::System system(dense_box(GetParam()));
   fill_and_shake(system);
   const std::vector<double> before = positions_of(system), f_before = forces_of(system);
+  auto scalars = [&] {  // radii, masses, inertias
+    std::vector<double> r(system.size()), m(system.size()), i(system.size());
+    system.get_radii(r), system.get_masses(m), system.get_inertias(i);
+    r.insert(r.end(), m.begin(), m.end());
+    r.insert(r.end(), i.begin(), i.end());
+    return r;
+  };
+  auto vectors = [&] {  // velocities, spins
+    std::vector<double> v(3 * system.size()), w(3 * system.size());
+    system.get_velocities(v), system.get_angular_velocities(w);
+    v.insert(v.end(), w.begin(), w.end());
+    return v;
+  };
+  const std::vector<double> scalars_before = scalars(), vectors_before = vectors();
+  const std::size_t builds = system.neighbor_list_builds();
   std::vector<double> x = before;
   x[3 * 7 + 2] = -0.001;  // grain 7 below the floor
   try {
@@ -155,9 +171,41 @@ TEST_P(StateArrays, ARefusedSetChangesNothing) {
   std::vector<double> radii(system.size(), 0.0025);
   radii[5] = std::nan("");
   EXPECT_THROW(system.set_radii(radii), pdem::Error);
+  std::vector<double> v(3 * system.size(), 0.1);
+  v[3 * 9 + 1] = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(system.set_velocities(v), pdem::Error);
+  EXPECT_THROW(system.set_angular_velocities(v), pdem::Error);
   EXPECT_EQ(positions_of(system), before);
   EXPECT_EQ(forces_of(system), f_before);
+  EXPECT_EQ(scalars(), scalars_before);
+  EXPECT_EQ(vectors(), vectors_before);
+  EXPECT_EQ(system.neighbor_list_builds(), builds);
   system.step(2e-7);  // and it still steps
+}
+
+// What the accepted setters change besides the values: radii rebuild the
+// list (the skin follows the largest), masses move the time-step limit.
+TEST(StateArraysEffects, RadiiRebuildTheListAndMassesMoveTheTimeStepLimit) {
+  pdem::System system(dense_box(InstructionSet::automatic));
+  fill_and_shake(system);
+  system.evaluate_forces();
+  const std::size_t builds = system.neighbor_list_builds();
+  std::vector<double> r(system.size());
+  system.get_radii(r);
+  for (double& x : r) x *= 0.999;
+  system.set_radii(r);
+  system.evaluate_forces();
+  EXPECT_EQ(system.neighbor_list_builds(), builds + 1);
+  EXPECT_EQ(system.particle(4).radius, r[4]);
+  const double limit = system.max_time_step();
+  std::vector<double> m(system.size());
+  system.get_masses(m);
+  for (double& x : m) x *= 4.0;
+  system.set_masses(m);
+  // The limit is the Hertz contact time of the lightest pair, which goes as m^(2/5).
+  EXPECT_NEAR(system.max_time_step() / limit, std::pow(4.0, 0.4), 1e-12);
+  EXPECT_NEAR(system.particle(4).inertia, 0.4 * m[4] * r[4] * r[4], 1e-15 * m[4] * r[4] * r[4]);
+  system.step(std::pow(4.0, 0.4) * 2e-7);
 }
 
 // Each contact's forces, as contacts() reports them, add up to every grain's
@@ -257,9 +305,38 @@ TEST(DissipationRates, IntegrateToTheLedgersAccounts) {
   ASSERT_GT(in_contact, 100);
   ASSERT_GT(ledger.collision_grain, 0.0);
   ASSERT_GT(ledger.friction_grain, 0.0);
-  EXPECT_EQ(integral.collision_wall, 0.0);
   EXPECT_NEAR(integral.collision_grain, ledger.collision_grain, 3e-4 * ledger.collision_grain);
   EXPECT_NEAR(integral.friction_grain, ledger.friction_grain, 3e-4 * ledger.friction_grain);
+}
+
+// The same at a wall: a grain thrown obliquely at the floor, without gravity.
+TEST(DissipationRates, IntegrateToTheLedgersWallAccounts) {
+  pdem::SystemConfig config;
+  config.walls = pdem::box_wall_list({0.05, 0.05, 0.05});
+  config.gravity = 0.0;
+  pdem::System system(config);
+  pdem::ParticleState grain;
+  grain.position = {0.025, 0.025, 0.0031}, grain.velocity = {0.3, 0.0, -0.5};
+  system.add_particle(grain);
+  system.reset_ledger();
+  const double dt = 1e-7;
+  std::vector<pdem::GrainDissipation> rates(1);
+  system.get_dissipation_rates(rates);
+  pdem::GrainDissipation before = rates[0], integral;
+  for (int k = 0; k < 6000; ++k) {
+    system.step(dt);
+    system.get_dissipation_rates(rates);
+    integral.collision_wall += 0.5 * dt * (before.collision_wall + rates[0].collision_wall);
+    integral.friction_wall += 0.5 * dt * (before.friction_wall + rates[0].friction_wall);
+    integral.collision_grain += rates[0].collision_grain + rates[0].friction_grain;  // none: one grain
+    before = rates[0];
+  }
+  const pdem::EnergyLedger ledger = system.ledger();
+  ASSERT_GT(ledger.collision_wall, 0.0);
+  ASSERT_GT(ledger.friction_wall, 0.0);
+  EXPECT_EQ(integral.collision_grain, 0.0);
+  EXPECT_NEAR(integral.collision_wall, ledger.collision_wall, 3e-4 * ledger.collision_wall);
+  EXPECT_NEAR(integral.friction_wall, ledger.friction_wall, 3e-4 * ledger.friction_wall);
 }
 
 // A host that integrates the grains itself by velocity Verlet, asking pdem

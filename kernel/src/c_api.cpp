@@ -25,19 +25,23 @@ struct pdem_system {
 namespace {
 
 thread_local std::string last_error;
+// Where even the message could not be kept (no memory): this text instead.
+thread_local const char* last_error_fallback = nullptr;
 
-int fail(int status, const std::string& message) {
+// Keeps "function: what" for pdem_last_error() and returns the status; never throws.
+int fail(int status, const char* function, const char* what) noexcept {
   try {
-    last_error = message;
-  } catch (...) {  // no room even for the message
-    last_error.clear();
+    last_error.assign(function).append(": ").append(what);
+    last_error_fallback = nullptr;
+  } catch (...) {
+    last_error_fallback = "out of memory (the error's own message could not be kept)";
   }
   return status;
 }
 
 // Runs `call`, turning what it throws into a status and pdem_last_error()'s text.
 template <class Call>
-int guarded(const char* function, Call&& call) {
+int guarded(const char* function, Call&& call) noexcept {
   try {
     call();
     return PDEM_OK;
@@ -45,13 +49,13 @@ int guarded(const char* function, Call&& call) {
     const int status = e.kind() == pdem::ErrorKind::invalid_argument ? PDEM_ERROR_INVALID_ARGUMENT
                        : e.kind() == pdem::ErrorKind::unstable       ? PDEM_ERROR_UNSTABLE
                                                                      : PDEM_ERROR_OUT_OF_MEMORY;
-    return fail(status, std::string(function) + ": " + e.what());
+    return fail(status, function, e.what());
   } catch (const std::bad_alloc&) {
-    return fail(PDEM_ERROR_OUT_OF_MEMORY, std::string(function) + ": out of memory");
+    return fail(PDEM_ERROR_OUT_OF_MEMORY, function, "out of memory");
   } catch (const std::exception& e) {
-    return fail(PDEM_ERROR_INTERNAL, std::string(function) + ": " + e.what());
+    return fail(PDEM_ERROR_INTERNAL, function, e.what());
   } catch (...) {
-    return fail(PDEM_ERROR_INTERNAL, std::string(function) + ": unknown error");
+    return fail(PDEM_ERROR_INTERNAL, function, "unknown error");
   }
 }
 
@@ -133,7 +137,7 @@ pdem::Vec3<double> vec3(const double* v) { return {v[0], v[1], v[2]}; }
 extern "C" {
 
 const char* pdem_version(void) { return PDEM_VERSION; }
-const char* pdem_last_error(void) { return last_error.c_str(); }
+const char* pdem_last_error(void) { return last_error_fallback ? last_error_fallback : last_error.c_str(); }
 
 int pdem_config_create(pdem_config** config) {
   return guarded("pdem_config_create", [&] {
@@ -335,11 +339,11 @@ int pdem_get_contacts(pdem_system* system, int64_t capacity, int64_t* count, int
     std::vector<pdem::Contact>& contacts = system->contacts;
     system->system.contacts(contacts);
     const auto found = static_cast<int64_t>(contacts.size());
+    *count = found;  // refused or not
     if (capacity != 0 && capacity < found)
       throw pdem::Error(pdem::ErrorKind::invalid_argument,
                         "capacity " + std::to_string(capacity) + " is below the " + std::to_string(found) +
                             " contacts (pass capacity 0 to ask for their number)");
-    *count = found;
     if (capacity == 0) return;
     for (std::size_t k = 0; k < contacts.size(); ++k) {
       const pdem::Contact& c = contacts[k];

@@ -128,8 +128,7 @@ void System::set_positions(std::span<const double> xyz) {
     const std::int32_t s = slot_of_id_[k];
     p.x[s] = xyz[3 * k], p.y[s] = xyz[3 * k + 1], p.z[s] = xyz[3 * k + 2];
   }
-  forces_current_ = false;
-  predicted_dt_ = std::numeric_limits<double>::quiet_NaN();  // the next drift's criterion starts from here
+  forces_current_ = false;  // and the evaluation then measures the next drift's criterion from here
   // The list holds while it would for a drift to here (System::drift_bound
   // with dt = 0: each grain's displacement from the build, less the
   // midpoint of their range).
@@ -157,7 +156,6 @@ void System::set_velocities(std::span<const double> xyz) {
     p.vx[s] = xyz[3 * k], p.vy[s] = xyz[3 * k + 1], p.vz[s] = xyz[3 * k + 2];
   }
   forces_current_ = false;  // the damping and friction forces depend on the velocities
-  predicted_dt_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 void System::set_angular_velocities(std::span<const double> xyz) {
@@ -204,7 +202,6 @@ void System::set_masses(std::span<const double> masses, std::span<const double> 
   // The lightest grain sets the time-step limit; the list does not depend on masses.
   accepted_dt_ = std::numeric_limits<double>::quiet_NaN();
   forces_current_ = false;
-  predicted_dt_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 void System::describe_contact(std::size_t i, std::int32_t j, Contact& contact) const {
@@ -250,9 +247,9 @@ void System::describe_contact(std::size_t i, std::int32_t j, Contact& contact) c
 
 void System::get_dissipation_rates(std::span<GrainDissipation> rates) {
   check_length("get_dissipation_rates", rates.size(), 1);
-  const std::vector<Contact> found = contacts();
+  contacts(rate_contacts_);
   for (GrainDissipation& r : rates) r = GrainDissipation{};
-  for (const Contact& c : found) {
+  for (const Contact& c : rate_contacts_) {
     if (c.other >= 0) {
       for (const std::int32_t id : {c.particle, c.other}) {
         rates[id].collision_grain += 0.5 * c.collision_power;

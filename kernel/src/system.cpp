@@ -427,6 +427,10 @@ void System::report_deep_overlap(std::int32_t slot, const char* cause, ErrorKind
     s << wall_text(config_, static_cast<std::size_t>(-1 - deepest.partner));
   s << " is " << deepest.fraction << " of the radius (limit max_overlap_fraction = " << config_.max_overlap_fraction
     << "); " << cause;
+  // The host's placement (found where forces are evaluated at a state it
+  // set) is refused, not a failure: nothing was stepped, and once the
+  // grains are moved apart the system goes on.
+  if (kind == ErrorKind::invalid_argument) throw Error(kind, s.str());
   fail(s.str(), kind);
 }
 

@@ -11,6 +11,7 @@ program collision
   real(c_double), target :: velocities(3, 2)
   type(pdem_ledger) :: ledger
   integer(c_int32_t) :: first
+  real(c_double) :: mu
 
   positions = reshape([0.05d0, 0.05d0, 0.0531d0, 0.05d0, 0.05d0, 0.0469d0], [3, 2])
   velocities = reshape([0d0, 0d0, -0.5d0, 0d0, 0d0, 0.5d0], [3, 2])
@@ -18,6 +19,9 @@ program collision
   masses = 9.08d-4
   call check(pdem_config_create(config))
   call check(pdem_config_clear_walls(config))
+  call check(pdem_config_add_wall_f(config, [0d0, 0d0, 1d0], [0d0, 0d0, 0d0], name="floor"))
+  call check(pdem_config_get_f(config, "contact.mu", mu))
+  if (mu /= 0.3d0) stop 1
   call check(pdem_config_set_f(config, "gravity", 0d0))
   call check(pdem_config_set_f(config, "contact.gamma_n", 0d0))
   call check(pdem_config_set_f(config, "contact.gamma_t", 0d0))

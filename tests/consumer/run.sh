@@ -68,4 +68,4 @@ if [ -n "$others" ]; then
 fi
 soname=$(readelf -d "$libdir/libpdem.so" | sed -n 's/.*(SONAME).*\[\(.*\)\]/\1/p')
 [ "$soname" = "libpdem.so.0.1" ] || { echo "unexpected SONAME '$soname'"; exit 1; }
-echo "8 passed, 0 failed"
+echo "consumer: every program built and ran against the installed package"

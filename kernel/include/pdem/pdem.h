@@ -105,9 +105,10 @@ PDEM_API int pdem_set_radii(pdem_system* system, int64_t count, const double* ra
 /* inertias may be NULL: solid spheres at the current radii. */
 PDEM_API int pdem_set_masses(pdem_system* system, int64_t count, const double* masses, const double* inertias);
 
-/* The contact forces and torques at the current state, evaluated if the
- * state changed since the latest evaluation (a host that integrates the
- * grains itself sets them, then asks for these). */
+/* The contact forces and torques of the latest evaluation: after a step,
+ * the step's (velocity Verlet evaluates them at the predicted velocities);
+ * after the state was set, at that state, evaluated now (a host that
+ * integrates the grains itself sets them, then asks for these). */
 PDEM_API int pdem_evaluate_forces(pdem_system* system);
 PDEM_API int pdem_get_forces(pdem_system* system, int64_t count, double* xyz);
 PDEM_API int pdem_get_torques(pdem_system* system, int64_t count, double* xyz);
@@ -117,7 +118,7 @@ PDEM_API int pdem_get_torques(pdem_system* system, int64_t count, double* xyz);
 PDEM_API int pdem_get_dissipation_rates(pdem_system* system, int64_t count, double* rates);
 
 /* The contacts at the latest force evaluation, each pair once. *count
- * receives their number; the arrays (each may be NULL; normal and
+ * receives their number (also when the capacity is refused); the arrays (each may be NULL; normal and
  * tangential_force 3 per contact) are filled when capacity >= *count, and
  * a smaller non-zero capacity is refused. other is -1 for a wall, whose
  * index is then in wall (else -1). */

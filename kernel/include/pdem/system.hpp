@@ -103,7 +103,9 @@ struct Contact {
 
 // Each grain's share of the dissipation rates, by ledger account: half of
 // each of its grain-grain contacts' rates, all of its wall contacts'. Summed
-// over the grains, each account's rate of dissipation, W.
+// over the grains, each account's rate of dissipation, W (the onset
+// impulses a step adds to contacts younger than two steps, which the
+// ledger books, are not rates and are left out).
 struct GrainDissipation {
   double collision_grain = 0.0, friction_grain = 0.0, collision_wall = 0.0, friction_wall = 0.0;
 };
@@ -150,8 +152,10 @@ class System {
   void set_radii(std::span<const double> radii);
   // Inertias empty (or an entry 0): solid spheres, (2/5) m R^2 at the current radii.
   void set_masses(std::span<const double> masses, std::span<const double> inertias = {});
-  // The contact forces and torques at the current state (evaluated if the
-  // state changed since the latest evaluation), N x 3 in id order.
+  // The contact forces and torques of the latest evaluation, N x 3 in id
+  // order: after a step, the step's (at velocity Verlet's predicted
+  // velocities, as contacts() reports them); after the state was set, at
+  // that state, evaluated now.
   void get_forces(std::span<double> xyz);
   void get_torques(std::span<double> xyz);
   // Each grain's GrainDissipation at the latest force evaluation, in id order.
@@ -298,6 +302,7 @@ class System {
   ErrorKind failure_kind_ = ErrorKind::unstable;  // what the failure was, for the calls that refuse after it
 
   ForceEvaluation latest_;  // results of the latest force evaluation
+  std::vector<Contact> rate_contacts_;  // get_dissipation_rates' scratch, its room kept between calls
   ContactLawCounts law_counts_;  // summed over every evaluation
 
   PendingWork pending_;  // the latest forces' half of the next step's channel works
