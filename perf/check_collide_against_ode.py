@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Checks `pdem collide` against an independent solution of the same two-body
 problem: the relative motion and the spins in the collision plane, with the
-contact law of PHYSICS.md section 2, integrated by scipy's DOP853 (rtol 1e-11)
+contact law of docs/physics.md, The contact law, integrated by scipy's DOP853 (rtol 1e-11)
 to the instant the overlap returns to zero. Prints, for a grid of impact
 speeds, tangential speeds, damping constants and the clamp, the relative
 differences in e_n, w_out, t_contact, E_coll and E_fric.

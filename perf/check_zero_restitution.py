@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Checks `pdem model zero-restitution` against an independent, event-driven
-solution of the same model (PHYSICS.md section 6, re-implemented from the
+solution of the same model (docs/paper.md, The reference models, re-implemented from the
 written spec only, not from pdem's code) integrated piecewise with scipy's
 solve_ivp (DOP853, rtol 1e-11, atol 1e-13, max_step T/50).
 

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Plots a pdem sweep (sweep.json): the frequency response with the analytic
-empty-enclosure and M + m_p curves (PHYSICS.md section 6) and, where pdem's
+empty-enclosure and M + m_p curves (docs/paper.md, The reference models) and, where pdem's
 path is given, the zero-restitution model of each case; and the energy
 dissipated per cycle by channel, one panel per case, with the model's impact
 losses. Usage: plot_sweep.py SWEEP.json OUTPUT_PREFIX [PDEM]

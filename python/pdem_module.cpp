@@ -40,6 +40,9 @@ using Input = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 // An input array of `rows` x `columns` (columns 1: a vector of rows), read in place.
 std::span<const double> rows_of(const Input& a, std::size_t rows, std::size_t columns, const char* name) {
+  if (columns > 1 && a.ndim() != 2)
+    throw py::value_error(std::string(name) + " must be an (N, " + std::to_string(columns) + ") array (got " +
+                          std::to_string(a.ndim()) + " dimensions)");
   const bool shaped = columns == 1 ? (a.ndim() == 1 && static_cast<std::size_t>(a.shape(0)) == rows)
                                    : (a.ndim() == 2 && static_cast<std::size_t>(a.shape(0)) == rows &&
                                       static_cast<std::size_t>(a.shape(1)) == columns);
@@ -136,6 +139,8 @@ pdem::SystemConfig system_config(const py::object& walls, const py::object& peri
     for (const py::handle w : walls) {
       const py::dict d = w.cast<py::dict>();
       pdem::WallPlane plane;
+      if (!d.contains("normal") || !d.contains("point"))
+        throw py::value_error("a wall needs its normal and a point of its plane (and may have velocity and name)");
       for (const auto& item : d) {
         const std::string key = item.first.cast<std::string>();
         if (key == "normal") plane.normal = vec3(item.second.cast<std::vector<double>>(), "a wall's normal");
@@ -276,7 +281,7 @@ PYBIND11_MODULE(pdem, m) {
           [](pdem::System& s, const Input& positions, const Input& radii, const Input& masses,
              const std::optional<Input>& velocities, const std::optional<Input>& angular_velocities,
              const std::optional<Input>& inertias) {
-            const std::size_t n = positions.ndim() >= 1 ? static_cast<std::size_t>(positions.shape(0)) : 0;
+            const std::size_t n = positions.ndim() == 2 ? static_cast<std::size_t>(positions.shape(0)) : 0;
             const auto x = rows_of(positions, n, 3, "positions");
             const auto r = rows_of(radii, n, 1, "radii");
             const auto mass = rows_of(masses, n, 1, "masses");

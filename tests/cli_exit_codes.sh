@@ -24,6 +24,11 @@ expect_refusal "unknown scene key 'contact.gama_n'" collide --v0 1 --set contact
 expect_refusal "section.key=value" collide --v0 1 --set gamma_n
 expect_refusal "--angle" collide --v0 1 --angle 95
 expect_refusal "excludes" collide --v0 1 --angle 30 --vt 1
+scene=$(mktemp --suffix=.toml)
+trap 'rm -f "$scene"' EXIT
+printf '[grains]\ncount = 0\n' >"$scene"
+expect_refusal "--plot needs --out" trace "$scene" --f 15 --cycles 1 --plot
+expect_refusal "--plot needs --out" sweep "$scene" --f 15 --plot
 
 json=$("$pdem" collide --v0 1 --vt 0.5 --wall --json)
 for field in e_n e_t w_out t_contact a_max E_coll E_fric ledger_residual steps dt; do
@@ -32,6 +37,6 @@ for field in e_n e_t w_out t_contact a_max E_coll E_fric ledger_residual steps d
     failures=$((failures + 1))
   fi
 done
-passed=$((8 + 10 - failures))
+passed=$((10 + 10 - failures))
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -1,6 +1,6 @@
 #pragma once
 // An independent solution of the one-dimensional viscoelastic collision
-// m_eff a'' = -k_n a^{3/2} - gamma_n sqrt(a) a' (PHYSICS.md section 2), by
+// m_eff a'' = -k_n a^{3/2} - gamma_n sqrt(a) a' (docs/physics.md, The contact law), by
 // classical fourth-order Runge-Kutta with a fine fixed step and the end event
 // located by bisection: a method unrelated to the kernel's velocity Verlet.
 

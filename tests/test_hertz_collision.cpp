@@ -1,4 +1,4 @@
-// Elastic Hertz collisions against the closed forms of PHYSICS.md section 2.
+// Elastic Hertz collisions against the closed forms of docs/physics.md, The contact law.
 #include <gtest/gtest.h>
 
 #include "collision.hpp"
@@ -43,7 +43,7 @@ TEST(ElasticHertzCollision, SphereWallDurationAndOverlapMatchClosedForm) {
 }
 
 TEST(ElasticHertzCollision, PaperValuesQuotedInPhysicsNotes) {
-  // PHYSICS.md: two grains at 1 m/s, t_c = 21 us and a_max = 7.2 um; a grain on a wall, 28 us.
+  // The physics reference: two grains at 1 m/s, t_c = 21 us and a_max = 7.2 um; a grain on a wall, 28 us.
   const Scene scene = elastic_scene();
   EXPECT_NEAR(pdem::hertz_contact_time(0.5 * scene.grains.mass, scene.contact.kn, 1.0), 21e-6, 0.5e-6);
   EXPECT_NEAR(pdem::hertz_max_overlap(0.5 * scene.grains.mass, scene.contact.kn, 1.0), 7.2e-6, 0.1e-6);

@@ -1,4 +1,4 @@
-// The energy ledger closes (PHYSICS.md section 4) in a dissipative, rotating,
+// The energy ledger closes (docs/physics.md, The energy ledger) in a dissipative, rotating,
 // walled scene under gravity with a moving floor, and its residual falls at
 // the scheme's order as the step is refined.
 #include <gtest/gtest.h>

@@ -37,7 +37,7 @@ TEST(ObliqueWallImpact, StickingRegimeReachesRolling) {
   // A strong viscous tangential force (gamma_t = 1e5) below the Coulomb cap
   // brings the contact point to rest: the sphere leaves rolling, v = R w.
   // The law's torque arm is R, so I w + m R v_x is conserved exactly
-  // (PHYSICS.md section 2): rolling then gives v_x = (v_x0 + 0.4 R w0) / 1.4.
+  // (docs/physics.md, The contact law): rolling then gives v_x = (v_x0 + 0.4 R w0) / 1.4.
   Scene scene;
   scene.contact.gamma_t = 1e5;
   scene.contact.mu = 10.0;  // the cap never binds

@@ -99,6 +99,10 @@ class SystemRefusals(unittest.TestCase):
         np.testing.assert_array_equal(s.positions, before)
         with self.assertRaisesRegex(ValueError, "time step dt must be finite"):
             s.run(1.0, 1)
+        with self.assertRaisesRegex(ValueError, r"positions must be an \(N, 3\) array \(got 1 dimensions\)"):
+            s.add_particles(np.array([0.01, 0.01, 0.01]), np.full(1, 0.003), np.full(1, 1e-3))
+        with self.assertRaisesRegex(ValueError, "a wall needs its normal and a point"):
+            pdem.System(walls=[{"normal": (0, 0, 1)}])
         with self.assertRaisesRegex(TypeError, "unexpected setting 'gravty'"):
             pdem.System(gravty=1.0)
         with self.assertRaisesRegex(ValueError, r"contact.mu must be finite and in \[0, inf\)"):

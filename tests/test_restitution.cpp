@@ -68,7 +68,7 @@ TEST(NormalRestitution, MatchesReferenceAcrossSpeedsDampingAndClamp) {
 }
 
 TEST(NormalRestitution, ClampChangesRestitutionAtStrongDamping) {
-  // PHYSICS.md: beyond x ~ 0.2 the end criterion changes e by more than 1 %.
+  // The physics reference: beyond x ~ 0.2 the end criterion changes e by more than 1 %.
   const double with_clamp = kernel_restitution(false, 1.0, 1e4, true);
   const double without = kernel_restitution(false, 1.0, 1e4, false);
   EXPECT_GT(std::fabs(with_clamp - without) / without, 0.01);

@@ -1,6 +1,6 @@
 // A sweep's cases (--grid crossed with --zip), its shards, the points'
 // JSON read back, and the grains that grains.total_mass resolves to
-// (PHYSICS.md section 1, paper Fig. 4: N varies at constant m_p).
+// (docs/physics.md, The device, paper Fig. 4: N varies at constant m_p).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -332,7 +332,7 @@ TEST(TotalMass, FixedScalingHoldsTheStiffnessAndYoungFollowsTheDiameter) {
   EXPECT_NEAR(fixed.grain_diameter(), 0.006 * std::cbrt(25.0), 1e-16);
   EXPECT_EQ(fixed.hertz_stiffness(), 4.02e9);
   EXPECT_EQ(fixed.stiffness_rule(), "fixed: k_n = 4.02e+09");
-  // From the material: E sqrt(d / 2) / (3 (1 - nu^2)), 4.02e9 at 6 mm (PHYSICS.md section 1).
+  // From the material: E sqrt(d / 2) / (3 (1 - nu^2)), 4.02e9 at 6 mm (docs/physics.md, The device).
   Scene young;
   apply_override(young, "contact.young=2.03e11");
   EXPECT_NEAR(young.hertz_stiffness(), 4.02e9, 0.01e9);

@@ -1,4 +1,4 @@
-// The zero-restitution single-particle model (PHYSICS.md section 6) against
+// The zero-restitution single-particle model (docs/paper.md, The reference models) against
 // closed forms: without separation it is the M + m_p oscillator; its energy
 // balance closes over the window; impacts conserve momentum; and the
 // measured responses are periodic where they should be.
@@ -18,7 +18,7 @@ using pdem::damper::ZeroRestitutionDevice;
 using pdem::damper::ZeroRestitutionPoint;
 using pdem::damper::solve_zero_restitution;
 
-// The paper's device (PHYSICS.md section 1) with N = 250 grains as one mass,
+// The paper's device (docs/physics.md, The device) with N = 250 grains as one mass,
 // and the clearance of the paper's optimum box above a 35 mm bed.
 ZeroRestitutionDevice paper_device(double clearance = 0.12255 - 0.035) {
   return {2.37, 21500.0, 7.6, 0.0045, 9.81, 0.227, clearance};

@@ -49,6 +49,8 @@ namespace pdem::damper {
 namespace {
 
 Scene scene_from(const CommonOptions& o) {
+  // Checked first, as every option is, so that nothing runs for figures that could not be written.
+  if (o.plot && o.out.empty()) throw SceneError("--plot needs --out DIR: the figures are written there");
   Scene scene = o.scene_path.empty() ? Scene{} : load_scene(o.scene_path);
   for (const auto& assignment : o.overrides) apply_override(scene, assignment);
   return scene;

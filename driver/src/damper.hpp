@@ -1,5 +1,5 @@
 #pragma once
-// The particle damper (PHYSICS.md sections 1 and 3): the kernel's grains in
+// The particle damper (docs/physics.md, The device): the kernel's grains in
 // an enclosure of mass M on a spring K and dashpot C whose other end, the
 // base, moves as z_b = A cos(w t); or, in "prescribed" mode, an enclosure that
 // itself follows z = A cos(w t) (a shaker table). The enclosure is integrated
@@ -14,7 +14,7 @@
 
 namespace pdem::damper {
 
-// The whole device's energy ledger, J (PHYSICS.md section 4).
+// The whole device's energy ledger, J (docs/physics.md, The energy ledger).
 struct DamperLedger {
   EnergyLedger grains;                 // the kernel's part
   double enclosure_kinetic = 0.0;      // 1/2 M z'^2

@@ -1,5 +1,5 @@
 #pragma once
-// The base-excited linear oscillator of PHYSICS.md sections 3 and 6,
+// The base-excited linear oscillator of docs/physics.md (The device) and docs/paper.md (The reference models),
 //   m z'' = -K (z - z_b) - C (z' - z_b') - m g,   z_b = A cos(w t),
 // propagated exactly: z = static sag + steady harmonic response + the free
 // (homogeneous) motion left by the initial state. The zero-restitution model

@@ -1,5 +1,5 @@
 #pragma once
-// The stationary-state measurement of PHYSICS.md section 5 at one drive
+// The stationary-state measurement of docs/physics.md, What is measured at one drive
 // frequency: per-cycle amplitude and energies. Every run.block_cycles cycles
 // the transient is cut (MSER rule) and the run stops once the mean amplitude
 // of the remaining cycles is known to run.tolerance (two standard errors)

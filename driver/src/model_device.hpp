@@ -1,6 +1,6 @@
 #pragma once
-// The zero-restitution model's device taken from a scene (PHYSICS.md section
-// 6): M, K, C, A and g as in the DEM, m_p = N m, and the clearance either
+// The zero-restitution model's device taken from a scene (docs/paper.md, The
+// reference models): M, K, C, A and g as in the DEM, m_p = N m, and the clearance either
 // given or the height left above pdem's own settled bed, G = L_z - h_bed.
 
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// The resonance search (PHYSICS.md section 5): f_r and z_r, the peak of a
+// The resonance search (docs/physics.md, What is measured): f_r and z_r, the peak of a
 // frequency response z(f), with as few evaluations as the scatter of z
 // allows. A grid brackets the peak (widening the range where the peak lies at
 // its edge); the bracket around the highest point is then halved, two new

@@ -101,7 +101,7 @@ struct Scene {
   // grains.diameter, or with total_mass the diameter of a sphere of
   // grain_mass() at grain_density().
   double grain_diameter() const;
-  // k_n at grain_diameter() (PHYSICS.md section 1): contact.kn times
+  // k_n at grain_diameter() (docs/physics.md, The device): contact.kn times
   // sqrt(d / grains.diameter), or from young and poisson E sqrt(d / 2) /
   // (3 (1 - nu^2)); with kn_scaling "fixed", d = grains.diameter.
   double hertz_stiffness() const;

@@ -1,6 +1,6 @@
 #pragma once
 // The empty enclosure as a base-excited one-degree-of-freedom oscillator
-// (PHYSICS.md section 6): exact amplitude ratio z_max / A.
+// (docs/paper.md, The reference models): exact amplitude ratio z_max / A.
 
 #include <cmath>
 #include <numbers>

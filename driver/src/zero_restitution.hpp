@@ -1,5 +1,5 @@
 #pragma once
-// The zero-restitution single-particle model (PHYSICS.md section 6, after
+// The zero-restitution single-particle model (docs/paper.md, The reference models, after
 // Friend and Kinra 2000): the enclosure (M on K and C, base A cos(w t)) with
 // one point mass m_p = N m free to move in z within a clearance G between
 // floor and ceiling. Impacts are perfectly plastic (momentum conserved,

@@ -1,6 +1,6 @@
 #pragma once
 // What bounds the grains: walls, each a plane with its own velocity, and
-// periodic boundaries along any of x, y, z (PHYSICS.md section 3; the
+// periodic boundaries along any of x, y, z (docs/physics.md, The device; the
 // damper's box is six walls, box_walls()).
 //
 // The walls ride on a frame whose translation the caller prescribes step by

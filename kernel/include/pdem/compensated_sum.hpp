@@ -1,7 +1,7 @@
 #pragma once
 // Neumaier's compensated summation: the ledger adds about one increment per
 // time step for 1e7 steps and more; plain summation would lose digits that the
-// residual of PHYSICS.md section 4 must keep.
+// residual of docs/physics.md, The energy ledger must keep.
 
 namespace pdem {
 

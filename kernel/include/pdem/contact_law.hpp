@@ -1,5 +1,5 @@
 #pragma once
-// The contact law of PHYSICS.md section 2, as stateless functions: every force
+// The contact law of docs/physics.md, The contact law, as stateless functions: every force
 // path (scalar reference, vectorised kernels, grain-grain and grain-wall)
 // evaluates these same expressions. Memoryless: the force depends on the
 // current overlap, normal and contact-point velocity only.
@@ -13,7 +13,7 @@ namespace pdem {
 // Where the tangential force acts, which sets the torque arm (and, for
 // consistency of the energy balance, the arm in the contact-point velocity).
 enum class TorqueArm {
-  radius,         // PHYSICS.md section 2 literally: arm R_i (the paper's law; the default)
+  radius,         // docs/physics.md, The contact law literally: arm R_i (the paper's law; the default)
   contact_point,  // arm R_i - a/2 to the mid-overlap plane (R_i - a to a wall): the arms
                   // of a pair add up to the centre distance, so angular momentum is
                   // conserved to round-off
@@ -53,7 +53,7 @@ using std::sqrt;
 inline double inverse_sqrt(double x) { return 1.0 / std::sqrt(x); }
 
 // overlap a > 0, unit normal n pointing towards grain i, contact-point velocity
-// v_c of i relative to the other body (PHYSICS.md section 2). The flags let a
+// v_c of i relative to the other body (docs/physics.md, The contact law). The flags let a
 // specialised kernel drop what a scene does not need (gamma_n = 0: no damping
 // term; gamma_t = 0 or mu = 0: no tangential force); with both true the law's
 // own parameters decide, which is what the reference kernel uses.

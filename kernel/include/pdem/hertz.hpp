@@ -1,5 +1,5 @@
 #pragma once
-// Closed forms of the purely elastic Hertz collision (PHYSICS.md section 2),
+// Closed forms of the purely elastic Hertz collision (docs/physics.md, The contact law),
 // used to choose and to check the time step.
 
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// The energy ledger of PHYSICS.md section 4, for everything the kernel owns
+// The energy ledger of docs/physics.md, The energy ledger, for everything the kernel owns
 // (the grains and their contacts). Stored energies describe the current state;
 // transfers are integrated over time since the ledger's baseline.
 

@@ -1,6 +1,6 @@
 #pragma once
 // pdem's kernel: spheres between walls the caller moves, with periodic
-// boundaries where asked, under the contact law of PHYSICS.md section 2,
+// boundaries where asked, under the contact law of docs/physics.md, The contact law,
 // integrated by velocity Verlet with an energy ledger (section 4). The kernel
 // knows nothing of dampers: their box is six walls (boundaries.hpp).
 //
@@ -60,7 +60,7 @@ struct SystemConfig {
   // The time step is refused if it exceeds the elastic contact time of the
   // lightest pair at this impact speed (m/s).
   double max_impact_speed = 10.0;
-  // Keep the energy ledger (PHYSICS.md section 4); off, a step does no bookkeeping.
+  // Keep the energy ledger (docs/physics.md, The energy ledger); off, a step does no bookkeeping.
   bool ledger = true;
   // Use the force kernel specialised to the contact law (no damping term when
   // gamma_n = 0, no tangential force or rotation when gamma_t or mu is 0);
@@ -96,7 +96,7 @@ struct Contact {
   Vec3<double> normal{0.0, 0.0, 0.0};            // unit, from the other body towards `particle`
   double normal_force = 0.0;                     // F_n along `normal` (after the clamp), N
   Vec3<double> tangential_force{0.0, 0.0, 0.0};  // F_t on `particle`, N
-  // The contact's dissipation rates by ledger account (PHYSICS.md section 4), W:
+  // The contact's dissipation rates by ledger account (docs/physics.md, The energy ledger), W:
   // collisional (F_n - F_el) da/dt and frictional -F_t . v_t.
   double collision_power = 0.0, friction_power = 0.0;
 };
@@ -306,7 +306,7 @@ class System {
   ContactLawCounts law_counts_;  // summed over every evaluation
 
   PendingWork pending_;  // the latest forces' half of the next step's channel works
-  // Ledger accumulators (PHYSICS.md section 4), compensated.
+  // Ledger accumulators (docs/physics.md, The energy ledger), compensated.
   CompensatedSum collision_grain_, collision_wall_, friction_grain_, friction_wall_, wall_work_;
   double baseline_stored_ = 0.0;
   bool baseline_pending_ = true;
