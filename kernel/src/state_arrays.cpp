@@ -38,7 +38,7 @@ std::int32_t System::add_particles(std::span<const ParticleState> states) {
   }
   reserve(particles_.size() + states.size());  // then adding allocates nothing, and cannot fail half-way
   const auto first = static_cast<std::int32_t>(particles_.size());
-  for (const ParticleState& state : states) add_particle(state);
+  for (const ParticleState& state : states) append_particle(state);
   return first;
 }
 

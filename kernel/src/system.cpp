@@ -60,6 +60,10 @@ std::int32_t System::add_particle(const ParticleState& state) {
   validate_particle(state, config_, walls_now_.data());
   if (particles_.size() >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw Error(ErrorKind::invalid_argument, "too many particles: at most 2^31 - 1");
+  return append_particle(state);
+}
+
+std::int32_t System::append_particle(const ParticleState& state) {
   const std::size_t slot = particles_.size();
   const auto id = static_cast<std::int32_t>(slot);
   reporting_allocation_failures("add_particle", [&] {

@@ -231,6 +231,8 @@ class System {
 
  private:
   std::int32_t slot_of(std::int32_t id) const;
+  // add_particle after its checks (add_particles checks all grains first).
+  std::int32_t append_particle(const ParticleState& state);
   void write_particle(std::size_t slot, const ParticleState& state);
   void advance(double dt, const WallFrame& frame_end);  // step() without its guard
   void place_walls();  // the walls the passes see, at the current time and frame
