@@ -287,6 +287,81 @@ void damper_distance_tests(benchmark::State& state) {
 }
 BENCHMARK(damper_distance_tests)->Unit(benchmark::kMicrosecond);
 
+// The floor under every layout above: the dense bed's touching pairs, each
+// once, packed side by side in full lanes (padded with copies of the last),
+// through the same law with nothing else. A step of the bed costs at least
+// time_per_pair times half its contacts_per_grain per grain.
+void law_floor(benchmark::State& state) {
+  if (!avx512_available(state)) return;
+  Bed bed;
+  make_bed(state.range(0), bed);
+  const pdem::ParticleArrays& p = bed.p;
+  enum { sx, sy, sz, radius_i, radius_j, vix, viy, viz, vjx, vjy, vjz, wix, wiy, wiz, wjx, wjy, wjz, columns };
+  std::array<std::vector<double>, columns> c;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::int32_t s = 0; s < bed.full.neighbor_count(i); ++s) {
+      const auto j = static_cast<std::size_t>(bed.full.neighbor(i, s));
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      const double contact = p.radius[i] + p.radius[j];
+      if (j < i || dx * dx + dy * dy + dz * dz >= contact * contact) continue;
+      const double row[columns] = {dx,       dy,       dz,       p.radius[i], p.radius[j], p.vx[i],
+                                   p.vy[i],  p.vz[i],  p.vx[j],  p.vy[j],     p.vz[j],     p.wx[i],
+                                   p.wy[i],  p.wz[i],  p.wx[j],  p.wy[j],     p.wz[j]};
+      for (int k = 0; k < columns; ++k) c[k].push_back(row[k]);
+    }
+  const std::size_t pairs = c[0].size();
+  if (pairs == 0) {
+    state.SkipWithError("the bed has no touching pairs");
+    return;
+  }
+  while (c[0].size() % width != 0)
+    for (auto& column : c) column.push_back(column.back());
+  const study::PackedPairs packed{c[sx].data(),  c[sy].data(),  c[sz].data(),  c[radius_i].data(), c[radius_j].data(),
+                                  c[vix].data(), c[viy].data(), c[viz].data(), c[vjx].data(),      c[vjy].data(),
+                                  c[vjz].data(), c[wix].data(), c[wiy].data(), c[wiz].data(),      c[wjx].data(),
+                                  c[wjy].data(), c[wjz].data(), static_cast<std::int64_t>(c[0].size())};
+  const pdem::ContactParameters law;
+  for (auto _ : state) benchmark::DoNotOptimize(study::law_on_packed_pairs(packed, law));
+  state.counters["contacts_per_grain"] = 2.0 * static_cast<double>(pairs) / static_cast<double>(p.size());
+  state.counters["time_per_pair"] = benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(c[0].size()),
+                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel("packed pairs");
+}
+BENCHMARK(law_floor)->ArgName("N")->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+
+// The floor under a free-flight step (study::free_flight_floor): the same
+// loads, stores and arithmetic as the kernel's drift and pass in free flight,
+// in two lean loops, on N grains at rest in the cache. Compare with
+// bench_bed's free_flight_step at the same N.
+void free_flight_floor(benchmark::State& state) {
+  if (!avx512_available(state)) return;
+  const auto count = static_cast<std::size_t>(state.range(0));
+  pdem::ParticleArrays p;
+  p.resize(count);
+  std::vector<double> reference(3 * count);
+  const double box = 1.0;
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> where(0.1 * box, 0.9 * box);
+  for (std::size_t i = 0; i < count; ++i) {
+    p.x[i] = reference[i] = where(rng), p.y[i] = reference[count + i] = where(rng);
+    p.z[i] = reference[2 * count + i] = where(rng);
+    p.radius[i] = 0.5 * diameter, p.mass[i] = 1e-3, p.inv_mass[i] = 1e3, p.inv_inertia[i] = 1e8;
+  }
+  const study::FreeFlightState grains{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
+                                      p.wx.data(), p.wy.data(), p.wz.data(), p.fx.data(), p.fy.data(), p.fz.data(),
+                                      p.tx.data(), p.ty.data(), p.tz.data(), p.vx_kicked.data(), p.vy_kicked.data(),
+                                      p.vz_kicked.data(), p.wx_kicked.data(), p.wy_kicked.data(), p.wz_kicked.data(),
+                                      p.position_records.data(), p.radius.data(), p.inv_mass.data(),
+                                      p.inv_inertia.data(), reference.data(), reference.data() + count,
+                                      reference.data() + 2 * count, static_cast<std::int64_t>(count), box};
+  for (auto _ : state) benchmark::DoNotOptimize(study::free_flight_floor(grains, 1e-9));
+  state.counters["time_per_particle_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(count),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetLabel("two lean loops");
+}
+BENCHMARK(free_flight_floor)->ArgName("N")->Arg(256)->Arg(1024)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -47,4 +47,33 @@ void forces_half_list(const GrainArrays& grains, const HalfList& list, const Con
 // for the rows that pass it), without the law: the count of touching lanes.
 std::int64_t touching_lanes_full_list(const GrainArrays& grains, const FullList& list);
 
+// The floor under any list layout: each touching pair once, its data side by
+// side in full lanes of 8 (no list, no gathers, no scatters; count a multiple
+// of 8). The law as row_contact evaluates it, on both grains (force on i,
+// torques on i and j).
+struct PackedPairs {
+  const double *sx, *sy, *sz;  // r_i - r_j
+  const double *radius_i, *radius_j;
+  const double *vix, *viy, *viz, *vjx, *vjy, *vjz, *wix, *wiy, *wiz, *wjx, *wjy, *wjz;
+  std::int64_t count;
+};
+// The sum of every force and torque component, which the caller keeps.
+double law_on_packed_pairs(const PackedPairs& pairs, const ContactParameters& law);
+
+// The floor under a step's integration in free flight, for the grains of
+// `state` (count a multiple of 8): the drift (positions, velocities, spins
+// and the position records, as the kernel's Drift) and then, with no forces,
+// the half-kick's stores (kicked velocities and spins, forces and torques),
+// the list criterion's sums after the next drift, the nearest wall of a box
+// [0, box]^3 and the check for grains behind it: the arithmetic and memory traffic of the kernel's
+// free-flight step, in two lean loops. Returns a sum that the caller keeps.
+struct FreeFlightState {
+  double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *fx, *fy, *fz, *tx, *ty, *tz;
+  double *vx_kicked, *vy_kicked, *vz_kicked, *wx_kicked, *wy_kicked, *wz_kicked, *records;
+  const double *radius, *inv_mass, *inv_inertia, *reference_x, *reference_y, *reference_z;
+  std::int64_t count;
+  double box;
+};
+double free_flight_floor(const FreeFlightState& state, double dt);
+
 }  // namespace pdem::layout_study

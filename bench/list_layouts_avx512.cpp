@@ -179,4 +179,70 @@ void forces_half_list(const GrainArrays& grains, const HalfList& half, const Con
   }
 }
 
+double law_on_packed_pairs(const PackedPairs& packed, const ContactParameters& contact_law) {
+  const PackedPairs c = packed;
+  const ContactParameters law = contact_law;
+  const Real zero(0.0);
+  V force{zero, zero, zero}, torque_i{zero, zero, zero}, torque_j{zero, zero, zero};
+  for (std::int64_t k = 0; k < c.count; k += width) {
+    const V separation{Real::load(c.sx + k), Real::load(c.sy + k), Real::load(c.sz + k)};
+    const V vi{Real::load(c.vix + k), Real::load(c.viy + k), Real::load(c.viz + k)};
+    const V vj{Real::load(c.vjx + k), Real::load(c.vjy + k), Real::load(c.vjz + k)};
+    const V wi{Real::load(c.wix + k), Real::load(c.wiy + k), Real::load(c.wiz + k)};
+    const V wj{Real::load(c.wjx + k), Real::load(c.wjy + k), Real::load(c.wjz + k)};
+    const Contact contact = row_contact(law, separation, dot(separation, separation), Real::load(c.radius_i + k),
+                                        Real::load(c.radius_j + k), vi, vj, wi, wj, Real::first(width));
+    force = force + contact.force_on_i;
+    torque_i = torque_i + contact.torque_on_i, torque_j = torque_j + contact.torque_on_j;
+  }
+  return sum(force.x + force.y + force.z + torque_i.x + torque_i.y + torque_i.z + torque_j.x + torque_j.y + torque_j.z);
+}
+
+double free_flight_floor(const FreeFlightState& state, double step) {
+  const FreeFlightState a = state;
+  const Real dt(step), half_dt(0.5 * step), gravity(9.81), box(a.box);
+  for (std::int64_t i = 0; i < a.count; i += width) {
+    const Real inv_mass = Real::load(a.inv_mass + i), inv_inertia = Real::load(a.inv_inertia + i);
+    const V f{Real::load(a.fx + i) * inv_mass, Real::load(a.fy + i) * inv_mass, Real::load(a.fz + i) * inv_mass - gravity};
+    const V v{Real::load(a.vx + i), Real::load(a.vy + i), Real::load(a.vz + i)};
+    const V r{Real::load(a.x + i) + dt * (v.x + half_dt * f.x), Real::load(a.y + i) + dt * (v.y + half_dt * f.y),
+              Real::load(a.z + i) + dt * (v.z + half_dt * f.z)};
+    r.x.store(a.x + i), r.y.store(a.y + i), r.z.store(a.z + i);
+    Real::store_records(a.records + 4 * i, r.x, r.y, r.z, Real::load(a.radius + i));
+    (v.x + dt * f.x).store(a.vx + i), (v.y + dt * f.y).store(a.vy + i), (v.z + dt * f.z).store(a.vz + i);
+    (Real::load(a.wx + i) + dt * Real::load(a.tx + i) * inv_inertia).store(a.wx + i);
+    (Real::load(a.wy + i) + dt * Real::load(a.ty + i) * inv_inertia).store(a.wy + i);
+    (Real::load(a.wz + i) + dt * Real::load(a.tz + i) * inv_inertia).store(a.wz + i);
+  }
+  const Real zero(0.0), infinity(__builtin_huge_val());
+  Real low_x = infinity, low_y = infinity, low_z = infinity, high_x = -infinity, high_y = -infinity,
+       high_z = -infinity, farthest = zero, nearest = infinity;
+  const Real largest_coordinate(__DBL_MAX__);
+  std::int64_t outside = 0;
+  for (std::int64_t i = 0; i < a.count; i += width) {
+    const Real inv_mass = Real::load(a.inv_mass + i), inv_inertia = Real::load(a.inv_inertia + i);
+    const V r{Real::load(a.x + i), Real::load(a.y + i), Real::load(a.z + i)};
+    const V force_before{Real::load(a.fx + i), Real::load(a.fy + i), Real::load(a.fz + i)};
+    const V torque_before{Real::load(a.tx + i), Real::load(a.ty + i), Real::load(a.tz + i)};
+    const V v = V{Real::load(a.vx + i), Real::load(a.vy + i), Real::load(a.vz + i)} - (half_dt * inv_mass) * force_before;
+    const V w = V{Real::load(a.wx + i), Real::load(a.wy + i), Real::load(a.wz + i)} - (half_dt * inv_inertia) * torque_before;
+    v.x.store(a.vx_kicked + i), v.y.store(a.vy_kicked + i), v.z.store(a.vz_kicked + i);
+    w.x.store(a.wx_kicked + i), w.y.store(a.wy_kicked + i), w.z.store(a.wz_kicked + i);
+    zero.store(a.fx + i), zero.store(a.fy + i), zero.store(a.fz + i);
+    zero.store(a.tx + i), zero.store(a.ty + i), zero.store(a.tz + i);
+    // The nearest wall, and the kernel's check for grains behind one or not finite.
+    const Real wall = fmin(fmin(fmin(r.x, box - r.x), fmin(r.y, box - r.y)), fmin(r.z, box - r.z));
+    outside += count(and_not(Real::first(width), (fabs(r.x + r.y + r.z) <= largest_coordinate) & (wall >= zero)));
+    nearest = fmin(nearest, wall - Real::load(a.radius + i));
+    const Real dx = r.x + dt * v.x - Real::load(a.reference_x + i);
+    const Real dy = r.y + dt * v.y - Real::load(a.reference_y + i);
+    const Real dz = r.z + dt * (v.z - half_dt * gravity) - Real::load(a.reference_z + i);
+    low_x = fmin(low_x, dx), high_x = fmax(high_x, dx), low_y = fmin(low_y, dy), high_y = fmax(high_y, dy);
+    low_z = fmin(low_z, dz), high_z = fmax(high_z, dz);
+    farthest = fmax(farthest, dx * dx + dy * dy + dz * dz);
+  }
+  return smallest(low_x) + smallest(low_y) + smallest(low_z) + largest(high_x) + largest(high_y) + largest(high_z) +
+         largest(farthest) + smallest(nearest) + static_cast<double>(outside);
+}
+
 }  // namespace pdem::layout_study
