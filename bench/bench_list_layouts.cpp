@@ -289,7 +289,9 @@ BENCHMARK(damper_distance_tests)->Unit(benchmark::kMicrosecond);
 
 // The floor under every layout above: the dense bed's touching pairs, each
 // once, packed side by side in full lanes (padded with copies of the last),
-// through the same law with nothing else. A step of the bed costs at least
+// through the same law's forces and torques (row_contact) and nothing else:
+// not the energy, the overlap guard, the young-contact test or the ledger's
+// sums that the kernel adds per contact. A step of the bed costs at least
 // time_per_pair times half its contacts_per_grain per grain.
 void law_floor(benchmark::State& state) {
   if (!avx512_available(state)) return;
@@ -323,28 +325,31 @@ void law_floor(benchmark::State& state) {
   const pdem::ContactParameters law;
   for (auto _ : state) benchmark::DoNotOptimize(study::law_on_packed_pairs(packed, law));
   state.counters["contacts_per_grain"] = 2.0 * static_cast<double>(pairs) / static_cast<double>(p.size());
-  state.counters["time_per_pair"] = benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(c[0].size()),
+  state.counters["time_per_pair"] = benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(pairs),
                                                        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.SetLabel("packed pairs");
 }
 BENCHMARK(law_floor)->ArgName("N")->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 
-// The floor under a free-flight step (study::free_flight_floor): the same
-// loads, stores and arithmetic as the kernel's drift and pass in free flight,
-// in two lean loops, on N grains at rest in the cache. Compare with
-// bench_bed's free_flight_step at the same N.
+// A floor under a free-flight step (study::free_flight_floor): the kernel's
+// drift and, without contacts, its pass's work for each vector, in two lean
+// loops, on N grains at rest in the cache. bench_bed's free_flight_step
+// times the kernel on 250 grains.
 void free_flight_floor(benchmark::State& state) {
   if (!avx512_available(state)) return;
   const auto count = static_cast<std::size_t>(state.range(0));
   pdem::ParticleArrays p;
   p.resize(count);
-  std::vector<double> reference(3 * count);
+  // Padded to whole vectors, as the kernel's arrays are: the loops read the last vector whole.
+  const std::size_t padded = (count + width - 1) / width * width;
+  std::vector<double> reference(3 * padded);
+  std::vector<std::int32_t> counts(padded, 0);
   const double box = 1.0;
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> where(0.1 * box, 0.9 * box);
   for (std::size_t i = 0; i < count; ++i) {
-    p.x[i] = reference[i] = where(rng), p.y[i] = reference[count + i] = where(rng);
-    p.z[i] = reference[2 * count + i] = where(rng);
+    p.x[i] = reference[i] = where(rng), p.y[i] = reference[padded + i] = where(rng);
+    p.z[i] = reference[2 * padded + i] = where(rng);
     p.radius[i] = 0.5 * diameter, p.mass[i] = 1e-3, p.inv_mass[i] = 1e3, p.inv_inertia[i] = 1e8;
   }
   const study::FreeFlightState grains{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
@@ -352,15 +357,16 @@ void free_flight_floor(benchmark::State& state) {
                                       p.tx.data(), p.ty.data(), p.tz.data(), p.vx_kicked.data(), p.vy_kicked.data(),
                                       p.vz_kicked.data(), p.wx_kicked.data(), p.wy_kicked.data(), p.wz_kicked.data(),
                                       p.position_records.data(), p.radius.data(), p.inv_mass.data(),
-                                      p.inv_inertia.data(), reference.data(), reference.data() + count,
-                                      reference.data() + 2 * count, static_cast<std::int64_t>(count), box};
+                                      p.inv_inertia.data(), reference.data(), reference.data() + padded,
+                                      reference.data() + 2 * padded, counts.data(), static_cast<std::int64_t>(count),
+                                      box, 0.5 * diameter, {0.0, 0.0, 0.0}};
   for (auto _ : state) benchmark::DoNotOptimize(study::free_flight_floor(grains, 1e-9));
   state.counters["time_per_particle_step"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(count),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.SetLabel("two lean loops");
 }
-BENCHMARK(free_flight_floor)->ArgName("N")->Arg(256)->Arg(1024)->Unit(benchmark::kMicrosecond);
+BENCHMARK(free_flight_floor)->ArgName("N")->Arg(250)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

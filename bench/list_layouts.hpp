@@ -49,8 +49,9 @@ std::int64_t touching_lanes_full_list(const GrainArrays& grains, const FullList&
 
 // The floor under any list layout: each touching pair once, its data side by
 // side in full lanes of 8 (no list, no gathers, no scatters; count a multiple
-// of 8). The law as row_contact evaluates it, on both grains (force on i,
-// torques on i and j).
+// of 8). The law's forces and torques as row_contact evaluates them (force
+// on i, torques on i and j), without the rest of a contact's work in the
+// kernel (energy, overlap guard, young-contact test, ledger sums).
 struct PackedPairs {
   const double *sx, *sy, *sz;  // r_i - r_j
   const double *radius_i, *radius_j;
@@ -60,19 +61,23 @@ struct PackedPairs {
 // The sum of every force and torque component, which the caller keeps.
 double law_on_packed_pairs(const PackedPairs& pairs, const ContactParameters& law);
 
-// The floor under a step's integration in free flight, for the grains of
-// `state` (count a multiple of 8): the drift (positions, velocities, spins
-// and the position records, as the kernel's Drift) and then, with no forces,
-// the half-kick's stores (kicked velocities and spins, forces and torques),
-// the list criterion's sums after the next drift, the nearest wall of a box
-// [0, box]^3 and the check for grains behind it: the arithmetic and memory traffic of the kernel's
-// free-flight step, in two lean loops. Returns a sum that the caller keeps.
+// A floor under a step's integration in free flight, for the grains of
+// `state` in a box [0, box]^3: the drift (positions, velocities, spins and
+// the position records, as the kernel's Drift) and then, with no contact,
+// what the kernel's pass does for each vector (its valid lanes masked): the
+// rows' set-up for grains without neighbours, the nearest wall, the check
+// for grains behind one, the half-kick's stores (kicked velocities and
+// spins, forces and torques) and the list criterion's sums after the next
+// drift, in two lean loops. Not the pass's per-group bookkeeping or the
+// step's fixed cost. Returns a sum that the caller keeps.
 struct FreeFlightState {
   double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *fx, *fy, *fz, *tx, *ty, *tz;
   double *vx_kicked, *vy_kicked, *vz_kicked, *wx_kicked, *wy_kicked, *wz_kicked, *records;
   const double *radius, *inv_mass, *inv_inertia, *reference_x, *reference_y, *reference_z;
+  const std::int32_t* counts;  // neighbours per grain, all zero in free flight
   std::int64_t count;
-  double box;
+  double box, largest_radius;
+  double shift[3];  // the list criterion's common translation
 };
 double free_flight_floor(const FreeFlightState& state, double dt);
 

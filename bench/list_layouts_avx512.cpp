@@ -200,49 +200,69 @@ double law_on_packed_pairs(const PackedPairs& packed, const ContactParameters& c
 
 double free_flight_floor(const FreeFlightState& state, double step) {
   const FreeFlightState a = state;
-  const Real dt(step), half_dt(0.5 * step), gravity(9.81), box(a.box);
+  const Real zero(0.0), dt(step), half_dt(0.5 * step), gravity(9.81), box(a.box);
+  // As the kernel does, each vector's valid lanes are masked, at run time.
+  auto valid_lanes = [&](std::int64_t i) { return Real::first(a.count - i < width ? static_cast<int>(a.count - i) : width); };
   for (std::int64_t i = 0; i < a.count; i += width) {
+    const Mask valid = valid_lanes(i);
     const Real inv_mass = Real::load(a.inv_mass + i), inv_inertia = Real::load(a.inv_inertia + i);
     const V f{Real::load(a.fx + i) * inv_mass, Real::load(a.fy + i) * inv_mass, Real::load(a.fz + i) * inv_mass - gravity};
     const V v{Real::load(a.vx + i), Real::load(a.vy + i), Real::load(a.vz + i)};
-    const V r{Real::load(a.x + i) + dt * (v.x + half_dt * f.x), Real::load(a.y + i) + dt * (v.y + half_dt * f.y),
-              Real::load(a.z + i) + dt * (v.z + half_dt * f.z)};
+    const V r{select(valid, Real::load(a.x + i) + dt * (v.x + half_dt * f.x), zero),
+              select(valid, Real::load(a.y + i) + dt * (v.y + half_dt * f.y), zero),
+              select(valid, Real::load(a.z + i) + dt * (v.z + half_dt * f.z), zero)};
     r.x.store(a.x + i), r.y.store(a.y + i), r.z.store(a.z + i);
     Real::store_records(a.records + 4 * i, r.x, r.y, r.z, Real::load(a.radius + i));
-    (v.x + dt * f.x).store(a.vx + i), (v.y + dt * f.y).store(a.vy + i), (v.z + dt * f.z).store(a.vz + i);
+    select(valid, v.x + dt * f.x, zero).store(a.vx + i);
+    select(valid, v.y + dt * f.y, zero).store(a.vy + i);
+    select(valid, v.z + dt * f.z, zero).store(a.vz + i);
     (Real::load(a.wx + i) + dt * Real::load(a.tx + i) * inv_inertia).store(a.wx + i);
     (Real::load(a.wy + i) + dt * Real::load(a.ty + i) * inv_inertia).store(a.wy + i);
     (Real::load(a.wz + i) + dt * Real::load(a.tz + i) * inv_inertia).store(a.wz + i);
   }
-  const Real zero(0.0), infinity(__builtin_huge_val());
+  const Real infinity(__builtin_huge_val()), largest_coordinate(__DBL_MAX__), largest_radius(a.largest_radius);
+  const Real shift_x(a.shift[0]), shift_y(a.shift[1]), shift_z(a.shift[2]);
   Real low_x = infinity, low_y = infinity, low_z = infinity, high_x = -infinity, high_y = -infinity,
-       high_z = -infinity, farthest = zero, nearest = infinity;
-  const Real largest_coordinate(__DBL_MAX__);
-  std::int64_t outside = 0;
+       high_z = -infinity, farthest = zero, reach_sum = zero;
+  std::int64_t outside = 0, near_walls = 0;
   for (std::int64_t i = 0; i < a.count; i += width) {
-    const Real inv_mass = Real::load(a.inv_mass + i), inv_inertia = Real::load(a.inv_inertia + i);
+    const Mask valid = valid_lanes(i);
     const V r{Real::load(a.x + i), Real::load(a.y + i), Real::load(a.z + i)};
+    const Real radius = Real::load(a.radius + i);
+    // The rows' set-up, for a grain without neighbours: the count and the
+    // reach, which the rows would test against.
+    const Real neighbours = Real::load_int32(a.counts + i), reach = radius + largest_radius;
+    reach_sum = reach_sum + select(neighbours > zero, reach * reach, zero);
+    // The nearest wall of the box (per axis, as the kernel's innermost
+    // planes), the check for grains behind one or not finite, and the test
+    // that rules out every wall for the vector.
+    const Real nearest = fmin(fmin(fmin(r.x - zero, box - r.x), fmin(r.y - zero, box - r.y)), fmin(r.z - zero, box - r.z));
+    outside += count(and_not(valid, (fabs(r.x + r.y + r.z) <= largest_coordinate) & (nearest >= zero)));
+    near_walls += any(valid & (nearest < radius)) ? 1 : 0;
+    // The half-kick, with no contact force: F(t + dt) = 0.
+    const V force{zero, zero, zero}, torque{zero, zero, zero};
+    const Real inv_mass = Real::load(a.inv_mass + i), inv_inertia = Real::load(a.inv_inertia + i);
     const V force_before{Real::load(a.fx + i), Real::load(a.fy + i), Real::load(a.fz + i)};
     const V torque_before{Real::load(a.tx + i), Real::load(a.ty + i), Real::load(a.tz + i)};
-    const V v = V{Real::load(a.vx + i), Real::load(a.vy + i), Real::load(a.vz + i)} - (half_dt * inv_mass) * force_before;
-    const V w = V{Real::load(a.wx + i), Real::load(a.wy + i), Real::load(a.wz + i)} - (half_dt * inv_inertia) * torque_before;
+    const V v = V{Real::load(a.vx + i), Real::load(a.vy + i), Real::load(a.vz + i)} + (half_dt * inv_mass) * (force - force_before);
+    const V w = V{Real::load(a.wx + i), Real::load(a.wy + i), Real::load(a.wz + i)} + (half_dt * inv_inertia) * (torque - torque_before);
     v.x.store(a.vx_kicked + i), v.y.store(a.vy_kicked + i), v.z.store(a.vz_kicked + i);
     w.x.store(a.wx_kicked + i), w.y.store(a.wy_kicked + i), w.z.store(a.wz_kicked + i);
-    zero.store(a.fx + i), zero.store(a.fy + i), zero.store(a.fz + i);
-    zero.store(a.tx + i), zero.store(a.ty + i), zero.store(a.tz + i);
-    // The nearest wall, and the kernel's check for grains behind one or not finite.
-    const Real wall = fmin(fmin(fmin(r.x, box - r.x), fmin(r.y, box - r.y)), fmin(r.z, box - r.z));
-    outside += count(and_not(Real::first(width), (fabs(r.x + r.y + r.z) <= largest_coordinate) & (wall >= zero)));
-    nearest = fmin(nearest, wall - Real::load(a.radius + i));
-    const Real dx = r.x + dt * v.x - Real::load(a.reference_x + i);
-    const Real dy = r.y + dt * v.y - Real::load(a.reference_y + i);
-    const Real dz = r.z + dt * (v.z - half_dt * gravity) - Real::load(a.reference_z + i);
-    low_x = fmin(low_x, dx), high_x = fmax(high_x, dx), low_y = fmin(low_y, dy), high_y = fmax(high_y, dy);
-    low_z = fmin(low_z, dz), high_z = fmax(high_z, dz);
-    farthest = fmax(farthest, dx * dx + dy * dy + dz * dz);
+    force.x.store(a.fx + i), force.y.store(a.fy + i), force.z.store(a.fz + i);
+    torque.x.store(a.tx + i), torque.y.store(a.ty + i), torque.z.store(a.tz + i);
+    // The list criterion after the next drift, as the kernel's.
+    const Real ax = force.x * inv_mass, ay = force.y * inv_mass, az = force.z * inv_mass - gravity;
+    const Real dx = r.x + dt * (v.x + half_dt * ax) - Real::load(a.reference_x + i);
+    const Real dy = r.y + dt * (v.y + half_dt * ay) - Real::load(a.reference_y + i);
+    const Real dz = r.z + dt * (v.z + half_dt * az) - Real::load(a.reference_z + i);
+    low_x = fmin(low_x, select(valid, dx, infinity)), high_x = fmax(high_x, select(valid, dx, -infinity));
+    low_y = fmin(low_y, select(valid, dy, infinity)), high_y = fmax(high_y, select(valid, dy, -infinity));
+    low_z = fmin(low_z, select(valid, dz, infinity)), high_z = fmax(high_z, select(valid, dz, -infinity));
+    const Real ex = dx - shift_x, ey = dy - shift_y, ez = dz - shift_z;
+    farthest = fmax(farthest, select(valid, ex * ex + ey * ey + ez * ez, zero));
   }
   return smallest(low_x) + smallest(low_y) + smallest(low_z) + largest(high_x) + largest(high_y) + largest(high_z) +
-         largest(farthest) + smallest(nearest) + static_cast<double>(outside);
+         largest(farthest) + sum(reach_sum) + static_cast<double>(outside + near_walls);
 }
 
 }  // namespace pdem::layout_study
