@@ -9,6 +9,7 @@ add_library(pdem_damper
   src/collision.cpp
   src/damper.cpp
   src/measurement.cpp
+  src/stationarity.cpp
   src/check.cpp
   src/output.cpp
   src/output_folder.cpp

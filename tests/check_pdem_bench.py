@@ -34,7 +34,7 @@ with tempfile.TemporaryDirectory() as work:
     context, entries = document["context"], document["benchmarks"]
     for key in ("date", "host_name", "executable", "num_cpus", "library_build_type", "cpu_model", "pdem"):
         check(key in context, f"context.{key}")
-    check(context["pdem"]["schema_version"] == 1 and context["pdem"]["grains"] == 60, "context.pdem is pdem's meta")
+    check(context["pdem"]["schema_version"] == 2 and context["pdem"]["grains"] == 60, "context.pdem is pdem's meta")
     names = [e["name"] for e in entries]
     isa = context["pdem"]["instruction_set"]
     base = f"damper/prescribed/{isa}/ledger"

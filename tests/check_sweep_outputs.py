@@ -32,6 +32,8 @@ for row, point in zip(rows, points):
         value = point[key]
         if isinstance(value, bool):
             assert text == ("true" if value else "false"), (key, text, value)
+        elif isinstance(value, str):
+            assert text == value, (key, text, value)
         elif value is None:
             assert text == ("" if key == "error" else "nan"), (key, text)
         else:

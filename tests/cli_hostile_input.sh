@@ -74,15 +74,15 @@ expect 2 "directory" run folder_scene --f 15
 # 5. Under a file-size limit, rewriting an output folder leaves its old files as they were.
 checks=$((checks + 1))
 timeout 120 "$pdem" run "$empty" --f 15 --out limited >/dev/null 2>&1
-before=$(cat limited/run.csv limited/run.json | md5sum)
+before=$(cat limited/run.csv limited/run.json limited/cycles.csv | md5sum)
 (
   ulimit -f 1
   timeout 120 "$pdem" run "$empty" --f 14 --out limited >/dev/null 2>&1
   echo $? >limited_code
 )
 [ "$(cat limited_code)" -eq 1 ] || fail "a write past the file-size limit exited $(cat limited_code), not 1"
-[ "$(cat limited/run.csv limited/run.json | md5sum)" = "$before" ] || fail "a failed write changed the old output"
-ls -A limited | grep -qv '^run\.\(csv\|json\)$' && fail "a failed write left a temporary file: $(ls -A limited)"
+[ "$(cat limited/run.csv limited/run.json limited/cycles.csv | md5sum)" = "$before" ] || fail "a failed write changed the old output"
+ls -A limited | grep -qv '^\(run\.\(csv\|json\)\|cycles\.csv\)$' && fail "a failed write left a temporary file: $(ls -A limited)"
 
 # 6. A result that cannot be printed is a failed run.
 checks=$((checks + 1))

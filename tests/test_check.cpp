@@ -3,6 +3,9 @@
 // follow the results' own uncertainties.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include <string>
 
 #include "check.hpp"
@@ -45,8 +48,9 @@ TEST(ResolvedScene, ReadsAResultWithoutTheOnsetCorrectionAsPlainVerlet) {
 PointResult point(double z_amp, double energy) {
   PointResult p;
   p.f = 15, p.dt = 1e-6, p.converged = true, p.measured_cycles = 30;
-  p.z_amp = z_amp, p.z_amp_std = 0.01 * z_amp;
+  p.z_amp = z_amp, p.z_amp_std = 0.03 * z_amp, p.z_amp_sem = 0.01 * z_amp;
   p.E_coll = energy, p.E_fric = energy, p.E_dashpot = energy, p.W_base = 3 * energy;
+  p.E_coll_sem = p.E_fric_sem = p.E_dashpot_sem = 0.01 * energy, p.W_base_sem = 0.03 * energy;
   p.stored_change = 1e-3 * energy;
   p.ledger_residual_ratio = 1e-4;
   return p;
@@ -59,7 +63,8 @@ bool all_pass(const std::vector<pdem::damper::FieldCheck>& checks, const std::st
 }
 
 TEST(CompareFields, PassesWithinAndFailsBeyondTheUncertainties) {
-  const double tolerance = 0.02;  // z_amp's error at least 1 %, so 3 sqrt(2) % allowed
+  // Standard errors of 1 % on both sides: 3 sqrt(2) % = 4.2 % allowed.
+  const double tolerance = 0.02;
   EXPECT_TRUE(all_pass(pdem::damper::compare_points(0, point(0.03, 2.0), point(0.03, 2.0), tolerance)));
   EXPECT_TRUE(all_pass(pdem::damper::compare_points(0, point(0.03, 2.0), point(0.0312, 2.0), tolerance)));
   const auto far = pdem::damper::compare_points(0, point(0.03, 2.0), point(0.0315, 2.0), tolerance);
@@ -69,6 +74,22 @@ TEST(CompareFields, PassesWithinAndFailsBeyondTheUncertainties) {
   PointResult leaky = point(0.03, 2.0);
   leaky.ledger_residual_ratio = 3e-4;  // the ledger closes worse than twice as well as before
   EXPECT_FALSE(all_pass(pdem::damper::compare_points(0, point(0.03, 2.0), leaky, tolerance)));
+}
+
+TEST(CompareFields, AReferenceCannotWidenTheCheck) {
+  // A reference that claims enormous (or non-finite) standard errors is
+  // held to the larger of the rerun's own error and half the tolerance:
+  // 3 sqrt(1 + 1) % here, so a 5 % difference still fails.
+  const double tolerance = 0.02;
+  for (const double claimed : {1e300, std::numeric_limits<double>::infinity(), std::nan("")}) {
+    PointResult reference = point(0.03, 2.0);
+    reference.z_amp_sem = reference.E_coll_sem = claimed;
+    const auto checks = pdem::damper::compare_points(0, reference, point(0.0315, 2.1), tolerance);
+    for (const auto& c : checks)
+      if (c.field == "z_amp" || c.field == "E_coll") {
+        EXPECT_FALSE(c.passed) << c.field << ", claimed " << claimed;
+      }
+  }
 }
 
 }  // namespace

@@ -16,14 +16,6 @@ namespace {
 using pdem::damper::PointResult;
 using pdem::damper::Scene;
 
-Scene empty_enclosure(double tolerance) {
-  Scene s;
-  s.grains.count = 0;
-  s.run.tolerance = tolerance;
-  s.run.max_cycles = 5000;
-  return s;
-}
-
 double analytic(const Scene& s, double f) {
   return s.drive.amplitude * pdem::damper::sdof_amplitude_ratio(s.enclosure.mass, s.enclosure.spring, s.enclosure.dashpot, f);
 }
@@ -50,6 +42,9 @@ TEST(EmptyEnclosure, ReproducesTheAnalyticFrequencyResponseAtDefaultSettings) {
   }
 }
 
+// The long reference of the optimum at 15 Hz (see the test below).
+constexpr double reference_z_amp_15hz = 0.031930, reference_E_grains_15hz = 7.39;
+
 // The paper's 250 grains with no dissipation (gamma_n = gamma_t = 0), run
 // for at most 30 cycles.
 Scene elastic_bed() {
@@ -65,51 +60,62 @@ TEST(StationaryDetection, AnElasticBedRidingBelowOneGIsTheMassCorrectedOscillato
   // acceleration (5 m/s^2) stays below g and the bed rides the floor as one
   // mass: the response is the M + m_p oscillator's. What is left is the
   // grains' own elastic motion, which nothing damps: it rattles the
-  // enclosure (measured: +1.0 % on the per-cycle half range) and trades
-  // energy with it against a work per cycle of only 0.3 mJ (measured: a
-  // stored change of 0.95 of the work over the window), so the point is
-  // flagged as not stationary.
+  // enclosure (measured: +1.0 % on the per-cycle half range).
   const Scene s = elastic_bed();
   const PointResult r = pdem::damper::run_point(s, 5.0);
-  std::printf("elastic bed at 5 Hz: z_amp / z_amp(M + m_p) = %.5f, stored change / work = %.3g, converged %d\n",
-              r.z_amp / r.z_amp_mass_corrected, r.stored_change_ratio, r.converged);
+  std::printf("elastic bed at 5 Hz: z_amp / z_amp(M + m_p) = %.5f, stationarity %s (%s)\n",
+              r.z_amp / r.z_amp_mass_corrected, r.stationarity.c_str(), r.stationarity_reason.c_str());
   EXPECT_NEAR(r.z_amp / r.z_amp_mass_corrected, 1.0, 0.02);
-  EXPECT_FALSE(r.converged);
-  EXPECT_GT(r.stored_change_ratio, s.run.tolerance);
 }
 
 TEST(StationaryDetection, FlagsAnElasticBedThatKeepsTakingUpEnergy) {
   // gamma_n = gamma_t = 0 at 8 Hz: the bed leaves the floor each cycle and,
   // with nothing to dissipate it, heats up: the work put in goes into the
-  // grains' motion, not the dashpot. The point is not stationary and must
-  // say so, with the stored share of the work above the tolerance.
-  const Scene s = elastic_bed();
+  // grains' motion, not the dashpot. Judged against the grains' own
+  // dissipation (none), not against the base's work, the point is not
+  // stationary, and a bed that cannot dissipate stops at 40 cycles.
+  Scene s = elastic_bed();
+  s.run.max_cycles = 400;
   const PointResult r = pdem::damper::run_point(s, 8.0);
   EXPECT_FALSE(r.converged);
-  EXPECT_GT(r.stored_change_ratio, s.run.tolerance);
+  EXPECT_EQ(r.stationarity, "energy") << r.stationarity_reason;
+  EXPECT_EQ(r.cycles, 40);
+  EXPECT_GT(r.stored_trend, 3.0 * r.stored_trend_sem);
   EXPECT_GT(r.W_base, r.E_dashpot);
 }
 
 TEST(StationaryDetection, ReportsNotConvergedAtTheCycleLimit) {
-  // A tolerance below what the discrete start leaves (velocity Verlet's
-  // steady state differs from the closed form's by ~1e-8 at resonance, so
-  // the stored energy still moves by that share of the work): the run stops
-  // at its cycle limit and says it did not converge.
-  Scene s = empty_enclosure(1e-12);
+  // The paper's damper at 15 Hz stopped at 20 cycles: the drive starts on
+  // the linear steady state of M + m_p (55 mm in the first cycle), the
+  // amplitude falls to 28 mm within 5 cycles and then climbs back to its
+  // stationary 31.9 mm over some 15 more. At 20 cycles that approach is
+  // still in the window: the point says it is not stationary and why.
+  Scene s;
   s.run.max_cycles = 20;
-  const PointResult r = pdem::damper::run_point(s, 15.16);
+  const PointResult r = pdem::damper::run_point(s, 15.0);
   EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.stationarity, "transient") << r.stationarity_reason;
   EXPECT_EQ(r.cycles, 20);
+  EXPECT_FALSE(r.stationarity_reason.empty());
 }
 
-TEST(PaperDamper, PerCycleEnergyBalanceInTheStationaryState) {
-  // N = 250 at 15 Hz, the paper's optimum device, default measurement
-  // settings: the base's work per cycle equals what the dashpot, collisions
-  // and friction dissipate, within 1 % (what is left is the change of stored
-  // energy between the first and last measured cycle, ~0.5 % here).
-  Scene s;
-  s.run.max_cycles = 40;
+TEST(PaperDamper, DefaultSettingsMeetTheToleranceAgainstALongReference) {
+  // N = 250 at 15 Hz, the paper's optimum device, at pdem's default
+  // settings (run.tolerance = 0.01). The reference: cycles 101 to 300 of a
+  // run that never stops early (perf/stationarity_study.py, AMD EPYC, this
+  // commit's kernel): z_amp 31.93 mm and E_coll + E_fric 7.39 J a cycle,
+  // each known to 0.05 % (two batch-means standard errors). A point that
+  // stops on its transient (9 cycles gave 29.66 mm and 6.68 J) fails here.
+  // The base's work per cycle equals what the dashpot, collisions and
+  // friction dissipate, up to the stored energy's trend.
+  const Scene s;
   const PointResult r = pdem::damper::run_point(s, 15.0);
+  EXPECT_EQ(r.stationarity, "stationary") << r.stationarity_reason;
+  EXPECT_NEAR(r.z_amp / reference_z_amp_15hz, 1.0, s.run.tolerance);
+  EXPECT_NEAR(r.E_grains / reference_E_grains_15hz, 1.0, s.run.tolerance);
+  // Its own error bars, two of which cover the reference.
+  EXPECT_LT(2.0 * r.z_amp_sem, s.run.tolerance * r.z_amp);
+  EXPECT_NEAR(r.z_amp, reference_z_amp_15hz, 2.0 * std::hypot(r.z_amp_sem, 0.00025 * reference_z_amp_15hz));
   const double dissipated = r.E_dashpot + r.E_coll + r.E_fric;
   std::printf("paper damper at 15 Hz: z_amp %.5g m (empty %.5g), W_base %.5g J, dashpot %.5g, coll %.5g, fric %.5g, "
               "residual %.3g J over %lld cycles, bed %.4g m\n",

@@ -96,27 +96,31 @@ std::vector<FieldCheck> compare_points(std::size_t index, const PointResult& ref
   auto add = [&](const std::string& field, double a, double b, double allowed) {
     checks.push_back({index, field, a, b, allowed, std::abs(b - a) <= allowed});
   };
-  // A point's amplitude: its standard error, at least half the stationarity
-  // tolerance of it (successive cycles are correlated).
-  auto amplitude_error = [&](const PointResult& p) {
-    const double cycles = static_cast<double>(std::max<std::int64_t>(p.measured_cycles, 1));
-    return std::max(p.z_amp_std / std::sqrt(cycles), 0.5 * tolerance * p.z_amp);
+  // Each field's allowed difference: three standard errors of the
+  // difference, from each point's correlation-corrected standard error and
+  // the transient it reports left in its mean. The reference's part is
+  // capped at the larger of the rerun's own and half the scene's tolerance
+  // of the value, so that a reference cannot widen the check.
+  auto compare = [&](const std::string& field, double PointResult::*value, double PointResult::*sem, double left) {
+    const double own = std::hypot(rerun.*sem, left);
+    const double cap = std::max(own, 0.5 * tolerance * std::abs(rerun.*value));
+    const double claimed = std::hypot(reference.*sem, left);
+    const double theirs = std::isfinite(claimed) ? std::min(claimed, cap) : cap;
+    add(field, reference.*value, rerun.*value, three_sigma(theirs, own) + 1e-12 * std::abs(rerun.*value));
   };
-  add("z_amp", reference.z_amp, rerun.z_amp, three_sigma(amplitude_error(reference), amplitude_error(rerun)));
-  // An energy per cycle: half the stationarity tolerance of it, plus the
-  // stored energy's change per cycle, by which a window's energies may miss
-  // the stationary ones.
-  auto energy = [&](const std::string& field, double PointResult::*e) {
-    auto error = [&](const PointResult& p) { return 0.5 * tolerance * std::abs(p.*e) + std::abs(p.stored_change); };
-    add(field, reference.*e, rerun.*e, three_sigma(error(reference), error(rerun)) + 1e-12);
+  compare("z_amp", &PointResult::z_amp, &PointResult::z_amp_sem, std::abs(rerun.z_amp_transient));
+  // The energies' transients: the grains' dissipation's, in proportion.
+  const double energy_left = rerun.E_grains != 0.0 ? std::abs(rerun.E_grains_transient / rerun.E_grains) : 0.0;
+  auto energy = [&](const std::string& field, double PointResult::*e, double PointResult::*sem) {
+    compare(field, e, sem, energy_left * std::abs(rerun.*e));
   };
-  energy("E_coll", &PointResult::E_coll);
-  energy("E_fric", &PointResult::E_fric);
-  energy("E_coll_wall", &PointResult::E_coll_wall);
-  energy("E_fric_wall", &PointResult::E_fric_wall);
-  energy("E_dashpot", &PointResult::E_dashpot);
-  energy("W_base", &PointResult::W_base);
-  energy("W_grains", &PointResult::W_grains);
+  energy("E_coll", &PointResult::E_coll, &PointResult::E_coll_sem);
+  energy("E_fric", &PointResult::E_fric, &PointResult::E_fric_sem);
+  energy("E_coll_wall", &PointResult::E_coll_wall, &PointResult::E_coll_wall_sem);
+  energy("E_fric_wall", &PointResult::E_fric_wall, &PointResult::E_fric_wall_sem);
+  energy("E_dashpot", &PointResult::E_dashpot, &PointResult::E_dashpot_sem);
+  energy("W_base", &PointResult::W_base, &PointResult::W_base_sem);
+  energy("W_grains", &PointResult::W_grains, &PointResult::W_grains_sem);
   // The ledger must close as well as it did: a residual that grows is a regression.
   const double closure = std::max(2.0 * std::abs(reference.ledger_residual_ratio), 1e-9);
   checks.push_back({index, "|ledger_residual_ratio|", std::abs(reference.ledger_residual_ratio),

@@ -250,7 +250,9 @@ ResonanceOptions resonance_options(const ResonanceCommandOptions& c) {
 int run_command(const CommonOptions& o, double frequency, const StateFiles& state) {
   Scene scene = scene_from(o);
   scene.run.kernel_threads = kernel_threads(scene.run.threads);
-  OutputFolder out(o.out, points_files("run"));
+  std::vector<std::string> files = points_files("run");
+  files.push_back("cycles.csv");
+  OutputFolder out(o.out, files);
   // --write-state's file, checked (and its folder created) before the run.
   const std::filesystem::path end_path(state.end);
   OutputFolder end_folder(state.end.empty() ? std::string() : end_path.parent_path().empty() ? std::string(".")
@@ -265,16 +267,20 @@ int run_command(const CommonOptions& o, double frequency, const StateFiles& stat
   GrainsState end;
   const PointResult r = run_point(
       scene, f,
-      [](std::int64_t cycles, double quantity, double change) {
-        std::fprintf(stderr, "pdem: %lld cycles: measured mean %.6g, uncertainty %.3g\n",
-                     static_cast<long long>(cycles), quantity, change);
+      [](std::int64_t cycles, const StationarityVerdict& v) {
+        std::fprintf(stderr, "pdem: %lld cycles, window from cycle %zu: mean %.6g +- %.2g %% (two standard errors); %s%s%s\n",
+                     static_cast<long long>(cycles), v.window_start + 1, v.response.mean,
+                     200.0 * v.response.sem / std::fabs(v.response.mean), stationarity_name(v.status),
+                     v.reason.empty() ? "" : ": ", v.reason.c_str());
       },
       start ? &*start : nullptr, &end);
   const std::vector<SweepPoint> points{{{}, r, 0, {}}};
   nlohmann::json document = points_document(o, scene, points);
   // A run from a state file is not the scene's own: pdem check refuses it.
   if (!state.start.empty()) document["meta"]["state"] = state.start;
-  write_points(out, "run", document, points);
+  out.write({{"run.csv", points_csv(points)},
+             {"run.json", document.dump(2) + "\n"},
+             {"cycles.csv", cycles_csv(r)}});
   end_folder.write({{end_path.filename().string(), extended_xyz(end)}});
   if (o.json) std::cout << document.dump(2) << "\n";
   else print_points(points);

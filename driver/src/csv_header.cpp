@@ -17,7 +17,14 @@ std::string field_unit(const std::string& name) {
       {"steps", "-"}, {"dt", "s"}, {"wall_s", "s"}, {"z_amp_empty", "m"}, {"z_amp_mass_corrected", "m"},
       {"measured_cycles", "-"}, {"stored_change", "J/cycle"}, {"stored_change_ratio", "-"}, {"M_eff", "kg"},
       {"M_loss", "kg"}, {"bed_height", "m"}, {"bed_surface", "m"}, {"settled", "-"},
-      {"ledger_residual_ratio", "-"}, {"error", "-"},
+      {"ledger_residual_ratio", "-"}, {"error", "-"}, {"stationarity", "-"}, {"stationarity_reason", "-"},
+      {"start", "-"}, {"E_grains", "J/cycle"}, {"z_amp_sem", "m"}, {"E_grains_sem", "J/cycle"},
+      {"E_coll_sem", "J/cycle"}, {"E_fric_sem", "J/cycle"}, {"E_coll_wall_sem", "J/cycle"},
+      {"E_fric_wall_sem", "J/cycle"}, {"E_dashpot_sem", "J/cycle"}, {"W_base_sem", "J/cycle"},
+      {"W_grains_sem", "J/cycle"}, {"z_amp_tau", "cycles"}, {"z_amp_transient", "m"},
+      {"E_grains_transient", "J/cycle"}, {"stored_trend", "J/cycle"}, {"stored_trend_sem", "J/cycle"},
+      // per-cycle series (pdem run's cycles.csv)
+      {"cycle", "-"}, {"stored", "J"}, {"grains_stored", "J"},
       // resonance searches (resonance_run.cpp)
       {"f_r", "Hz"}, {"f_r_uncertainty", "Hz"}, {"z_r", "m"}, {"z_r_std", "m"}, {"resolved", "-"},
       {"noise_limited", "-"}, {"evaluations", "-"}, {"clearance", "m"}, {"clearance_source", "-"},

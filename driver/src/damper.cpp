@@ -207,14 +207,9 @@ SettleResult Damper::settle() {
         }
       }
     }
-    double top = 0.0, centres = 0.0;
-    for (std::int32_t id = 0; id < static_cast<std::int32_t>(count); ++id) {
-      const ParticleState p = system_.particle(id);
-      top = std::max(top, p.position.z + p.radius - z_);
-      centres += p.position.z - z_;
-    }
-    r.bed_height = top;
-    r.bed_surface = 2.0 * centres / static_cast<double>(count);
+    const BedGeometry bed = bed_geometry();
+    r.bed_height = bed.height;
+    r.bed_surface = bed.surface;
   } else {
     r.settled = true;
   }
@@ -286,6 +281,40 @@ void Damper::start_drive(double frequency) {
     update_wall_force();
     start_suspension();
   }
+  take_baseline();
+}
+
+BedGeometry Damper::bed_geometry() {
+  const auto count = static_cast<std::int32_t>(system_.size());
+  if (count == 0) return {0.0, 0.0};
+  double top = 0.0, centres = 0.0;
+  for (std::int32_t id = 0; id < count; ++id) {
+    const ParticleState p = system_.particle(id);
+    top = std::max(top, p.position.z + p.radius - z_);
+    centres += p.position.z - z_;
+  }
+  return {top, 2.0 * centres / static_cast<double>(count)};
+}
+
+void Damper::start_drive(double frequency, const LumpedStart& lumped) {
+  if (prescribed()) throw std::logic_error("pdem: a lumped start is for spring mode");
+  set_drive_frequency(frequency);
+  drive_phase_ = 0.0;
+  const double headroom = scene_.enclosure.height - bed_geometry().height - 0.1 * scene_.grain_diameter();
+  const double lift = std::clamp(lumped.lift, 0.0, std::max(headroom, 0.0));
+  // The box moves first: each grain is checked against the walls as it is
+  // set, and lands inside the moved box.
+  const double shift = lumped.z - z_ + lift, carried = lumped.bed_velocity - v_;
+  z_ = lumped.z, v_ = lumped.v;
+  system_.set_floor(z_, v_);
+  for (std::int32_t id = 0; id < static_cast<std::int32_t>(system_.size()); ++id) {
+    ParticleState p = system_.particle(id);
+    p.position.z += shift;
+    p.velocity.z += carried;
+    system_.set_particle(id, p);
+  }
+  update_wall_force();
+  start_suspension();
   take_baseline();
 }
 

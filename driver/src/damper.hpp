@@ -48,6 +48,21 @@ void check_point_budget(const Scene& scene, double frequency);
 // The same for settling alone (the zero-restitution model's bed).
 void check_settle_budget(const Scene& scene);
 
+// A lumped start: the enclosure's floor height and velocity, and the bed
+// lifted as one block by `lift` above the floor with velocity
+// `bed_velocity` (the zero-restitution model's state at a cycle's start).
+struct LumpedStart {
+  double z, v;          // m, m/s
+  double lift;          // m, >= 0
+  double bed_velocity;  // m/s
+};
+
+// The settled bed's geometry above the floor (SettleResult's bed_height and bed_surface).
+struct BedGeometry {
+  double height;   // m, the highest grain top
+  double surface;  // m, twice the mean grain-centre height
+};
+
 class Damper {
  public:
   // Builds the system and inserts the grains without overlap on a jittered
@@ -69,6 +84,10 @@ class Damper {
   // is taken here. The time step is set so that a drive period is a whole
   // number of steps.
   void start_drive(double frequency);
+  // Spring mode: starts the drive at the given frequency with the base at +A
+  // (phase 0) from a lumped state instead; the lift is capped so that the
+  // bed's top stays a tenth of a grain below the ceiling.
+  void start_drive(double frequency, const LumpedStart& lumped);
   // Changes the drive to another frequency where the last one left the
   // damper, after a whole number of its cycles (a continued sweep): the
   // grains and the enclosure keep their state, the drive its phase, so that
@@ -96,6 +115,7 @@ class Damper {
   System& grains() { return system_; }
   const Scene& scene() const { return scene_; }
   double grain_mass_total() const;
+  BedGeometry bed_geometry();
   // The grains now, in id order, with the floor and the drive's time.
   GrainsState grains_state();
 

@@ -5,17 +5,13 @@
 #include <numbers>
 #include <vector>
 
+#include "model_device.hpp"
 #include "sdof.hpp"
+#include "zero_restitution.hpp"
 #include "wall_clock.hpp"
 
 namespace pdem::damper {
 namespace {
-
-struct CycleSample {
-  double amplitude;  // (max z - min z) / 2
-  DamperLedger ledger;  // at the end of the cycle
-  double force_cos, force_sin;  // integrals over the cycle of F cos(w t) and F sin(w t), N s
-};
 
 // |change of stored energy| / |work put in| between two ledgers (0 when
 // neither changed).
@@ -25,46 +21,82 @@ double stored_change_ratio(const DamperLedger& begin, const DamperLedger& end) {
   return stored == 0.0 ? 0.0 : stored / work;
 }
 
-double mean(const std::vector<double>& v, std::size_t from, std::size_t to) {
-  double sum = 0;
-  for (std::size_t k = from; k < to; ++k) sum += v[k];
-  return sum / static_cast<double>(to - from);
+// One cycle's record from the ledgers at its start and end.
+CycleRecord cycle_record(double z_amp, const DamperLedger& begin, const DamperLedger& end) {
+  CycleRecord c;
+  c.z_amp = z_amp;
+  c.E_coll_wall = end.grains.collision_wall - begin.grains.collision_wall;
+  c.E_fric_wall = end.grains.friction_wall - begin.grains.friction_wall;
+  c.E_coll = end.grains.collision_grain - begin.grains.collision_grain + c.E_coll_wall;
+  c.E_fric = end.grains.friction_grain - begin.grains.friction_grain + c.E_fric_wall;
+  c.E_dashpot = end.dashpot - begin.dashpot;
+  c.W_base = end.base_work - begin.base_work;
+  c.W_grains = end.grains.wall_work - begin.grains.wall_work;
+  c.stored = end.stored() - end.baseline_stored;
+  c.grains_stored = end.grains.stored() - end.grains.baseline_stored;
+  return c;
 }
+
+// The mean of one field over the cycles [from, n) with its standard error.
+MeanEstimate field_mean(const std::vector<CycleRecord>& cycles, std::size_t from, double CycleRecord::*field) {
+  std::vector<double> x;
+  x.reserve(cycles.size() - from);
+  for (std::size_t k = from; k < cycles.size(); ++k) x.push_back(cycles[k].*field);
+  return estimate_mean(x);
+}
+
+// The zero-restitution model's stationary state at a cycle's start for
+// this damper's settled bed (clearance L_z - h_bed, docs/paper.md), as a
+// lumped start: the bed lifted as a block to the model's mass.
+LumpedStart zero_restitution_start(Damper& damper, double frequency) {
+  const ModelDevice model = model_device(damper.scene(), damper.bed_geometry().surface, std::nullopt);
+  ZeroRestitutionSettings settings;
+  settings.measured_cycles = 1;
+  const ZeroRestitutionPoint p = solve_zero_restitution(model.device, frequency, settings);
+  return {p.end_z, p.end_v, p.end_gap, p.end_u};
+}
+
+// An imprecise point stops once the cycles its error needs (its cycles
+// times the squared ratio of error to tolerance) exceed run.max_cycles this
+// many times over: continuing to run.max_cycles would not reach it.
+constexpr double hopeless_factor = 4.0;
 
 }  // namespace
 
 PointResult measure_stationary(Damper& damper, double frequency, const BlockReport& report, DriveStart start) {
   const auto started = std::chrono::steady_clock::now();
   const Scene& scene = damper.scene();
-  if (start == DriveStart::continued)
-    damper.continue_drive(frequency);
-  else
-    damper.start_drive(frequency);
   const bool prescribed = scene.drive.mode == "prescribed";
-  const double omega = 2.0 * std::numbers::pi * frequency;
-  const std::int64_t block = scene.run.block_cycles;
-  const std::int64_t max_cycles = std::max(scene.run.max_cycles, 3 * block);
-
-  std::vector<CycleSample> cycles;
-  // The quantity judged per cycle: the enclosure's amplitude (spring mode) or,
-  // where the amplitude is imposed (prescribed mode), the work done on the grains.
-  std::vector<double> amplitudes, judged;
-  std::vector<double> sum{0.0}, sum_squares{0.0};  // prefix sums of judged
-  std::int64_t window_start = 0;
-  const DamperLedger at_start = damper.ledger();
+  const bool grains = scene.grains.count > 0;
   PointResult r;
   r.f = frequency;
-  struct Statistics { double mean, standard_error; };
-  auto statistics = [&](std::int64_t from, std::int64_t to) {
-    const double count = static_cast<double>(to - from);
-    const double m = (sum[to] - sum[from]) / count;
-    const double squares = std::max(0.0, (sum_squares[to] - sum_squares[from]) - count * m * m);
-    return Statistics{m, count > 1 ? std::sqrt(squares / (count - 1) / count) : 0.0};
-  };
+  if (start == DriveStart::continued) {
+    damper.continue_drive(frequency);
+    r.start = "continued";
+  } else if (!prescribed && grains && scene.run.start == "zero-restitution") {
+    damper.start_drive(frequency, zero_restitution_start(damper, frequency));
+    r.start = "zero-restitution";
+  } else {
+    damper.start_drive(frequency);
+    r.start = "linear";
+  }
+  const bool undamped_bed =
+      grains && scene.contact.gamma_n == 0.0 && (scene.contact.gamma_t == 0.0 || scene.contact.mu == 0.0);
+  const double omega = 2.0 * std::numbers::pi * frequency;
+  const auto block = static_cast<std::size_t>(scene.run.block_cycles);
+  const std::int64_t max_cycles =
+      std::max(scene.run.max_cycles, static_cast<std::int64_t>(2 * minimum_window_cycles));
+
+  std::vector<CycleRecord>& cycles = r.per_cycle;
+  std::vector<DamperLedger> ledgers{damper.ledger()};  // at the drive's start and each cycle's end
+  // The integrals over each cycle of the walls' force on the grains times
+  // cos(w t) and sin(w t), N s (prescribed mode's effective mass).
+  std::vector<double> force_cos, force_sin;
+  StationarityVerdict verdict;
   while (static_cast<std::int64_t>(cycles.size()) < max_cycles) {
     check_wall_time(scene.run.max_wall_time);
     double z_min = damper.enclosure_height(), z_max = z_min;
-    double force_cos = 0, force_sin = 0;
+    double cycle_cos = 0, cycle_sin = 0;
     for (std::int64_t s = 0; s < damper.steps_per_cycle(); ++s) {
       damper.step();
       const double z = damper.enclosure_height();
@@ -74,62 +106,51 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
       const double phase = omega * damper.time();
       // The step's impulse: the force's, and the walls' onset impulses.
       const double impulse = damper.wall_force_on_grains() * damper.dt() + damper.wall_onset_impulse_on_grains();
-      force_cos += impulse * std::cos(phase);
-      force_sin += impulse * std::sin(phase);
+      cycle_cos += impulse * std::cos(phase);
+      cycle_sin += impulse * std::sin(phase);
     }
-    const DamperLedger previous_end = cycles.empty() ? at_start : cycles.back().ledger;
-    cycles.push_back({0.5 * (z_max - z_min), damper.ledger(), force_cos, force_sin});
-    amplitudes.push_back(cycles.back().amplitude);
-    const double x = prescribed ? cycles.back().ledger.base_work - previous_end.base_work : cycles.back().amplitude;
-    judged.push_back(x);
-    sum.push_back(sum.back() + x);
-    sum_squares.push_back(sum_squares.back() + x * x);
-    const auto n = static_cast<std::int64_t>(cycles.size());
-    if (n % block != 0 || n < 3 * block) continue;
-    // The transient is cut where the remaining cycles' mean has the smallest
-    // standard error (the MSER rule, White 1997), at most half of the run;
-    // the rest is measured. Converged when that mean is known to the
-    // tolerance (two standard errors) and the window's two halves agree
-    // within the tolerance or their noise, so that no trend is left.
-    double best = std::numeric_limits<double>::infinity();
-    for (std::int64_t d = 0; d <= n / 2; d += block) {
-      const double count = static_cast<double>(n - d);
-      const double m = (sum[n] - sum[d]) / count;
-      const double score = ((sum_squares[n] - sum_squares[d]) - count * m * m) / (count * count);
-      if (score < best) best = score, window_start = d;
-    }
-    const Statistics window = statistics(window_start, n);
-    const std::int64_t middle = window_start + (n - window_start) / 2;
-    const Statistics first_half = statistics(window_start, middle), second_half = statistics(middle, n);
-    const double drift = std::fabs(second_half.mean - first_half.mean);
-    const double allowed = std::max(scene.run.tolerance * std::fabs(window.mean),
-                                    2.0 * std::hypot(first_half.standard_error, second_half.standard_error));
-    // Energy stationarity: over the window the stored energy must change by
-    // little against the work put in (the beat of a slow transient can hold
-    // the amplitude's mean still while energy still flows into storage).
-    const DamperLedger& window_begin = window_start == 0 ? at_start : cycles[window_start - 1].ledger;
-    const double stored_ratio = stored_change_ratio(window_begin, cycles.back().ledger);
-    if (report) report(n, window.mean, 2.0 * window.standard_error / std::fabs(window.mean));
-    if (2.0 * window.standard_error <= scene.run.tolerance * std::fabs(window.mean) && drift <= allowed &&
-        stored_ratio <= scene.run.tolerance) {
-      r.converged = true;
+    ledgers.push_back(damper.ledger());
+    cycles.push_back(cycle_record(0.5 * (z_max - z_min), ledgers[ledgers.size() - 2], ledgers.back()));
+    force_cos.push_back(cycle_cos);
+    force_sin.push_back(cycle_sin);
+    if (cycles.size() % block != 0 || cycles.size() < 2 * minimum_window_cycles) continue;
+    verdict = judge_stationarity(cycles, block, scene.run.tolerance, prescribed, grains);
+    if (report)
+      report(static_cast<std::int64_t>(cycles.size()), verdict);
+    if (verdict.status == Stationarity::stationary) break;
+    // A bed that cannot dissipate (gamma_n = 0, and gamma_t = 0 or mu = 0)
+    // and keeps taking up energy only heats up until it blows the time
+    // step: it stops at 40 cycles, flagged.
+    if (undamped_bed && verdict.status == Stationarity::energy && cycles.size() >= 4 * minimum_window_cycles) break;
+    // An irregular response whose error would need far more cycles than
+    // run.max_cycles to reach the tolerance stops here, its error measured,
+    // once a quarter of run.max_cycles has run and the error rests on
+    // enough effective cycles to be trusted.
+    const double run = static_cast<double>(cycles.size());
+    if (verdict.status == Stationarity::imprecise && 4.0 * run >= static_cast<double>(max_cycles) &&
+        verdict.trusted_error && run * verdict.precision_ratio * verdict.precision_ratio > hopeless_factor * static_cast<double>(max_cycles))
       break;
-    }
   }
+  // A run shorter than the test (run.max_cycles below its fewest cycles is
+  // raised to them, so only an interrupted run) is judged as it stands.
+  if (cycles.size() % block != 0 || cycles.size() < 2 * minimum_window_cycles)
+    verdict = judge_stationarity(cycles, block, scene.run.tolerance, prescribed, grains);
 
   // The measurement: the cycles after the cut transient.
-  const auto n = static_cast<std::int64_t>(cycles.size());
-  const std::int64_t measured = n - window_start;
-  const std::size_t first = static_cast<std::size_t>(n - measured);
-  const DamperLedger& begin = first == 0 ? at_start : cycles[first - 1].ledger;
-  const DamperLedger& end = cycles.back().ledger;
-  const double per_cycle = 1.0 / static_cast<double>(measured);
-  r.z_amp = mean(amplitudes, first, cycles.size());
-  double variance = 0;
-  for (std::size_t k = first; k < cycles.size(); ++k) variance += std::pow(amplitudes[k] - r.z_amp, 2);
-  r.z_amp_std = measured > 1 ? std::sqrt(variance / static_cast<double>(measured - 1)) : 0.0;
-  r.cycles = n;
+  const std::size_t first = verdict.window_start, n = cycles.size();
+  const std::int64_t measured = static_cast<std::int64_t>(n - first);
+  const DamperLedger& begin = ledgers[first];
+  const DamperLedger& end = ledgers.back();
+  r.stationarity = stationarity_name(verdict.status);
+  r.stationarity_reason = verdict.reason;
+  r.converged = verdict.stationary();
+  r.cycles = static_cast<std::int64_t>(n);
   r.measured_cycles = measured;
+  const MeanEstimate z = field_mean(cycles, first, &CycleRecord::z_amp);
+  r.z_amp = z.mean, r.z_amp_std = z.spread, r.z_amp_sem = z.sem, r.z_amp_tau = z.tau;
+  // The energies per cycle from the ledgers' totals (exact sums of the
+  // cycles), their standard errors from the per-cycle series.
+  const double per_cycle = 1.0 / static_cast<double>(measured);
   r.E_coll = per_cycle * ((end.grains.collision_grain + end.grains.collision_wall) -
                           (begin.grains.collision_grain + begin.grains.collision_wall));
   r.E_fric = per_cycle * ((end.grains.friction_grain + end.grains.friction_wall) -
@@ -139,25 +160,38 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
   r.E_dashpot = per_cycle * (end.dashpot - begin.dashpot);
   r.W_base = per_cycle * (end.base_work - begin.base_work);
   r.W_grains = per_cycle * (end.grains.wall_work - begin.grains.wall_work);
+  r.E_grains = r.E_coll + r.E_fric;
+  r.E_coll_sem = field_mean(cycles, first, &CycleRecord::E_coll).sem;
+  r.E_fric_sem = field_mean(cycles, first, &CycleRecord::E_fric).sem;
+  r.E_coll_wall_sem = field_mean(cycles, first, &CycleRecord::E_coll_wall).sem;
+  r.E_fric_wall_sem = field_mean(cycles, first, &CycleRecord::E_fric_wall).sem;
+  r.E_dashpot_sem = field_mean(cycles, first, &CycleRecord::E_dashpot).sem;
+  r.W_base_sem = field_mean(cycles, first, &CycleRecord::W_base).sem;
+  r.W_grains_sem = field_mean(cycles, first, &CycleRecord::W_grains).sem;
+  r.E_grains_sem = verdict.dissipation.sem;
+  r.z_amp_transient = prescribed ? 0.0 : verdict.response_transient.remaining;
+  r.E_grains_transient = verdict.dissipation_transient.remaining;
   r.stored_change = per_cycle * (end.stored() - begin.stored());
   r.stored_change_ratio = stored_change_ratio(begin, end);
+  r.stored_trend = verdict.stored_trend.slope;
+  r.stored_trend_sem = verdict.stored_trend.slope_sem;
   // M* = F0 / a0 with F0 = (2/T) int F e^{-i w t} dt and, for the enclosure's
   // motion, a0 = -A w^2 (prescribed); in spring mode the enclosure's own
   // amplitude z_amp stands for A (its phase is then not zero: M_eff and
   // M_loss are reported for prescribed mode only).
   if (prescribed) {
-    double force_cos = 0, force_sin = 0;
-    for (std::size_t k = first; k < cycles.size(); ++k) force_cos += cycles[k].force_cos, force_sin += cycles[k].force_sin;
+    double cosine = 0, sine = 0;
+    for (std::size_t k = first; k < n; ++k) cosine += force_cos[k], sine += force_sin[k];
     const double two_over_time = 2.0 * frequency * per_cycle;
     const double a0 = -scene.drive.amplitude * omega * omega;
-    r.M_eff = two_over_time * force_cos / a0;
-    r.M_loss = two_over_time * force_sin / a0;
+    r.M_eff = two_over_time * cosine / a0;
+    r.M_loss = two_over_time * sine / a0;
   } else {
     r.M_eff = r.M_loss = std::nan("");
   }
   r.ledger_residual = end.residual();
   r.ledger_residual_ratio = end.base_work != 0.0 ? r.ledger_residual / std::abs(end.base_work) : 0.0;
-  r.steps = n * damper.steps_per_cycle();
+  r.steps = static_cast<std::int64_t>(n) * damper.steps_per_cycle();
   r.dt = damper.dt();
   const double grains_mass = damper.grain_mass_total();
   r.z_amp_empty = scene.drive.amplitude * sdof_amplitude_ratio(scene.enclosure.mass, scene.enclosure.spring,

@@ -1,18 +1,22 @@
 #pragma once
 // The stationary-state measurement of docs/physics.md, What is measured at one drive
-// frequency: per-cycle amplitude and energies. Every run.block_cycles cycles
-// the transient is cut (MSER rule) and the run stops once the mean amplitude
-// of the remaining cycles is known to run.tolerance (two standard errors)
-// with no trend left (the window's halves agree) and the stored energy
-// changes by at most run.tolerance of the work put in, or at run.max_cycles
-// (converged = false: not stationary, or jumping between branches).
+// frequency: per-cycle amplitude and energies. After every run.block_cycles
+// cycles the test of docs/stationarity.md (stationarity.hpp) cuts the
+// transient and judges the rest. The run stops once the point is
+// stationary and its means are known to run.tolerance; once it is
+// stationary but so irregular that run.max_cycles would not make it so
+// ("imprecise", its error bars measured); or at run.max_cycles (converged
+// = false where it is not stationary, and `stationarity` says which test
+// failed).
 
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "damper.hpp"
 #include "state_file.hpp"
+#include "stationarity.hpp"
 
 namespace pdem::damper {
 
@@ -22,13 +26,31 @@ struct PointResult {
   double z_amp_std = 0;   // m, spread (standard deviation) of the per-cycle amplitude
   std::int64_t cycles = 0;  // cycles run in all (transient and measured)
   std::int64_t measured_cycles = 0;
-  bool converged = false;
+  bool converged = false;  // stationary: stationarity is "stationary" or "imprecise"
+  std::string stationarity = "short";  // stationarity_name of the test's verdict
+  std::string stationarity_reason;     // what failed, with its numbers; empty when converged
+  // How the drive started: "zero-restitution" (run.start), "linear" (the
+  // linear steady state of M + m_p, or prescribed mode's +A at rest) or
+  // "continued" (where the previous frequency left the damper).
+  std::string start = "linear";
   // Per cycle over the measured cycles, J. E_coll and E_fric are the totals
   // (grain-grain plus grain-wall); E_coll_wall and E_fric_wall their wall parts.
   double E_coll = 0, E_fric = 0, E_coll_wall = 0, E_fric_wall = 0, E_dashpot = 0, W_base = 0;
   double W_grains = 0;  // work the enclosure's walls do on the grains, per cycle
+  double E_grains = 0;  // E_coll + E_fric
+  // The standard errors of those means, corrected for the correlation
+  // between cycles (stationarity.hpp, estimate_mean): mean +- 2 sem covers
+  // the stationary value in about 95 % of cases.
+  double z_amp_sem = 0, E_coll_sem = 0, E_fric_sem = 0, E_coll_wall_sem = 0, E_fric_wall_sem = 0, E_dashpot_sem = 0,
+         W_base_sem = 0, W_grains_sem = 0, E_grains_sem = 0;
+  double z_amp_tau = 1;  // cycles, the integrated autocorrelation time of the per-cycle amplitude
+  // The fitted transient still held in the means of z_amp (m) and E_grains (J per cycle), signed.
+  double z_amp_transient = 0, E_grains_transient = 0;
   double stored_change = 0;  // change of stored energy per cycle over the measured cycles
-  double stored_change_ratio = 0;  // |stored change| / |work put in| over the measured cycles (<= run.tolerance when converged)
+  double stored_change_ratio = 0;  // |stored change| / |work put in| over the measured cycles
+  // The stored energy's slope over the measured cycles and its standard error, J per cycle.
+  double stored_trend = 0, stored_trend_sem = 0;
+  std::vector<CycleRecord> per_cycle;  // every cycle run, transient included (pdem run's cycles.csv)
   // The grains' complex effective mass F/a at the drive frequency (F: the
   // walls' force on the grains, a: the enclosure's acceleration): in-phase
   // part and loss part (>= 0 when the grains absorb energy), kg.
@@ -46,12 +68,12 @@ struct PointResult {
   bool settled = false;
 };
 
-// Called after each block with (cycles so far, mean of the measured cycles,
-// its relative uncertainty: two standard errors over the mean).
-using BlockReport = std::function<void(std::int64_t, double, double)>;
+// Called after each judged block with the cycles so far and the test's verdict.
+using BlockReport = std::function<void(std::int64_t, const StationarityVerdict&)>;
 
-// How a point's drive starts: on the settled bed (Damper::start_drive), or
-// where the previous frequency's run left the damper (Damper::continue_drive).
+// How a point's drive starts: on the settled bed (Damper::start_drive, from
+// the state run.start names), or where the previous frequency's run left
+// the damper (Damper::continue_drive).
 enum class DriveStart { settled, continued };
 
 // Runs the drive on an already settled damper until stationary and measures.

@@ -14,7 +14,8 @@ namespace {
 
 // The columns, in order: DESIGN.md's result fields, then pdem's additions.
 // Each names its field, so that a point can be written and read back.
-using Field = std::variant<double PointResult::*, std::int64_t PointResult::*, bool PointResult::*>;
+using Field = std::variant<double PointResult::*, std::int64_t PointResult::*, bool PointResult::*,
+                           std::string PointResult::*>;
 struct Column {
   const char* name;
   Field field;
@@ -49,6 +50,24 @@ const std::vector<Column>& columns() {
       {"bed_surface", &PointResult::bed_surface},
       {"settled", &PointResult::settled},
       {"ledger_residual_ratio", &PointResult::ledger_residual_ratio},
+      {"stationarity", &PointResult::stationarity},
+      {"stationarity_reason", &PointResult::stationarity_reason},
+      {"start", &PointResult::start},
+      {"E_grains", &PointResult::E_grains},
+      {"z_amp_sem", &PointResult::z_amp_sem},
+      {"E_grains_sem", &PointResult::E_grains_sem},
+      {"E_coll_sem", &PointResult::E_coll_sem},
+      {"E_fric_sem", &PointResult::E_fric_sem},
+      {"E_coll_wall_sem", &PointResult::E_coll_wall_sem},
+      {"E_fric_wall_sem", &PointResult::E_fric_wall_sem},
+      {"E_dashpot_sem", &PointResult::E_dashpot_sem},
+      {"W_base_sem", &PointResult::W_base_sem},
+      {"W_grains_sem", &PointResult::W_grains_sem},
+      {"z_amp_tau", &PointResult::z_amp_tau},
+      {"z_amp_transient", &PointResult::z_amp_transient},
+      {"E_grains_transient", &PointResult::E_grains_transient},
+      {"stored_trend", &PointResult::stored_trend},
+      {"stored_trend_sem", &PointResult::stored_trend_sem},
   };
   return c;
 }
@@ -104,7 +123,8 @@ nlohmann::json resolved_scene_json(const Scene& s) {
                    {"tolerance", s.run.tolerance}, {"block_cycles", s.run.block_cycles},
                    {"max_cycles", s.run.max_cycles}, {"max_steps", s.run.max_steps},
                    {"max_wall_time", s.run.max_wall_time}, {"ledger", s.run.ledger},
-                   {"threads", s.run.threads}, {"instruction_set", s.run.instruction_set}}}};
+                   {"threads", s.run.threads}, {"instruction_set", s.run.instruction_set},
+                   {"start", s.run.start}}}};
 }
 
 nlohmann::json grains_json(const Scene& scene) {
@@ -158,10 +178,26 @@ std::string points_csv(const std::vector<SweepPoint>& points) {
             if (failed && std::string_view(c.name) != "f") return;  // not measured: an empty field
             if constexpr (std::is_same_v<decltype(v), const double>) s << format_number(v);
             else if constexpr (std::is_same_v<decltype(v), const bool>) s << (v ? "true" : "false");
+            else if constexpr (std::is_same_v<decltype(v), const std::string>) s << csv_text(v);
             else s << v;
           },
           c.field);
     s << "," << (failed ? csv_text(p.error) : std::string()) << "\n";
+  }
+  return s.str();
+}
+
+std::string cycles_csv(const PointResult& point) {
+  std::ostringstream s;
+  s << csv_header({"cycle", "z_amp", "E_coll", "E_fric", "E_coll_wall", "E_fric_wall", "E_dashpot", "W_base",
+                   "W_grains", "stored", "grains_stored"});
+  std::int64_t cycle = 0;
+  for (const CycleRecord& c : point.per_cycle) {
+    s << ++cycle;
+    for (const double v : {c.z_amp, c.E_coll, c.E_fric, c.E_coll_wall, c.E_fric_wall, c.E_dashpot, c.W_base,
+                           c.W_grains, c.stored, c.grains_stored})
+      s << "," << format_number(v);
+    s << "\n";
   }
   return s.str();
 }

@@ -24,7 +24,7 @@ struct SweepPoint {
 
 // meta.schema_version of every JSON document: raised when a field changes
 // meaning or goes away (a new field does not raise it).
-inline constexpr int output_schema_version = 1;
+inline constexpr int output_schema_version = 2;
 
 nlohmann::json point_json(const SweepPoint& point);
 // Every scene key's value as the run used it, {"section": {"key": value}}:
@@ -40,5 +40,9 @@ SweepPoint point_from_json(const nlohmann::json& j);
 // CSV with one header line and one row per point: the index, the keys of
 // SweepPoint::grid in their order, then the result fields.
 std::string points_csv(const std::vector<SweepPoint>& points);
+// The per-cycle series of one point (pdem run's cycles.csv): every cycle
+// run, numbered from 1, transient included; the measured ones are the last
+// measured_cycles.
+std::string cycles_csv(const PointResult& point);
 
 }  // namespace pdem::damper

@@ -73,15 +73,9 @@ SceneResonance scene_resonance(const Scene& scene, const ResonanceOptions& o, co
         std::vector<ResonanceSample> samples;
         for (const auto& p : points) {
           r.dem_points.push_back(p);
-          // The standard error of the mean amplitude over the measured
-          // cycles, but with grains at least half the tolerance the point
-          // was run to: the bed's cycles are correlated, so the plain
-          // standard error understates the scatter between neighbouring
-          // points. Without grains the response is deterministic.
-          const double standard_error =
-              p.measured_cycles > 1 ? p.z_amp_std / std::sqrt(static_cast<double>(p.measured_cycles)) : 0.0;
-          const double floor = scene.grains.count > 0 ? 0.5 * scene.run.tolerance * p.z_amp : 0.0;
-          const double error = std::max(standard_error, floor);
+          // The point's correlation-corrected standard error and the
+          // transient it reports left in its mean.
+          const double error = std::hypot(p.z_amp_sem, p.z_amp_transient);
           samples.push_back({p.f, p.z_amp, error});
           report(samples.back());
         }

@@ -109,6 +109,7 @@ const std::vector<KeyDefinition>& definitions() {
       integer("run.threads", "-", 0, 4096, [](Scene& s, double v) { s.run.threads = static_cast<std::int64_t>(v); }),
       choice("run.instruction_set", "-", {"automatic", "scalar", "avx2", "avx512"},
              [](Scene& s, const std::string& v) { s.run.instruction_set = v; }),
+      choice("run.start", "-", {"zero-restitution", "linear"}, [](Scene& s, const std::string& v) { s.run.start = v; }),
   };
   return keys;
 }

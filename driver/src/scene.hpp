@@ -69,9 +69,9 @@ struct Scene {
     double accuracy = 0.0;
     double settle_energy = 1e-7;  // J per grain: settling ends below this kinetic energy
     double settle_max_time = 2.0;  // s
-    double tolerance = 0.02;       // relative uncertainty of the measured amplitude
+    double tolerance = 0.01;       // relative accuracy of z_amp and of the grains' dissipation per cycle
     std::int64_t block_cycles = 5;
-    std::int64_t max_cycles = 200;
+    std::int64_t max_cycles = 400;
     // Time steps one point may take at most (settling, transient and
     // measurement, counted at their limits): refused up front beyond it.
     std::int64_t max_steps = 2000000000;
@@ -86,6 +86,10 @@ struct Scene {
     // threads (a sweep's points run single-threaded, side by side).
     int kernel_threads = 1;
     std::string instruction_set = "automatic";  // force kernel: automatic, scalar, avx2, avx512
+    // How a point's drive starts in spring mode with grains: on the
+    // zero-restitution model's stationary state ("zero-restitution") or on
+    // the linear steady state of M + m_p ("linear").
+    std::string start = "zero-restitution";
   } run;
 
   // The grains as they are simulated. Users derive them here at use time,

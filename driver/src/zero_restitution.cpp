@@ -261,6 +261,50 @@ int detect_period(const std::vector<Strobe>& strobes, int longest, double length
   return 0;
 }
 
+
+// Whether the last p strobes repeat the p before them within `tolerance`
+// of the length scale (velocities: times omega): the motion has closed a
+// period-p orbit.
+bool closes_period(const std::vector<Strobe>& strobes, int p, double length_scale, double omega, double tolerance) {
+  const auto n = static_cast<int>(strobes.size());
+  if (2 * p > n) return false;
+  const double position_tolerance = tolerance * length_scale, velocity_tolerance = position_tolerance * omega;
+  for (int k = n - p; k < n; ++k) {
+    const Strobe& a = strobes[k - p];
+    const Strobe& b = strobes[k];
+    if (a.contact != b.contact || std::fabs(a.z - b.z) > position_tolerance ||
+        std::fabs(a.gap - b.gap) > position_tolerance || std::fabs(a.v - b.v) > velocity_tolerance ||
+        std::fabs(a.u - b.u) > velocity_tolerance)
+      return false;
+  }
+  return true;
+}
+
+// The automatic transient, judged from the motion: cycles are run until
+// the strobe at each cycle's end closes a period of at most `longest`
+// cycles to 1e-10 of the response's scale (the approach to a periodic
+// orbit is geometric, so what is left is of that order), or, for a motion
+// that never repeats, for 100 free decay times 2M/C and at least 2000
+// cycles, at most 1e5. Returns the cycles run; `s` is left at their end.
+std::int64_t run_automatic_transient(const Model& model, State& s, const ZeroRestitutionDevice& device, double f,
+                                     int longest) {
+  const double decay_cycles = 2.0 * device.enclosure_mass / device.dashpot * f;
+  const auto limit = static_cast<std::int64_t>(std::clamp(std::ceil(100.0 * decay_cycles), 2000.0, 1e5));
+  std::vector<Strobe> strobes{model.strobe(s)};
+  double scale = std::max(device.amplitude, device.clearance);
+  for (std::int64_t n = 1; n <= limit; ++n) {
+    ZeroRestitutionCycle c{s.z, s.z, 0.0, 0.0, 0.0, 0, 0};
+    model.advance(s, c, nullptr);
+    scale = std::max(scale, 0.5 * (c.z_max - c.z_min));
+    strobes.push_back(model.strobe(s));
+    // Only the last 2 `longest` strobes are compared.
+    if (strobes.size() > static_cast<std::size_t>(4 * longest))
+      strobes.erase(strobes.begin(), strobes.end() - 2 * longest);
+    for (int p = 1; p <= longest; ++p)
+      if (closes_period(strobes, p, scale, model.omega(), 1e-10)) return n;
+  }
+  return limit;
+}
 }  // namespace
 
 ZeroRestitutionPoint solve_zero_restitution(const ZeroRestitutionDevice& device, double f,
@@ -274,16 +318,17 @@ ZeroRestitutionPoint solve_zero_restitution(const ZeroRestitutionDevice& device,
   const Model model(device, f);
   ZeroRestitutionPoint r;
   r.f = f;
-  const double decay_time = 2.0 * device.enclosure_mass / device.dashpot;
+  State s = model.initial_state();
   r.transient_cycles = settings.transient_cycles > 0
                            ? settings.transient_cycles
-                           : static_cast<std::int64_t>(std::max(100.0, std::min(1e7, std::ceil(30.0 * decay_time * f))));
-  State s = model.initial_state();
+                           : run_automatic_transient(model, s, device, f, settings.longest_period);
+  // A given transient is run here; the automatic one has been.
+  const std::int64_t start = settings.transient_cycles > 0 ? 0 : r.transient_cycles;
   const std::int64_t total = r.transient_cycles + settings.measured_cycles;
   std::vector<Strobe> strobes;
   strobes.reserve(static_cast<std::size_t>(settings.measured_cycles) + 1);
   r.per_cycle.reserve(static_cast<std::size_t>(settings.measured_cycles));
-  for (std::int64_t n = 0; n < total; ++n) {
+  for (std::int64_t n = start; n < total; ++n) {
     if (n == r.transient_cycles) strobes.push_back(model.strobe(s));
     ZeroRestitutionCycle c{s.z, s.z, 0.0, 0.0, 0.0, 0, 0};
     model.advance(s, c, settings.record_impacts && n >= r.transient_cycles ? &r.impacts : nullptr);
@@ -293,6 +338,7 @@ ZeroRestitutionPoint solve_zero_restitution(const ZeroRestitutionDevice& device,
     }
   }
 
+  r.end_z = s.z, r.end_v = s.v, r.end_gap = s.x - s.z, r.end_u = s.u;
   double scale = std::max(device.amplitude, device.clearance);
   for (const auto& c : r.per_cycle) scale = std::max(scale, 0.5 * (c.z_max - c.z_min));
   r.period = detect_period(strobes, settings.longest_period, scale, model.omega());

@@ -61,6 +61,10 @@ struct ZeroRestitutionPoint {
   int period = 0;               // drive cycles per period of the response; 0: aperiodic within the window
   std::int64_t cycles = 0;      // measured cycles (a whole number of periods)
   std::int64_t transient_cycles = 0;
+  // The state at the window's end, the start of a drive cycle (the base at
+  // +A): the enclosure's height and velocity, the mass's height above the
+  // floor and its velocity (m, m/s).
+  double end_z = 0, end_v = 0, end_gap = 0, end_u = 0;
   std::vector<ZeroRestitutionCycle> per_cycle;  // the measured cycles
   std::vector<ZeroRestitutionImpact> impacts;   // with settings.record_impacts: the measured window's
 };
