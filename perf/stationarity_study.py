@@ -2,7 +2,7 @@
 """The stationarity test against long references (docs/stationarity.md).
 
 For each case: a reference run of 300 cycles that never stops early
-(run.tolerance = 1e-9), whose cycles 101 to 300 give the reference means
+(run.block_cycles = run.max_cycles = 300: judged only at its end), whose cycles 101 to 300 give the reference means
 (with their batch-means error, 10 batches), independent of the test; then
 the case at pdem's default settings, compared with it. For two cases, 10
 seeds of the grains' lattice at defaults: how often mean +- 2 sem covers the
@@ -80,8 +80,8 @@ def main():
     jobs = []
     for name, scene, f, extra in CASES:
         tag = f"{name}-{f}"
-        jobs.append((a.out / f"long-{tag}", [scene, "--f", str(f), "--set", "run.tolerance=1e-9", "--set",
-                                             f"run.max_cycles={REFERENCE_CYCLES}"] + extra))
+        jobs.append((a.out / f"long-{tag}", [scene, "--f", str(f), "--set", f"run.block_cycles={REFERENCE_CYCLES}",
+                                             "--set", f"run.max_cycles={REFERENCE_CYCLES}"] + extra))
         jobs.append((a.out / f"default-{tag}", [scene, "--f", str(f)] + extra))
     jobs.append((a.out / "default-elastic-14.35", [OPTIMUM, "--f", "14.35"] + ELASTIC))
     for name, scene, f in SEEDED:

@@ -23,9 +23,10 @@ expect_code() {  # expect_code CODE WHAT ARGS...
   fi
 }
 
-# A sweep of grains (two cases of ten grains, a few cycles) and the empty enclosure.
+# A sweep of grains (two cases of ten grains, stationary at default settings
+# within 55 to 85 cycles, 0.1 % standard errors) and the empty enclosure.
 "$pdem" sweep "$scenes/paper-optimum.toml" --f 15 --grid grains.seed=1,2 --set grains.count=10 \
-  --set run.max_cycles=9 --set run.block_cycles=3 --out "$work/grains" >/dev/null 2>&1 || {
+  --out "$work/grains" >/dev/null 2>&1 || {
   echo "FAIL: the reference sweep did not run"
   exit 1
 }

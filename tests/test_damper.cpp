@@ -45,13 +45,11 @@ TEST(EmptyEnclosure, ReproducesTheAnalyticFrequencyResponseAtDefaultSettings) {
 // The long reference of the optimum at 15 Hz (see the test below).
 constexpr double reference_z_amp_15hz = 0.031930, reference_E_grains_15hz = 7.39;
 
-// The paper's 250 grains with no dissipation (gamma_n = gamma_t = 0), run
-// for at most 30 cycles.
+// The paper's 250 grains with no dissipation (gamma_n = gamma_t = 0).
 Scene elastic_bed() {
   Scene s;
   s.contact.gamma_n = 0.0;
   s.contact.gamma_t = 0.0;
-  s.run.max_cycles = 30;
   return s;
 }
 
@@ -60,28 +58,35 @@ TEST(StationaryDetection, AnElasticBedRidingBelowOneGIsTheMassCorrectedOscillato
   // acceleration (5 m/s^2) stays below g and the bed rides the floor as one
   // mass: the response is the M + m_p oscillator's. What is left is the
   // grains' own elastic motion, which nothing damps: it rattles the
-  // enclosure (measured: +1.0 % on the per-cycle half range).
+  // enclosure (measured: +1.0 % on the per-cycle half range). A bed that
+  // cannot dissipate has no energy balance to judge: it is flagged.
   const Scene s = elastic_bed();
   const PointResult r = pdem::damper::run_point(s, 5.0);
-  std::printf("elastic bed at 5 Hz: z_amp / z_amp(M + m_p) = %.5f, stationarity %s (%s)\n",
-              r.z_amp / r.z_amp_mass_corrected, r.stationarity.c_str(), r.stationarity_reason.c_str());
+  std::printf("elastic bed at 5 Hz: z_amp / z_amp(M + m_p) = %.5f, %s\n", r.z_amp / r.z_amp_mass_corrected,
+              r.stationarity_reason.c_str());
   EXPECT_NEAR(r.z_amp / r.z_amp_mass_corrected, 1.0, 0.02);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.stationarity, "energy");
 }
 
 TEST(StationaryDetection, FlagsAnElasticBedThatKeepsTakingUpEnergy) {
-  // gamma_n = gamma_t = 0 at 8 Hz: the bed leaves the floor each cycle and,
-  // with nothing to dissipate it, heats up: the work put in goes into the
-  // grains' motion, not the dashpot. Judged against the grains' own
-  // dissipation (none), not against the base's work, the point is not
-  // stationary, and a bed that cannot dissipate stops at 40 cycles.
+  // gamma_n = gamma_t = 0 at 14.35 Hz (the M + m_p resonance): the bed
+  // leaves the floor each cycle and, with nothing to dissipate, heats up:
+  // the work put in goes into the grains' motion, not only the dashpot
+  // (from the linear start, 0.6 J a cycle until at about 115 cycles a grain
+  // hits a wall too fast for the time step). Judged against the base's work
+  // (some 30 J a cycle) it would pass; it is flagged, and stops at 40 cycles.
   Scene s = elastic_bed();
   s.run.max_cycles = 400;
-  const PointResult r = pdem::damper::run_point(s, 8.0);
+  const PointResult r = pdem::damper::run_point(s, 14.35);
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.stationarity, "energy") << r.stationarity_reason;
   EXPECT_EQ(r.cycles, 40);
-  EXPECT_GT(r.stored_trend, 3.0 * r.stored_trend_sem);
-  EXPECT_GT(r.W_base, r.E_dashpot);
+  // What the bed takes up: the base's work less the dashpot's share, the
+  // stored energy's change per cycle (measured: 1.6 J over the 40 cycles
+  // from the zero-restitution start).
+  EXPECT_GT(r.W_base - r.E_dashpot, 0.3);
+  EXPECT_NEAR(r.W_base - r.E_dashpot, r.stored_change, 0.01 * r.W_base);
 }
 
 TEST(StationaryDetection, ReportsNotConvergedAtTheCycleLimit) {
@@ -91,6 +96,7 @@ TEST(StationaryDetection, ReportsNotConvergedAtTheCycleLimit) {
   // stationary 31.9 mm over some 15 more. At 20 cycles that approach is
   // still in the window: the point says it is not stationary and why.
   Scene s;
+  s.run.start = "linear";
   s.run.max_cycles = 20;
   const PointResult r = pdem::damper::run_point(s, 15.0);
   EXPECT_FALSE(r.converged);

@@ -24,8 +24,9 @@ double analytic_peak(double mass, double spring, double dashpot) {
   return std::sqrt(ratio_squared * spring / mass) / (2.0 * std::numbers::pi);
 }
 
-pdem::damper::ResponseEvaluator oscillator(double mass, double spring, double dashpot, double noise, int* calls) {
-  auto rng = std::make_shared<std::mt19937_64>(7);
+pdem::damper::ResponseEvaluator oscillator(double mass, double spring, double dashpot, double noise, int* calls,
+                                           unsigned seed = 7) {
+  auto rng = std::make_shared<std::mt19937_64>(seed);
   return [=](const std::vector<double>& f) {
     std::normal_distribution<double> gauss(0.0, noise);
     std::vector<ResonanceSample> out;
@@ -86,6 +87,39 @@ TEST(ResonanceSearch, StopsOnTheScatterAndStatesAnUncertaintyThatHoldsThePeak) {
   EXPECT_LT(std::fabs(r.f_r - exact), 3.0 * r.f_r_uncertainty);
   EXPECT_NEAR(r.z_r / z_peak, 1.0, 0.04);
   EXPECT_LT(calls, 40);
+}
+
+TEST(ResonanceSearch, ResolvesABroadPeakFromPointsWithMeasuredErrorBars) {
+  // Peaks as broad as the optimum's (damping ratio 0.07: z_r / A = 7, as
+  // 32 mm against 4.5 mm) and broader (0.33), with points whose errors are
+  // 0.1 % (the optimum's are 0.05 to 0.2 %): bisection stops on the
+  // scatter, and a weighted parabola through the points near the top,
+  // refined by pairs of points at its vertex, gives f_r to the tolerance.
+  // Over 40 seeds the stated uncertainty (one standard error) holds the
+  // exact peak within two of it in most of them.
+  struct Case {
+    double mass, dashpot, tolerance;
+  };
+  for (const Case c : {Case{2.6, 33.0, 0.02}, Case{2.37, 150.0, 0.05}}) {
+    const double exact = analytic_peak(c.mass, 21500.0, c.dashpot);
+    const double z_peak = 0.0045 * pdem::damper::sdof_amplitude_ratio(c.mass, 21500.0, c.dashpot, exact);
+    int resolved = 0, covered = 0;
+    const int seeds = 40;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      int calls = 0;
+      ResonanceSettings settings;
+      settings.f_low = 10.0, settings.f_high = 20.0, settings.tolerance = c.tolerance;
+      const ResonanceResult r = pdem::damper::find_resonance(
+          oscillator(c.mass, 21500.0, c.dashpot, 0.001 * z_peak, &calls, static_cast<unsigned>(seed)), settings);
+      resolved += r.resolved;
+      covered += std::fabs(r.f_r - exact) <= 2.0 * r.f_r_uncertainty;
+      EXPECT_LE(calls, 9 + 16 + 2 * settings.refinement_rounds + 1);
+    }
+    std::printf("C = %g N s/m, 0.1 %% errors: %d of %d resolved to %g Hz, %d within two standard errors\n", c.dashpot,
+                resolved, seeds, c.tolerance, covered);
+    EXPECT_GE(resolved, seeds * 9 / 10) << "C = " << c.dashpot;
+    EXPECT_GE(covered, seeds * 8 / 10) << "C = " << c.dashpot;
+  }
 }
 
 }  // namespace

@@ -162,7 +162,7 @@ std::vector<CycleRecord> damper_cycles(std::size_t n, Shape shape, double noise,
 
 // The first multiple of 5 cycles at which the test accepts, or 0.
 std::size_t accepted_at(const std::vector<CycleRecord>& all, double tolerance, StationarityVerdict* verdict) {
-  for (std::size_t n = 2 * minimum_window_cycles; n <= all.size(); n += 5) {
+  for (std::size_t n = minimum_window_cycles; n <= all.size(); n += 5) {
     *verdict = judge_stationarity(std::span(all).first(n), 5, tolerance, false, true);
     if (verdict->status == Stationarity::stationary) return n;
   }
@@ -251,7 +251,7 @@ TEST(Stationarity, AnElasticBedThatKeepsTakingUpEnergyIsNotStationary) {
 
 TEST(Stationarity, FewerCyclesThanTheTestNeedsAreNotJudged) {
   std::mt19937_64 rng(22);
-  const std::vector<CycleRecord> cycles = damper_cycles(2 * minimum_window_cycles - 1, [](double) { return 1.0; },
+  const std::vector<CycleRecord> cycles = damper_cycles(minimum_window_cycles - 1, [](double) { return 1.0; },
                                                         0.0, rng);
   EXPECT_EQ(judge_stationarity(cycles, 5, 0.01, false, true).status, Stationarity::short_run);
 }

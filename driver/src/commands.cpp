@@ -152,8 +152,8 @@ int kernel_threads(std::int64_t threads) {
 }
 
 void print_points(const std::vector<SweepPoint>& points) {
-  std::printf("%10s %12s %12s %9s %7s %10s %10s %10s %10s %10s\n", "f (Hz)", "z_amp (m)", "empty (m)", "z/empty",
-              "cycles", "E_coll", "E_fric", "E_dashpot", "W_base", "residual");
+  std::printf("%10s %12s %8s %12s %9s %7s %10s %10s %10s %10s %10s  %s\n", "f (Hz)", "z_amp (m)", "2se (%)",
+              "empty (m)", "z/empty", "cycles", "E_coll", "E_fric", "E_dashpot", "W_base", "residual", "stationarity");
   for (const SweepPoint& p : points) {
     const PointResult& r = p.result;
     std::string grid;
@@ -162,11 +162,13 @@ void print_points(const std::vector<SweepPoint>& points) {
       std::printf("%10.4g   failed (see error in the output)%s\n", r.f, grid.c_str());
       continue;
     }
-    std::printf("%10.4g %12.6g %12.6g %9.4f %5lld%s %10.4g %10.4g %10.4g %10.4g %10.3g%s\n", r.f, r.z_amp,
-                r.z_amp_empty, r.z_amp / r.z_amp_empty, static_cast<long long>(r.cycles), r.converged ? "  " : " !",
-                r.E_coll, r.E_fric, r.E_dashpot, r.W_base, r.ledger_residual, grid.c_str());
+    std::printf("%10.4g %12.6g %8.2f %12.6g %9.4f %5lld%s %10.4g %10.4g %10.4g %10.4g %10.3g  %s%s\n", r.f, r.z_amp,
+                200.0 * r.z_amp_sem / r.z_amp, r.z_amp_empty, r.z_amp / r.z_amp_empty,
+                static_cast<long long>(r.cycles), r.converged ? "  " : " !", r.E_coll, r.E_fric, r.E_dashpot,
+                r.W_base, r.ledger_residual, r.stationarity.c_str(), grid.c_str());
   }
-  std::printf("(energies in J per cycle; '!' marks a point that did not converge within run.max_cycles)\n");
+  std::printf("(energies in J per cycle; 2se: two standard errors of z_amp; '!' marks a point that is not stationary, "
+              "docs/stationarity.md)\n");
 }
 
 std::string format_duration(double seconds) {
@@ -608,7 +610,7 @@ int demo_command(const std::string& out, int threads) {
   write_points(output, "sweep", points_document(o, scene, points), points);
   plot("plot_sweep.py", {folder + "/sweep.json", folder + "/sweep", own_executable()});
 
-  std::printf("\n%8s %14s %18s %14s\n", "f (Hz)", "z_amp DEM (mm)", "z_amp empty (mm)", "attenuation");
+  std::printf("\n%8s %14s %10s %18s %14s\n", "f (Hz)", "z_amp DEM (mm)", "2 se (%)", "z_amp empty (mm)", "attenuation");
   double peak_dem = 0, peak_empty = 0;
   for (const SweepPoint& p : points) {
     const PointResult& r = p.result;
@@ -616,8 +618,8 @@ int demo_command(const std::string& out, int threads) {
       std::printf("%8.4g   failed\n", r.f);
       continue;
     }
-    std::printf("%8.4g %14.4f %18.4f %13.2fx%s\n", r.f, 1e3 * r.z_amp, 1e3 * r.z_amp_empty, r.z_amp_empty / r.z_amp,
-                r.converged ? "" : "  (not converged)");
+    std::printf("%8.4g %14.4f %10.2f %18.4f %13.2fx  %s\n", r.f, 1e3 * r.z_amp, 200.0 * r.z_amp_sem / r.z_amp,
+                1e3 * r.z_amp_empty, r.z_amp_empty / r.z_amp, r.stationarity.c_str());
     peak_dem = std::max(peak_dem, r.z_amp);
   }
   // The analytic resonance of the empty enclosure (not on the coarse grid).

@@ -27,6 +27,7 @@ std::string field_unit(const std::string& name) {
       {"cycle", "-"}, {"stored", "J"}, {"grains_stored", "J"},
       // resonance searches (resonance_run.cpp)
       {"f_r", "Hz"}, {"f_r_uncertainty", "Hz"}, {"z_r", "m"}, {"z_r_std", "m"}, {"resolved", "-"},
+      {"E_grains_r", "J/cycle"}, {"E_grains_r_std", "J/cycle"},
       {"noise_limited", "-"}, {"evaluations", "-"}, {"clearance", "m"}, {"clearance_source", "-"},
       // the zero-restitution model (model_output.cpp)
       {"z_amp_cycle_mean", "m"}, {"E_imp", "J/cycle"}, {"energy_residual", "J"}, {"impacts_floor", "1/cycle"},

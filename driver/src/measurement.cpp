@@ -85,7 +85,7 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
   const double omega = 2.0 * std::numbers::pi * frequency;
   const auto block = static_cast<std::size_t>(scene.run.block_cycles);
   const std::int64_t max_cycles =
-      std::max(scene.run.max_cycles, static_cast<std::int64_t>(2 * minimum_window_cycles));
+      std::max(scene.run.max_cycles, static_cast<std::int64_t>(minimum_window_cycles));
 
   std::vector<CycleRecord>& cycles = r.per_cycle;
   std::vector<DamperLedger> ledgers{damper.ledger()};  // at the drive's start and each cycle's end
@@ -113,15 +113,16 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
     cycles.push_back(cycle_record(0.5 * (z_max - z_min), ledgers[ledgers.size() - 2], ledgers.back()));
     force_cos.push_back(cycle_cos);
     force_sin.push_back(cycle_sin);
-    if (cycles.size() % block != 0 || cycles.size() < 2 * minimum_window_cycles) continue;
+    if (cycles.size() % block != 0 || cycles.size() < minimum_window_cycles) continue;
     verdict = judge_stationarity(cycles, block, scene.run.tolerance, prescribed, grains);
     if (report)
       report(static_cast<std::int64_t>(cycles.size()), verdict);
-    if (verdict.status == Stationarity::stationary) break;
+    if (verdict.status == Stationarity::stationary && !undamped_bed) break;
     // A bed that cannot dissipate (gamma_n = 0, and gamma_t = 0 or mu = 0)
-    // and keeps taking up energy only heats up until it blows the time
-    // step: it stops at 40 cycles, flagged.
-    if (undamped_bed && verdict.status == Stationarity::energy && cycles.size() >= 4 * minimum_window_cycles) break;
+    // has no energy balance to judge: nothing bounds the energy it takes up,
+    // and one that keeps taking it up only heats until it blows the time
+    // step. It stops at 40 cycles, flagged.
+    if (undamped_bed && cycles.size() >= 2 * minimum_window_cycles) break;
     // An irregular response whose error would need far more cycles than
     // run.max_cycles to reach the tolerance stops here, its error measured,
     // once a quarter of run.max_cycles has run and the error rests on
@@ -133,8 +134,18 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
   }
   // A run shorter than the test (run.max_cycles below its fewest cycles is
   // raised to them, so only an interrupted run) is judged as it stands.
-  if (cycles.size() % block != 0 || cycles.size() < 2 * minimum_window_cycles)
+  if (cycles.size() % block != 0 || cycles.size() < minimum_window_cycles)
     verdict = judge_stationarity(cycles, block, scene.run.tolerance, prescribed, grains);
+
+  if (undamped_bed) {
+    char reason[200];
+    std::snprintf(reason, sizeof reason,
+                  "the grains cannot dissipate (gamma_n = 0, and gamma_t or mu = 0): nothing balances the energy "
+                  "they take up (the stored energy's trend %.3g +- %.2g J a cycle)",
+                  verdict.stored_trend.slope, 2.0 * verdict.stored_trend.slope_sem);
+    verdict.status = Stationarity::energy;
+    verdict.reason = reason;
+  }
 
   // The measurement: the cycles after the cut transient.
   const std::size_t first = verdict.window_start, n = cycles.size();

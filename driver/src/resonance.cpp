@@ -31,19 +31,43 @@ double parabola_vertex(const ResonanceSample& a, const ResonanceSample& b, const
 }
 
 // The vertex of the weighted least-squares parabola through points (weights
-// 1/error^2), kept within their span; `fallback` where the fit is not concave.
-double fitted_vertex(const std::vector<ResonanceSample>& points, double fallback) {
+// 1/error^2) and its standard error (the fit's covariance, scaled by the
+// reduced chi-square where the points scatter more than their errors say,
+// through the vertex's derivatives in the linear and quadratic
+// coefficients); `concave` false where the fit opens upwards.
+struct Vertex {
+  double f = 0, error = std::numeric_limits<double>::infinity();
+  bool concave = false;
+};
+
+Vertex fitted_vertex(const std::vector<ResonanceSample>& points, double centre) {
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
   Eigen::Vector3d right = Eigen::Vector3d::Zero();
+  double floor = 0;  // an exact response still needs a finite weight
+  for (const ResonanceSample& s : points) floor = std::max(floor, 1e-12 * std::fabs(s.z));
+  auto weight = [&](const ResonanceSample& s) { return 1.0 / std::max(s.error * s.error, floor * floor + 1e-300); };
   for (const ResonanceSample& s : points) {
-    const double x = s.f - fallback, w = 1.0 / std::max(s.error * s.error, 1e-300);
+    const double x = s.f - centre, w = weight(s);
     const Eigen::Vector3d basis(1.0, x, x * x);
     normal += w * basis * basis.transpose();
     right += w * s.z * basis;
   }
+  Vertex v;
   const Eigen::Vector3d c = normal.ldlt().solve(right);
-  if (!(c[2] < 0.0)) return fallback;
-  return std::clamp(fallback - c[1] / (2.0 * c[2]), points.front().f, points.back().f);
+  if (!(c[2] < 0.0)) return v;
+  v.concave = true;
+  v.f = std::clamp(centre - c[1] / (2.0 * c[2]), points.front().f, points.back().f);
+  if (points.size() <= 3) return v;  // no residual left to judge the fit by
+  double chi_square = 0;
+  for (const ResonanceSample& s : points) {
+    const double x = s.f - centre;
+    chi_square += weight(s) * std::pow(s.z - (c[0] + c[1] * x + c[2] * x * x), 2);
+  }
+  const double scale = std::max(1.0, chi_square / static_cast<double>(points.size() - 3));
+  const Eigen::Matrix3d covariance = scale * normal.inverse();
+  const Eigen::Vector3d gradient(0.0, -1.0 / (2.0 * c[2]), c[1] / (2.0 * c[2] * c[2]));
+  v.error = std::sqrt(std::max(0.0, gradient.dot(covariance * gradient)));
+  return v;
 }
 
 }  // namespace
@@ -121,14 +145,43 @@ ResonanceResult find_resonance(const ResponseEvaluator& evaluate, const Resonanc
     r.f_r_uncertainty = std::numeric_limits<double>::infinity();
   } else if (r.noise_limited) {
     // The points that cannot be told from the highest, and one more on each
-    // side, carry the fit; the uncertainty is the half span of the former.
-    std::size_t first = k, last = k;
-    while (first > 0 && !apart(sorted[k], sorted[first - 1])) --first;
-    while (last + 1 < sorted.size() && !apart(sorted[k], sorted[last + 1])) ++last;
-    r.f_r_uncertainty = std::max(0.5 * (sorted[last].f - sorted[first].f), 0.5 * settings.tolerance);
-    const std::vector<ResonanceSample> fit(sorted.begin() + static_cast<std::ptrdiff_t>(first > 0 ? first - 1 : first),
-                                           sorted.begin() + static_cast<std::ptrdiff_t>(std::min(last + 2, sorted.size())));
-    r.f_r = fitted_vertex(fit, sorted[k].f);
+    // side, carry a weighted parabola; its vertex's standard error is f_r's
+    // uncertainty. Where that is above the tolerance, pairs of points are
+    // added at the vertex plus and minus half the fit's half span, which
+    // pin its slope, until it is within it or the rounds or the budget run out.
+    auto fit_window = [&]() {
+      const std::size_t peak = static_cast<std::size_t>(
+          std::max_element(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.z < b.z; }) -
+          sorted.begin());
+      std::size_t first = peak, last = peak;
+      while (first > 0 && !apart(sorted[peak], sorted[first - 1])) --first;
+      while (last + 1 < sorted.size() && !apart(sorted[peak], sorted[last + 1])) ++last;
+      return std::vector<ResonanceSample>(
+          sorted.begin() + static_cast<std::ptrdiff_t>(first > 0 ? first - 1 : first),
+          sorted.begin() + static_cast<std::ptrdiff_t>(std::min(last + 2, sorted.size())));
+    };
+    std::vector<ResonanceSample> window = fit_window();
+    Vertex vertex = fitted_vertex(window, sorted[k].f);
+    for (int round = 0; round < settings.refinement_rounds && vertex.concave && vertex.error > settings.tolerance &&
+                        budget_left() >= 3;
+         ++round) {
+      const double half = 0.25 * (window.back().f - window.front().f);
+      std::vector<double> more;
+      for (const double f : {vertex.f - half, vertex.f + half})
+        if (f > window.front().f && f < window.back().f) more.push_back(f);
+      if (more.empty()) break;
+      add(more);
+      window = fit_window();
+      const auto top = std::max_element(window.begin(), window.end(), [](const auto& a, const auto& b) { return a.z < b.z; });
+      vertex = fitted_vertex(window, top->f);
+    }
+    const auto top = std::max_element(window.begin(), window.end(), [](const auto& a, const auto& b) { return a.z < b.z; });
+    r.f_r = vertex.concave ? vertex.f : top->f;
+    // Without a concave fit, or with too few points to judge it, the half
+    // span of the points that cannot be told from the highest.
+    const double span = 0.5 * (window.back().f - window.front().f);
+    r.f_r_uncertainty =
+        vertex.concave && std::isfinite(vertex.error) ? vertex.error : std::max(span, 0.5 * settings.tolerance);
   } else {
     r.f_r = parabola_vertex(sorted[k - 1], sorted[k], sorted[k + 1]);
     r.f_r_uncertainty = std::max(sorted[k].f - sorted[k - 1].f, sorted[k + 1].f - sorted[k].f);

@@ -6,7 +6,11 @@
 // points at a time, until both its halves are within the frequency tolerance
 // or its points can no longer be told apart within their uncertainties. f_r
 // is the vertex of the parabola through the highest point and its
-// neighbours, kept within the bracket, and z_r is z measured at f_r. The same
+// neighbours, kept within the bracket; where the points agree within their
+// scatter, the vertex of a weighted parabola through those that cannot be
+// told from the highest (and one more each side), refined by pairs of
+// points near it until its standard error is within the tolerance. z_r is
+// z measured at f_r. The same
 // search serves the DEM (points with scatter), the zero-restitution model and
 // the analytic oscillator (exact points).
 
@@ -31,12 +35,16 @@ struct ResonanceSettings {
   int grid_points = 9;           // the bracketing grid
   int max_points = 80;           // evaluations in all, at most
   int range_extensions = 3;      // times the range may widen where the peak lies at its edge
+  // Where the bracket's points agree within their scatter: rounds of two
+  // more points near the fitted vertex while its standard error is above
+  // the tolerance.
+  int refinement_rounds = 3;
 };
 
 struct ResonanceResult {
   double f_r = 0, z_r = 0, z_r_error = 0;
   // Half the width of the final bracket, or where the search stopped on the
-  // scatter the frequency uncertainty of the parabola's vertex, Hz.
+  // scatter the standard error of the fitted vertex, Hz.
   double f_r_uncertainty = 0;
   bool resolved = false;          // f_r_uncertainty <= tolerance
   bool noise_limited = false;     // the refinement stopped because the bracket's points agree within their scatter

@@ -107,6 +107,30 @@ nlohmann::json resonance_json(const SceneResonance& r) {
   j["f_r"] = s.f_r;
   j["z_r"] = s.z_r;
   j["z_r_std"] = s.z_r_error;
+  if (!r.model_device) {
+    // The grains' dissipation at resonance, whose uncertainty is the point's
+    // own and what f_r's uncertainty moves it by: the slope of E_grains
+    // over frequency, least squares through the (up to) five evaluated
+    // points nearest f_r.
+    std::vector<std::size_t> near(order);
+    std::sort(near.begin(), near.end(), [&](std::size_t a, std::size_t b) {
+      return std::fabs(s.points[a].f - s.f_r) < std::fabs(s.points[b].f - s.f_r);
+    });
+    near.resize(std::min<std::size_t>(near.size(), 5));
+    double f_mean = 0, e_mean = 0;
+    for (const std::size_t k : near) f_mean += s.points[k].f, e_mean += r.dem_points[k].E_grains;
+    f_mean /= static_cast<double>(near.size()), e_mean /= static_cast<double>(near.size());
+    double sff = 0, sfe = 0;
+    for (const std::size_t k : near) {
+      sff += std::pow(s.points[k].f - f_mean, 2);
+      sfe += (s.points[k].f - f_mean) * (r.dem_points[k].E_grains - e_mean);
+    }
+    const double slope = sff > 0.0 ? sfe / sff : 0.0;
+    const PointResult& at = r.dem_points[at_f_r];
+    const double moved = std::isfinite(s.f_r_uncertainty) ? slope * s.f_r_uncertainty : std::nan("");
+    j["E_grains_r"] = at.E_grains;
+    j["E_grains_r_std"] = std::isfinite(moved) ? nlohmann::json(std::hypot(at.E_grains_sem, moved)) : nlohmann::json(nullptr);
+  }
   j["f_r_uncertainty"] = std::isfinite(s.f_r_uncertainty) ? nlohmann::json(s.f_r_uncertainty) : nlohmann::json(nullptr);
   j["resolved"] = s.resolved;
   j["noise_limited"] = s.noise_limited;

@@ -89,7 +89,7 @@ struct Scene {
     // How a point's drive starts in spring mode with grains: on the
     // zero-restitution model's stationary state ("zero-restitution") or on
     // the linear steady state of M + m_p ("linear").
-    std::string start = "zero-restitution";
+    std::string start = "linear";
   } run;
 
   // The grains as they are simulated. Users derive them here at use time,

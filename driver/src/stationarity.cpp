@@ -298,10 +298,6 @@ TransientEstimate worse_transient(std::span<const double> x, std::size_t window_
   return worst;
 }
 
-}  // namespace
-
-namespace {
-
 // The test over the window [d, n) (docs/stationarity.md, steps 1 to 4).
 StationarityVerdict judge_window(std::span<const CycleRecord> cycles, std::size_t d, double tolerance,
                                  bool prescribed, bool grains) {
@@ -364,6 +360,21 @@ StationarityVerdict judge_window(std::span<const CycleRecord> cycles, std::size_
                                     " across the window, above a tenth of run.tolerance");
   }
 
+  // A step within the window (a bed leaving a long-lived state for
+  // another) inflates the residuals' correlation, and with it the slope's
+  // error: the window's halves are compared as well, each with its own
+  // standard error.
+  auto judge_halves = [&](const char* name, std::span<const double> window, double mean) {
+    const std::size_t half = window.size() / 2;
+    const MeanEstimate first = estimate_mean(window.first(half)), second = estimate_mean(window.subspan(half));
+    const double step = std::fabs(second.mean - first.mean);
+    if (step > 3.0 * std::hypot(first.sem, second.sem) && step > allowed * std::fabs(mean))
+      fail(Stationarity::trend, std::string(name) + "'s window halves differ by " + percent(step / std::fabs(mean)) +
+                                    ", beyond three standard errors and a tenth of run.tolerance");
+  };
+  judge_halves(prescribed ? "W_base" : "z_amp", response_all.subspan(d), v.response.mean);
+  if (grains) judge_halves("E_coll + E_fric", dissipation_all.subspan(d), v.dissipation.mean);
+
   // (3) The stored energy: its change per cycle against what the grains
   // dissipate in a cycle (with no grains, against the base's work). A bed
   // that dissipates nothing and keeps taking up energy never passes.
@@ -409,19 +420,20 @@ StationarityVerdict judge_window(std::span<const CycleRecord> cycles, std::size_
 StationarityVerdict judge_stationarity(std::span<const CycleRecord> cycles, std::size_t block, double tolerance,
                                        bool prescribed, bool grains) {
   const std::size_t n = cycles.size();
-  if (n < 2 * minimum_window_cycles) {
+  if (n < minimum_window_cycles) {
     StationarityVerdict v;
-    v.reason = "fewer than " + std::to_string(2 * minimum_window_cycles) + " cycles";
+    v.reason = "fewer than " + std::to_string(minimum_window_cycles) + " cycles";
     return v;
   }
-  // The cut: the earliest multiple of `block` (at most half the cycles)
-  // from which the window passes steps 1 to 3, else the latest. Cutting no
+  // The cut: the earliest multiple of `block` (leaving at least
+  // minimum_window_cycles) from which the window passes steps 1 to 3, else
+  // the latest. Cutting no
   // more than that keeps the window long, and keeps a cut from choosing a
   // quiet stretch of stationary noise (the window is never chosen for its
   // precision: that would favour windows whose spread came out low).
   block = std::max<std::size_t>(block, 1);
   StationarityVerdict v;
-  for (std::size_t d = 0; d <= n / 2 && n - d >= minimum_window_cycles; d += block) {
+  for (std::size_t d = 0; n - d >= minimum_window_cycles; d += block) {
     v = judge_window(cycles, d, tolerance, prescribed, grains);
     if (v.stationary()) break;
   }

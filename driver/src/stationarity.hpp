@@ -100,16 +100,16 @@ struct StationarityVerdict {
 };
 
 // The test of docs/stationarity.md over the cycles so far, the cut at a
-// multiple of `block` (at most half of them). `prescribed`: the amplitude is
+// multiple of `block` that leaves at least minimum_window_cycles. `prescribed`: the amplitude is
 // imposed and the work per cycle is judged instead; `grains`: the scene has
 // grains (else the stored energy is judged against the base's work).
 StationarityVerdict judge_stationarity(std::span<const CycleRecord> cycles, std::size_t block, double tolerance,
                                        bool prescribed, bool grains);
 
-// The fewest cycles the test measures over (fewer give no trustworthy
-// standard error), and the fewest it judges: twice that, since at most half
-// the cycles are cut as transient.
-inline constexpr std::size_t minimum_window_cycles = 10;
+// The fewest cycles the test measures over and judges: the optimum's
+// per-cycle amplitude is correlated over about 9 cycles, which a window of
+// 10 underestimates by half and one of 20 resolves (perf/results/stationarity-20261222.md).
+inline constexpr std::size_t minimum_window_cycles = 20;
 // The fewest effective samples (window over autocorrelation time) whose
 // standard error the test stops on, where that error is what decides.
 inline constexpr double minimum_effective_samples = 20;
