@@ -4,7 +4,7 @@
 a PNG and the CSV of what it plots, and summary.md with the numbers behind
 the claims that paper/REPORT.md discusses.
 
-Usage: make_figures.py [--quick] [--only PANELS] [--out DIR] [--jobs N] [--pdem PATH]
+Usage: make_figures.py [--quick] [--only PANELS] [--out DIR] [--jobs N] [--pdem PATH] [--slurm [--sbatch OPTIONS]]
 
 The work is split into many small pdem runs (sweep shards, resonance searches
 of one case, traces, the zero-restitution model), run --jobs at a time
@@ -18,7 +18,10 @@ dissipation values and heights and looser stationary tolerances, to finish in
 minutes; the full run has the paper's resolution (at least 25 frequencies a
 curve, 8 dissipation values a panel) and checks claim 6 with three seeds
 (`--only claim6-seeds` runs that check alone, also with --quick). --only
-makes just the panels named, and writes summary-NAMES.md.
+makes just the panels named, and writes summary-NAMES.md. --slurm submits
+the runs as Slurm job arrays instead (one run a task) and a job that,
+after them, merges and draws (perf/slurm_check.sh tests it on a one-node
+Slurm).
 
 Run with Debian's /usr/bin/python3 (python3-matplotlib)."""
 import argparse
@@ -28,6 +31,7 @@ import hashlib
 import json
 import math
 import os
+import shlex
 import subprocess
 import sys
 import time
@@ -120,6 +124,44 @@ class Runner:
             folders.append(self.add(name, [self.pdem, "sweep"] + arguments + shard, output))
         self.sweeps.append((name, folders, merged, output))
         return merged / output
+
+    def submit_slurm(self, rerun, sbatch):
+        """Submits the pending runs as Slurm job arrays (one run a task, read
+        from out/slurm/commands.txt) and, after them, one job that reruns this
+        script without --slurm: every run's output is then there, so it only
+        merges the shards and draws. Returns the final job's id."""
+        folder = self.out / "slurm"
+        folder.mkdir(parents=True, exist_ok=True)
+        commands = folder / "commands.txt"
+        with open(commands, "w") as handle:
+            for run_folder, arguments, _ in self.pending:
+                handle.write(shlex.join(["mkdir", "-p", str(run_folder.parent)]) + " && " + shlex.join(arguments) + "\n")
+        array = folder / "array.sh"
+        array.write_text("#!/bin/bash\n# One pdem run of scripts/paper per array task: line OFFSET + SLURM_ARRAY_TASK_ID "
+                         "of commands.txt.\nset -euo pipefail\n"
+                         f"line=$(( ${{OFFSET:-0}} + SLURM_ARRAY_TASK_ID ))\n"
+                         f"eval \"$(sed -n \"${{line}}p\" {shlex.quote(str(commands))})\"\n")
+        final = folder / "figures.sh"
+        final.write_text("#!/bin/bash\n# Merges the shards and draws the figures once every run is done.\n"
+                         f"exec {shlex.join(rerun)}\n")
+
+        def submit(arguments):
+            result = subprocess.run(["sbatch", "--parsable"] + sbatch + arguments, capture_output=True, text=True)
+            if result.returncode != 0:
+                sys.exit(f"paper: sbatch failed ({result.returncode}): {result.stderr.strip()}")
+            return result.stdout.strip().split(";")[0]
+
+        jobs = []
+        # Slurm's MaxArraySize is 1001 by default: arrays of at most 1000 tasks.
+        for offset in range(0, len(self.pending), 1000):
+            count = min(1000, len(self.pending) - offset)
+            jobs.append(submit([f"--array=1-{count}", f"--export=ALL,OFFSET={offset}", "--job-name=pdem-paper",
+                                f"--output={folder}/run-{offset}-%a.log", str(array)]))
+        dependency = [f"--dependency=afterok:{':'.join(jobs)}"] if jobs else []
+        figures = submit(dependency + ["--job-name=pdem-paper-figures", f"--output={folder}/figures.log", str(final)])
+        print(f"paper: {len(self.pending)} runs submitted as Slurm job arrays {', '.join(jobs) or '(none)'}; "
+              f"job {figures} merges and draws after them (log: {folder}/figures.log)", flush=True)
+        return figures
 
     def run(self):
         started = time.time()
@@ -487,6 +529,9 @@ def main():
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="pdem runs at a time (default: cores)")
     parser.add_argument("--pdem", default=str(ROOT / "build" / "driver" / "pdem"), help="the pdem executable")
     parser.add_argument("--only", help=f"a comma-separated list of panels to make: {', '.join(PANELS)}")
+    parser.add_argument("--slurm", action="store_true",
+                        help="submit the runs as Slurm job arrays and a job that then merges and draws, and return")
+    parser.add_argument("--sbatch", default="", help="more sbatch options for every job, as one string (with --slurm)")
     args = parser.parse_args()
     QUICK_RUN, JOBS = args.quick, args.jobs
     CONFIG = QUICK if args.quick else FULL
@@ -556,6 +601,16 @@ def main():
         if want(name):
             runs[name] = runner.add_sweep(name, [str(OPTIMUM)] + fixed_mass + ["--grid", f"{key}={number_list(values)}"]
                                           + resonance + settings, len(counts) * len(values), resonance=True)
+    if args.slurm:
+        rerun = [sys.executable, str(Path(__file__).resolve())] + [a for a in sys.argv[1:] if a != "--slurm"]
+        # The final job must not submit again, nor take --sbatch's value for a panel list.
+        if "--sbatch" in rerun:
+            i = rerun.index("--sbatch")
+            del rerun[i:i + 2]
+        rerun = [a for a in rerun if not a.startswith("--sbatch=")]
+        runner.submit_slurm(rerun + ["--out", str(out), "--pdem", str(Path(args.pdem).resolve())],
+                            shlex.split(args.sbatch))
+        return
     wall_s = runner.run()
 
     figures = out / "figures"

@@ -43,7 +43,7 @@ TEST(EmptyEnclosure, ReproducesTheAnalyticFrequencyResponseAtDefaultSettings) {
 }
 
 // The long reference of the optimum at 15 Hz (see the test below).
-constexpr double reference_z_amp_15hz = 0.031930, reference_E_grains_15hz = 7.39;
+constexpr double reference_z_amp_15hz = 0.031903, reference_E_grains_15hz = 7.387;
 
 // The paper's 250 grains with no dissipation (gamma_n = gamma_t = 0).
 Scene elastic_bed() {
@@ -108,20 +108,23 @@ TEST(StationaryDetection, ReportsNotConvergedAtTheCycleLimit) {
 TEST(PaperDamper, DefaultSettingsMeetTheToleranceAgainstALongReference) {
   // N = 250 at 15 Hz, the paper's optimum device, at pdem's default
   // settings (run.tolerance = 0.01). The reference: cycles 101 to 300 of a
-  // run that never stops early (perf/stationarity_study.py, AMD EPYC, this
-  // commit's kernel): z_amp 31.93 mm and E_coll + E_fric 7.39 J a cycle,
-  // each known to 0.05 % (two batch-means standard errors). A point that
-  // stops on its transient (9 cycles gave 29.66 mm and 6.68 J) fails here.
-  // The base's work per cycle equals what the dashpot, collisions and
-  // friction dissipate, up to the stored energy's trend.
+  // run that never stops early (perf/stationarity_study.py, AMD EPYC):
+  // z_amp 31.903 mm and E_coll + E_fric 7.387 J a cycle, with standard
+  // errors of 0.03 % and 0.02 % (batch means). A point that stops on its
+  // transient (9 cycles gave 29.66 mm and 6.68 J) fails here. The base's
+  // work per cycle equals what the dashpot, collisions and friction
+  // dissipate, up to the stored energy's trend.
   const Scene s;
   const PointResult r = pdem::damper::run_point(s, 15.0);
   EXPECT_EQ(r.stationarity, "stationary") << r.stationarity_reason;
   EXPECT_NEAR(r.z_amp / reference_z_amp_15hz, 1.0, s.run.tolerance);
   EXPECT_NEAR(r.E_grains / reference_E_grains_15hz, 1.0, s.run.tolerance);
-  // Its own error bars, two of which cover the reference.
+  // Its own error bar holds the reference (three standard errors of the
+  // difference: on another instruction set the chaotic bed runs another
+  // trajectory, and this stays a test that fails by chance 0.3 % of the time).
   EXPECT_LT(2.0 * r.z_amp_sem, s.run.tolerance * r.z_amp);
-  EXPECT_NEAR(r.z_amp, reference_z_amp_15hz, 2.0 * std::hypot(r.z_amp_sem, 0.00025 * reference_z_amp_15hz));
+  EXPECT_NEAR(r.z_amp, reference_z_amp_15hz, 3.0 * std::hypot(r.z_amp_sem, 0.0003 * reference_z_amp_15hz));
+  EXPECT_NEAR(r.E_grains, reference_E_grains_15hz, 3.0 * std::hypot(r.E_grains_sem, 0.0002 * reference_E_grains_15hz));
   const double dissipated = r.E_dashpot + r.E_coll + r.E_fric;
   std::printf("paper damper at 15 Hz: z_amp %.5g m (empty %.5g), W_base %.5g J, dashpot %.5g, coll %.5g, fric %.5g, "
               "residual %.3g J over %lld cycles, bed %.4g m\n",
