@@ -91,8 +91,8 @@ def main():
         list(pool.map(lambda job: run(a.pdem, *job), jobs))
 
     lines = ["# The stationarity test against long references", "",
-             f"`perf/stationarity_study.py --pdem PDEM --out DIR` on {platform.processor() or platform.machine()}, "
-             "one thread per point; `lscpu` in the commit note. Reference: a run of 300 cycles that never stops "
+             f"`perf/stationarity_study.py --pdem PDEM --out DIR` on {platform.machine()}, one thread per point. "
+             "Reference: a run of 300 cycles that never stops "
              "early, means of cycles 101 to 300 (+- two batch-means standard errors, 10 batches). Default: "
              "`pdem run SCENE --f F` at pdem's defaults. Deviations in % of the reference; `2 se` is the "
              "default point's reported two standard errors.", "",
