@@ -59,9 +59,9 @@ FULL = {
     # Every case's peak lies between 14 and 16 Hz; the search widens the range where it does not.
     "resonance": ["--df", "0.1", "--grid-points", "5", "--f", "13.5:16.5"],
     "points_per_shard": 2,
-    # Stationary to 5 % (pdem's default, 2 %, costs 500 to 600 s of a core per
-    # resonance search: the full run would take 7 hours on 2 cores); Fig. 2a's
-    # three FRFs at pdem's default accuracy.
+    # Stationary to 5 %, as set before the stationarity test of
+    # docs/stationarity.md (then, pdem's default of 2 % cost 500 to 600 s of
+    # a core per resonance search); Fig. 2a's three FRFs at pdem's default.
     "settings": ["--set", "run.tolerance=0.05", "--set", "run.block_cycles=3", "--set", "run.max_cycles=60"],
     "fig2a_settings": [],
 }
@@ -127,21 +127,24 @@ class Runner:
 
     def submit_slurm(self, rerun, sbatch):
         """Submits the pending runs as Slurm job arrays (one run a task, read
-        from out/slurm/commands.txt) and, after them, one job that reruns this
-        script without --slurm: every run's output is then there, so it only
-        merges the shards and draws. Returns the final job's id."""
+        from out/slurm/commands-STAMP.txt) and, after them, one job that reruns
+        this script without --slurm: every run's output is then there, so it
+        only merges the shards and draws (and runs again whatever a failed
+        task left missing). Returns the final job's id."""
         folder = self.out / "slurm"
         folder.mkdir(parents=True, exist_ok=True)
-        commands = folder / "commands.txt"
+        # A file per submission: tasks of an earlier one still read theirs by line.
+        stamp = time.strftime("%Y%m%d-%H%M%S")
+        commands = folder / f"commands-{stamp}.txt"
         with open(commands, "w") as handle:
             for run_folder, arguments, _ in self.pending:
                 handle.write(shlex.join(["mkdir", "-p", str(run_folder.parent)]) + " && " + shlex.join(arguments) + "\n")
-        array = folder / "array.sh"
+        array = folder / f"array-{stamp}.sh"
         array.write_text("#!/bin/bash\n# One pdem run of scripts/paper per array task: line OFFSET + SLURM_ARRAY_TASK_ID "
-                         "of commands.txt.\nset -euo pipefail\n"
+                         "of its commands file.\nset -euo pipefail\n"
                          f"line=$(( ${{OFFSET:-0}} + SLURM_ARRAY_TASK_ID ))\n"
                          f"eval \"$(sed -n \"${{line}}p\" {shlex.quote(str(commands))})\"\n")
-        final = folder / "figures.sh"
+        final = folder / f"figures-{stamp}.sh"
         final.write_text("#!/bin/bash\n# Merges the shards and draws the figures once every run is done.\n"
                          f"exec {shlex.join(rerun)}\n")
 
@@ -157,7 +160,9 @@ class Runner:
             count = min(1000, len(self.pending) - offset)
             jobs.append(submit([f"--array=1-{count}", f"--export=ALL,OFFSET={offset}", "--job-name=pdem-paper",
                                 f"--output={folder}/run-{offset}-%a.log", str(array)]))
-        dependency = [f"--dependency=afterok:{':'.join(jobs)}"] if jobs else []
+        # afterany: a failed task must not leave the final job waiting for
+        # ever; it then reruns what is missing itself, and says so.
+        dependency = [f"--dependency=afterany:{':'.join(jobs)}"] if jobs else []
         figures = submit(dependency + ["--job-name=pdem-paper-figures", f"--output={folder}/figures.log", str(final)])
         print(f"paper: {len(self.pending)} runs submitted as Slurm job arrays {', '.join(jobs) or '(none)'}; "
               f"job {figures} merges and draws after them (log: {folder}/figures.log)", flush=True)
@@ -531,7 +536,8 @@ def main():
     parser.add_argument("--only", help=f"a comma-separated list of panels to make: {', '.join(PANELS)}")
     parser.add_argument("--slurm", action="store_true",
                         help="submit the runs as Slurm job arrays and a job that then merges and draws, and return")
-    parser.add_argument("--sbatch", default="", help="more sbatch options for every job, as one string (with --slurm)")
+    parser.add_argument("--sbatch", default="",
+                        help="more sbatch options for every job, as one string: --sbatch='--partition=NAME' (with --slurm)")
     args = parser.parse_args()
     QUICK_RUN, JOBS = args.quick, args.jobs
     CONFIG = QUICK if args.quick else FULL

@@ -86,7 +86,7 @@ check() {  # check CONDITION-EXIT-CODE MESSAGE
   fi
 }
 [ "$state" = COMPLETED ]; check $? "the figures job ended $state (log: $(cat "$work/slurm/slurm/figures.log" 2>/dev/null | tail -3))"
-tasks=$(wc -l <"$work/slurm/slurm/commands.txt")
+tasks=$(cat "$work"/slurm/slurm/commands-*.txt | wc -l)
 [ "$tasks" = 3 ]; check $? "three array tasks, one run each (got $tasks)"
 
 "$root/scripts/paper" --quick --only "$panels" --out "$work/local" >/dev/null

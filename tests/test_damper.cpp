@@ -82,11 +82,10 @@ TEST(StationaryDetection, FlagsAnElasticBedThatKeepsTakingUpEnergy) {
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.stationarity, "energy") << r.stationarity_reason;
   EXPECT_EQ(r.cycles, 40);
-  // What the bed takes up: the base's work less the dashpot's share, the
-  // stored energy's change per cycle (measured: 1.6 J over the 40 cycles
-  // from the zero-restitution start).
-  EXPECT_GT(r.W_base - r.E_dashpot, 0.3);
-  EXPECT_NEAR(r.W_base - r.E_dashpot, r.stored_change, 0.01 * r.W_base);
+  // The stored energy's trend over the window, well beyond its noise
+  // (measured: 0.59 J a cycle, two standard errors 0.14 J).
+  EXPECT_GT(r.stored_trend, 0.3);
+  EXPECT_GT(r.stored_trend, 3.0 * r.stored_trend_sem);
 }
 
 TEST(StationaryDetection, ReportsNotConvergedAtTheCycleLimit) {

@@ -39,8 +39,8 @@ TEST(Stationarity, AutocorrelationTimeOfALongAr1SeriesIsItsClosedForm) {
 }
 
 TEST(Stationarity, TwoStandardErrorsCoverTheTrueMeanOfCorrelatedNoiseIn95PercentOfCases) {
-  // Windows as short as the test measures over (10 cycles) and as long as a
-  // point runs, with autocorrelation times of 1 to 5 cycles, as measured at
+  // Windows shorter than the test measures over (20 cycles) and as long as
+  // a point runs, with autocorrelation times of 1 to 5 cycles, as measured at
   // the paper's optimum (about 3) and in the tall box.
   std::mt19937_64 rng(12);
   struct Case {
@@ -247,6 +247,29 @@ TEST(Stationarity, AnElasticBedThatKeepsTakingUpEnergyIsNotStationary) {
     const StationarityVerdict v = judge_stationarity(std::span(cycles).first(n), 5, 0.01, false, true);
     EXPECT_EQ(v.status, Stationarity::energy) << n << " cycles: " << v.reason;
   }
+}
+
+TEST(Stationarity, ABlockLongerThanTheWindowJudgesEveryCycleCount) {
+  // run.block_cycles = 100 and 130 cycles (a run.max_cycles that is not a
+  // multiple of it): the only cut is 0, and a steady series passes.
+  std::mt19937_64 rng(24);
+  const std::vector<CycleRecord> cycles = damper_cycles(130, [](double) { return 1.0; }, 0.002, rng);
+  for (const std::size_t block : {1u, 7u, 100u, 1000u}) {
+    const StationarityVerdict v = judge_stationarity(cycles, block, 0.01, false, true);
+    EXPECT_EQ(v.status, Stationarity::stationary) << "block " << block << ": " << v.reason;
+    EXPECT_LE(v.window_start, cycles.size() / 2);
+  }
+}
+
+TEST(Stationarity, ASlowDriftIsNotAcceptedOnALateShortWindow) {
+  // A drift of 1e-4 of the mean a cycle (4 % over 400 cycles) under 0.2 %
+  // noise: the cut stops at half the cycles, and no window is stationary.
+  std::mt19937_64 rng(25);
+  const std::vector<CycleRecord> cycles =
+      damper_cycles(400, [](double k) { return 1.0 + 1e-4 * k; }, 0.002, rng);
+  const StationarityVerdict v = judge_stationarity(cycles, 5, 0.01, false, true);
+  EXPECT_NE(v.status, Stationarity::stationary) << "window from " << v.window_start;
+  EXPECT_LE(v.window_start, 200u);
 }
 
 TEST(Stationarity, FewerCyclesThanTheTestNeedsAreNotJudged) {

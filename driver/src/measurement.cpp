@@ -56,9 +56,9 @@ LumpedStart zero_restitution_start(Damper& damper, double frequency) {
   return {p.end_z, p.end_v, p.end_gap, p.end_u};
 }
 
-// An imprecise point stops once the cycles its error needs (its cycles
-// times the squared ratio of error to tolerance) exceed run.max_cycles this
-// many times over: continuing to run.max_cycles would not reach it.
+// An imprecise point stops once the cycles its error needs (its cut plus
+// its window times the squared ratio of error to tolerance) exceed
+// run.max_cycles this many times over: continuing would not reach it.
 constexpr double hopeless_factor = 4.0;
 
 }  // namespace
@@ -121,19 +121,24 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
     // A bed that cannot dissipate (gamma_n = 0, and gamma_t = 0 or mu = 0)
     // has no energy balance to judge: nothing bounds the energy it takes up,
     // and one that keeps taking it up only heats until it blows the time
-    // step. It stops at 40 cycles, flagged.
+    // step. It stops at the first judged block from 40 cycles on, flagged.
     if (undamped_bed && cycles.size() >= 2 * minimum_window_cycles) break;
     // An irregular response whose error would need far more cycles than
     // run.max_cycles to reach the tolerance stops here, its error measured,
     // once a quarter of run.max_cycles has run and the error rests on
-    // enough effective cycles to be trusted.
+    // enough effective cycles to be trusted. The cycles it would need: the
+    // cut, and the window grown by the squared ratio of its error to the
+    // tolerance.
     const double run = static_cast<double>(cycles.size());
+    const double window = static_cast<double>(cycles.size() - verdict.window_start);
+    const double needed = static_cast<double>(verdict.window_start) +
+                          window * verdict.precision_ratio * verdict.precision_ratio;
     if (verdict.status == Stationarity::imprecise && 4.0 * run >= static_cast<double>(max_cycles) &&
-        verdict.trusted_error && run * verdict.precision_ratio * verdict.precision_ratio > hopeless_factor * static_cast<double>(max_cycles))
+        verdict.trusted_error && needed > hopeless_factor * static_cast<double>(max_cycles))
       break;
   }
-  // A run shorter than the test (run.max_cycles below its fewest cycles is
-  // raised to them, so only an interrupted run) is judged as it stands.
+  // The last cycles, where run.max_cycles is not a multiple of
+  // run.block_cycles, are judged as they stand.
   if (cycles.size() % block != 0 || cycles.size() < minimum_window_cycles)
     verdict = judge_stationarity(cycles, block, scene.run.tolerance, prescribed, grains);
 
@@ -180,8 +185,11 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
   r.W_base_sem = field_mean(cycles, first, &CycleRecord::W_base).sem;
   r.W_grains_sem = field_mean(cycles, first, &CycleRecord::W_grains).sem;
   r.E_grains_sem = verdict.dissipation.sem;
-  r.z_amp_transient = prescribed ? 0.0 : verdict.response_transient.remaining;
-  r.E_grains_transient = verdict.dissipation_transient.remaining;
+  // What the fits tell from the noise; a fitted transient within its own
+  // noise is part of the standard error's business, not a bias.
+  auto told = [](const TransientEstimate& t) { return t.significant() ? t.remaining : 0.0; };
+  r.z_amp_transient = prescribed ? 0.0 : told(verdict.response_transient);
+  r.E_grains_transient = told(verdict.dissipation_transient);
   r.stored_change = per_cycle * (end.stored() - begin.stored());
   r.stored_change_ratio = stored_change_ratio(begin, end);
   r.stored_trend = verdict.stored_trend.slope;

@@ -44,7 +44,8 @@ struct PointResult {
   double z_amp_sem = 0, E_coll_sem = 0, E_fric_sem = 0, E_coll_wall_sem = 0, E_fric_wall_sem = 0, E_dashpot_sem = 0,
          W_base_sem = 0, W_grains_sem = 0, E_grains_sem = 0;
   double z_amp_tau = 1;  // cycles, the integrated autocorrelation time of the per-cycle amplitude
-  // The fitted transient still held in the means of z_amp (m) and E_grains (J per cycle), signed.
+  // The fitted transient still held in the means of z_amp (m) and E_grains
+  // (J per cycle), signed; 0 where the fit does not tell it from the noise.
   double z_amp_transient = 0, E_grains_transient = 0;
   double stored_change = 0;  // change of stored energy per cycle over the measured cycles
   double stored_change_ratio = 0;  // |stored change| / |work put in| over the measured cycles

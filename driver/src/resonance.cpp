@@ -34,7 +34,8 @@ double parabola_vertex(const ResonanceSample& a, const ResonanceSample& b, const
 // 1/error^2) and its standard error (the fit's covariance, scaled by the
 // reduced chi-square where the points scatter more than their errors say,
 // through the vertex's derivatives in the linear and quadratic
-// coefficients); `concave` false where the fit opens upwards.
+// coefficients; infinite where the vertex lies beyond the points, which it
+// is clamped to); `concave` false where the fit opens upwards.
 struct Vertex {
   double f = 0, error = std::numeric_limits<double>::infinity();
   bool concave = false;
@@ -56,8 +57,11 @@ Vertex fitted_vertex(const std::vector<ResonanceSample>& points, double centre) 
   const Eigen::Vector3d c = normal.ldlt().solve(right);
   if (!(c[2] < 0.0)) return v;
   v.concave = true;
-  v.f = std::clamp(centre - c[1] / (2.0 * c[2]), points.front().f, points.back().f);
-  if (points.size() <= 3) return v;  // no residual left to judge the fit by
+  const double vertex = centre - c[1] / (2.0 * c[2]);
+  v.f = std::clamp(vertex, points.front().f, points.back().f);
+  // A vertex beyond the points, or a fit with no residual left to judge it
+  // by, has no standard error to state.
+  if (vertex != v.f || points.size() <= 3) return v;
   double chi_square = 0;
   for (const ResonanceSample& s : points) {
     const double x = s.f - centre;
@@ -149,6 +153,7 @@ ResonanceResult find_resonance(const ResponseEvaluator& evaluate, const Resonanc
     // uncertainty. Where that is above the tolerance, pairs of points are
     // added at the vertex plus and minus half the fit's half span, which
     // pin its slope, until it is within it or the rounds or the budget run out.
+    double indistinct_span = 0;  // half the span of the points that cannot be told from the highest
     auto fit_window = [&]() {
       const std::size_t peak = static_cast<std::size_t>(
           std::max_element(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.z < b.z; }) -
@@ -156,6 +161,7 @@ ResonanceResult find_resonance(const ResponseEvaluator& evaluate, const Resonanc
       std::size_t first = peak, last = peak;
       while (first > 0 && !apart(sorted[peak], sorted[first - 1])) --first;
       while (last + 1 < sorted.size() && !apart(sorted[peak], sorted[last + 1])) ++last;
+      indistinct_span = 0.5 * (sorted[last].f - sorted[first].f);
       return std::vector<ResonanceSample>(
           sorted.begin() + static_cast<std::ptrdiff_t>(first > 0 ? first - 1 : first),
           sorted.begin() + static_cast<std::ptrdiff_t>(std::min(last + 2, sorted.size())));
@@ -177,11 +183,10 @@ ResonanceResult find_resonance(const ResponseEvaluator& evaluate, const Resonanc
     }
     const auto top = std::max_element(window.begin(), window.end(), [](const auto& a, const auto& b) { return a.z < b.z; });
     r.f_r = vertex.concave ? vertex.f : top->f;
-    // Without a concave fit, or with too few points to judge it, the half
-    // span of the points that cannot be told from the highest.
-    const double span = 0.5 * (window.back().f - window.front().f);
-    r.f_r_uncertainty =
-        vertex.concave && std::isfinite(vertex.error) ? vertex.error : std::max(span, 0.5 * settings.tolerance);
+    // Without a concave fit with a stated error, the half span of the
+    // points that cannot be told from the highest, at least half the tolerance.
+    r.f_r_uncertainty = vertex.concave && std::isfinite(vertex.error) ? vertex.error
+                                                                       : std::max(indistinct_span, 0.5 * settings.tolerance);
   } else {
     r.f_r = parabola_vertex(sorted[k - 1], sorted[k], sorted[k + 1]);
     r.f_r_uncertainty = std::max(sorted[k].f - sorted[k - 1].f, sorted[k + 1].f - sorted[k].f);

@@ -17,12 +17,19 @@ double mean_of(std::span<const double> x) {
   return sum / static_cast<double>(x.size());
 }
 
-// The Student-t 97.5 % quantile for nu degrees of freedom (Cornish-Fisher
-// expansion about the normal quantile; within 1 % of the exact value from
-// nu = 3 on, and growing towards it below).
+// The Student-t 97.5 % quantile for nu degrees of freedom: the exact
+// values at nu = 1 to 5, interpolated linearly between them (and 12.706
+// below 1), and the Cornish-Fisher expansion about the normal quantile
+// beyond (within 0.1 % of the exact value from nu = 5 on).
 double student_t_975(double nu) {
+  constexpr double exact[] = {12.706204736, 4.302652730, 3.182446305, 2.776445105, 2.570581836};
+  if (!(nu > 1.0)) return exact[0];
+  if (nu < 5.0) {
+    const auto k = static_cast<std::size_t>(nu);  // 1 to 4
+    const double share = nu - static_cast<double>(k);
+    return exact[k - 1] + share * (exact[k] - exact[k - 1]);
+  }
   const double z = 1.959963984540054;
-  nu = std::max(nu, 1.0);
   const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z;
   return z + (z3 + z) / (4 * nu) + (5 * z5 + 16 * z3 + 3 * z) / (96 * nu * nu) +
          (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * nu * nu * nu);
@@ -61,8 +68,9 @@ namespace {
 // stays positive and falls, which keeps the noisy tail out. About the
 // sample mean every gamma_k is low by the mean's own variance V, so the
 // sum S over lags -M..M is n V - (2M + 1) V to first order, and
-// V = S / (n - 2M - 1) (the correction matters at the 10 to 40 cycles a
-// point measures over).
+// V = S / (n - 2M - 1) (the correction matters at the 20 to 40 cycles a
+// point measures over; the taper (1 - k / n) of the 1/n-normalised gamma_k
+// is left uncorrected).
 double variance_of_mean(std::span<const double> x) {
   const std::size_t n = x.size();
   const double m = mean_of(x);
@@ -84,7 +92,8 @@ double variance_of_mean(std::span<const double> x) {
     last_lag = lag + 1;
   }
   const double count = static_cast<double>(n), lags = static_cast<double>(2 * last_lag + 1);
-  const double v = count - lags >= 1.0 ? std::max(sum, 0.0) / (count - lags) : std::max(sum, 0.0);
+  // lags <= n - 2 (the pairs stop before n / 2), so the divisor is at least 2.
+  const double v = std::max(sum, 0.0) / (count - lags);
   // An alternating series (a bed that repeats every two cycles) has a
   // nearly exact mean: at least the end effect of an odd window, gamma_0 / n^2.
   return std::max(v, variance / (count * count));
@@ -281,18 +290,22 @@ std::string percent(double value) {
   return text;
 }
 
-// The larger in size of the transients that fits over the whole series and
-// over its later part leave in the window's mean: a fit from the start sees
-// the approach best, one over the window sees what is left in it.
-TransientEstimate worse_transient(std::span<const double> x, std::size_t window_start) {
+// The transient that fits over the whole series and over its later part
+// leave in the window's mean: a fit from the start sees the approach best,
+// one over the window sees what is left in it. The one that fails (told
+// from its noise and beyond `limit` in size) counts, the largest of those;
+// where none fails, the one that stands furthest beyond its noise.
+TransientEstimate worse_transient(std::span<const double> x, std::size_t window_start, double limit) {
   TransientEstimate worst;
   worst.remaining_sem = std::numeric_limits<double>::infinity();
+  bool worst_fails = false;
   double worst_excess = -std::numeric_limits<double>::infinity();
   for (const std::size_t fit_start : {std::size_t{0}, window_start / 2, window_start}) {
     const TransientEstimate e = fit_transient(x.subspan(fit_start), window_start - fit_start);
-    // Ranked by how far the remaining part stands beyond its noise.
-    const double excess = std::fabs(e.remaining) - 2.0 * e.remaining_sem;
-    if (excess > worst_excess) worst = e, worst_excess = excess;
+    const bool fails = e.significant() && std::fabs(e.remaining) > limit;
+    const double excess = fails ? std::fabs(e.remaining) : std::fabs(e.remaining) - 2.0 * e.remaining_sem;
+    if ((fails && !worst_fails) || (fails == worst_fails && excess > worst_excess))
+      worst = e, worst_fails = fails, worst_excess = excess;
     if (window_start == 0) break;
   }
   return worst;
@@ -314,10 +327,11 @@ StationarityVerdict judge_window(std::span<const CycleRecord> cycles, std::size_
   for (std::size_t k = 0; k < n; ++k) dissipation[k] = cycles[k].grains_dissipation();
   const std::span<const double> response_all(response), dissipation_all(dissipation);
   const double allowed = 0.1 * tolerance;  // of a mean, for what is left of a transient or a trend
-  v.response_transient = worse_transient(response_all, d);
-  v.dissipation_transient = grains ? worse_transient(dissipation_all, d) : TransientEstimate{};
   v.response = estimate_mean(response_all.subspan(d));
   v.dissipation = estimate_mean(dissipation_all.subspan(d));
+  v.response_transient = worse_transient(response_all, d, allowed * std::fabs(v.response.mean));
+  v.dissipation_transient =
+      grains ? worse_transient(dissipation_all, d, allowed * std::fabs(v.dissipation.mean)) : TransientEstimate{};
   auto fail = [&](Stationarity status, std::string reason) {
     if (v.status == Stationarity::stationary) {
       v.status = status;
@@ -337,7 +351,7 @@ StationarityVerdict judge_window(std::span<const CycleRecord> cycles, std::size_
   if (grains) judge_transient("E_coll + E_fric", v.dissipation_transient, v.dissipation.mean);
 
   // (2) No trend in any channel across the window, where it stands beyond
-  // the noise (three standard errors: eight channels are tested) and
+  // the noise (three standard errors: seven channels are tested) and
   // changes a mean by more than a tenth of the tolerance over the window.
   const double grains_scale = std::fabs(v.dissipation.mean);
   struct Channel {
@@ -378,15 +392,16 @@ StationarityVerdict judge_window(std::span<const CycleRecord> cycles, std::size_
   // (3) The stored energy: its change per cycle against what the grains
   // dissipate in a cycle (with no grains, against the base's work). A bed
   // that dissipates nothing and keeps taking up energy never passes.
-  const double energy_scale = grains ? grains_scale : std::fabs(estimate_mean(column(&CycleRecord::W_base)).mean);
+  const std::vector<double> work = column(&CycleRecord::W_base);
+  const double energy_scale = grains ? grains_scale : std::fabs(mean_of(std::span<const double>(work).subspan(d)));
   const std::vector<double> stored = column(&CycleRecord::stored), grains_stored = column(&CycleRecord::grains_stored);
   v.stored_trend = linear_trend(std::span<const double>(stored).subspan(d));
   for (const auto& [name, series] : {std::pair{"the stored energy", &stored}, std::pair{"the grains' energy", &grains_stored}}) {
     const Trend t = linear_trend(std::span<const double>(*series).subspan(d));
     if (std::fabs(t.slope) > 3.0 * t.slope_sem && std::fabs(t.slope) > allowed * energy_scale) {
       char text[160];
-      std::snprintf(text, sizeof text, "%s changes by %.3g J a cycle against %.3g J dissipated by the grains", name,
-                    t.slope, grains_scale);
+      std::snprintf(text, sizeof text, "%s changes by %.3g J a cycle against %.3g J a cycle %s", name, t.slope,
+                    energy_scale, grains ? "dissipated by the grains" : "of the base's work");
       fail(Stationarity::energy, text);
     }
   }
@@ -425,15 +440,15 @@ StationarityVerdict judge_stationarity(std::span<const CycleRecord> cycles, std:
     v.reason = "fewer than " + std::to_string(minimum_window_cycles) + " cycles";
     return v;
   }
-  // The cut: the earliest multiple of `block` (leaving at least
-  // minimum_window_cycles) from which the window passes steps 1 to 3, else
-  // the latest. Cutting no
+  // The cut: the earliest multiple of `block` (at most half the cycles,
+  // and leaving at least minimum_window_cycles) from which the window
+  // passes steps 1 to 3, else the latest. Cutting no
   // more than that keeps the window long, and keeps a cut from choosing a
   // quiet stretch of stationary noise (the window is never chosen for its
   // precision: that would favour windows whose spread came out low).
   block = std::max<std::size_t>(block, 1);
   StationarityVerdict v;
-  for (std::size_t d = 0; n - d >= minimum_window_cycles; d += block) {
+  for (std::size_t d = 0; d <= n / 2 && d + minimum_window_cycles <= n; d += block) {
     v = judge_window(cycles, d, tolerance, prescribed, grains);
     if (v.stationary()) break;
   }

@@ -100,7 +100,8 @@ struct StationarityVerdict {
 };
 
 // The test of docs/stationarity.md over the cycles so far, the cut at a
-// multiple of `block` that leaves at least minimum_window_cycles. `prescribed`: the amplitude is
+// multiple of `block`, at most half of them, that leaves at least
+// minimum_window_cycles. `prescribed`: the amplitude is
 // imposed and the work per cycle is judged instead; `grains`: the scene has
 // grains (else the stored energy is judged against the base's work).
 StationarityVerdict judge_stationarity(std::span<const CycleRecord> cycles, std::size_t block, double tolerance,
