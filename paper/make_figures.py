@@ -43,49 +43,66 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
-OPTIMUM = ROOT / "scenes" / "paper-optimum.toml"
-TALL = ROOT / "scenes" / "paper-tall.toml"
+# Scenes by their path in the repository, and every pdem run started in
+# ROOT: a run's folder name (a hash of its command line) is then the same in
+# every checkout, so that a full run can be resumed, in parts, anywhere.
+OPTIMUM = "scenes/paper-optimum.toml"
+TALL = "scenes/paper-tall.toml"
 REFERENCE_GAMMA_N, REFERENCE_GAMMA_T = 3660.0, 10980.0
+REFERENCE_KN = 4.02e9  # the scenes' k_n (N m^-3/2), Hertz's law for steel, E = 200 GPa
+# The material-properties check: (Young's modulus / the reference's, mu).
+MATERIALS = [(0.1, 0.3), (10.0, 0.3), (1.0, 0.1), (1.0, 0.5)]
 
 FULL = {
-    # 26 frequencies a curve, 0.25 Hz apart near the resonance (13 to 16 Hz).
+    # 26 frequencies a curve, 0.25 Hz apart near the resonance (13 to 16 Hz);
+    # Fig. 2a adds 1, 3 and 30 Hz for the paper's range of 0.5 to 30 Hz.
     "frf_frequencies": "5,7,9,10,11,12,12.5,13,13.5,13.75,14,14.25,14.5,14.75,15,15.25,15.5,15.75,16,16.5,17,18,20,22,25,28",
-    "model_frequencies": "3:28:0.05",
+    "fig2a_frequencies": "1,3,5,7,9,10,11,12,12.5,13,13.5,13.75,14,14.25,14.5,14.75,15,15.25,15.5,15.75,16,16.5,17,18,20,22,25,28,30",
+    "model_frequencies": "0.5:30:0.05",
     "fig2a_heights": [0.057, 0.12255, 0.19],
     "scan_heights": [0.06, 0.08, 0.10, 0.12255, 0.16, 0.22, 0.28],  # the model scans 16 heights
     "gamma_n": [0.0, 500.0, 1000.0, 2000.0, 3660.0, 5000.0, 7500.0, 10000.0],
     "gamma_t": [0.0, 1000.0, 2500.0, 5000.0, 7500.0, 10980.0, 15000.0, 20000.0],
     "counts": [10, 25, 50, 100],  # N = 250 is Fig. 3c's and 3d's runs
-    # Every case's peak lies between 14 and 16 Hz; the search widens the range where it does not.
-    "resonance": ["--df", "0.1", "--grid-points", "5", "--f", "13.5:16.5"],
+    # Every case's peak lies between 14 and 16 Hz; the search widens the
+    # range where it does not, and resolves f_r to 0.05 Hz.
+    "resonance": ["--df", "0.05", "--grid-points", "5", "--f", "13.5:16.5"],
+    # The material-properties check: the optimum's FRF, closer near the peak.
+    "material_frequencies": "5,10,12,13,13.5,14,14.5,15,15.5,16,17,20,25",
+    # Claim 7: the bed traced from below the resonance to well above it.
+    "trace_frequencies": [5.5, 14.5, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24],
+    # Claim 6: the tall box at fixed frequencies on either side of its sharp peak.
+    "tall_frequencies": "14.64,15.14",
     "points_per_shard": 2,
-    # Stationary to 5 %, as set before the stationarity test of
-    # docs/stationarity.md (then, pdem's default of 2 % cost 500 to 600 s of
-    # a core per resonance search); Fig. 2a's three FRFs at pdem's default.
-    "settings": ["--set", "run.tolerance=0.05", "--set", "run.block_cycles=3", "--set", "run.max_cycles=60"],
-    "fig2a_settings": [],
+    # Every point at pdem's default stationarity settings (docs/stationarity.md).
+    "settings": [],
 }
 QUICK = {
-    "frf_frequencies": "6,11,13.5,14.5,15.5,17,21",  # 7 frequencies a curve, closer near resonance
-    "model_frequencies": "6:21:0.1",
+    "frf_frequencies": "6,13.5,14.5,15.5,21",  # 5 frequencies a curve, 3 of them near resonance
+    "fig2a_frequencies": "6,13.5,14.5,15.5,21",
+    "model_frequencies": "0.5:30:0.1",
     "fig2a_heights": [0.057, 0.12255, 0.19],
     "scan_heights": [0.06, 0.12255, 0.28],
-    "gamma_n": [0.0, 3660.0, 10000.0],
-    "gamma_t": [0.0, 10980.0, 20000.0],
-    "counts": [10, 50],  # N = 250 is Fig. 3c's and 3d's runs
-    "resonance": ["--df", "0.5", "--grid-points", "4", "--f", "13.5:16.5"],
+    "gamma_n": [0.0, 10000.0],
+    "gamma_t": [0.0, 20000.0],
+    "counts": [10],  # N = 250 is Fig. 3c's and 3d's runs
+    "resonance": ["--df", "0.5", "--grid-points", "3", "--f", "13.8:15.8"],
+    "material_frequencies": "13.5,14.5,15.5",
+    "trace_frequencies": [5.5, 14.5, 18, 21],
+    "tall_frequencies": "14.9",
     "points_per_shard": 2,
-    # Points that are not stationary (the elastic bed) stop at 60 cycles, not 200.
-    "settings": ["--set", "run.tolerance=0.05", "--set", "run.block_cycles=3", "--set", "run.max_cycles=60"],
-    "fig2a_settings": ["--set", "run.tolerance=0.05", "--set", "run.block_cycles=3", "--set", "run.max_cycles=60"],
+    # Stationary to 5 % (2.5 times looser than pdem's default in z_amp and
+    # the grains' energy), and at most 60 cycles: minutes, not hours. Points
+    # that do not meet it are flagged, and drawn open.
+    "settings": ["--set", "run.tolerance=0.05", "--set", "run.max_cycles=60"],
 }
 # Fig. 3a's (gamma_n, gamma_t) sets: the reference, friction only,
 # collisions only, both large, and none; Fig. 3b's energies use the first three.
 GAMMA_SETS = [(3660.0, 10980.0), (0.0, 10980.0), (3660.0, 0.0), (10000.0, 10000.0), (0.0, 0.0)]
 TRACES = (("b", 5.5), ("c", 14.5), ("d", 21.0))
 MODEL_SCAN_HEIGHTS = [0.06, 0.07, 0.08, 0.09, 0.10, 0.11, 0.12255, 0.13, 0.14, 0.15, 0.16, 0.18, 0.20, 0.22, 0.25, 0.28]
-PANELS = ("fig2a", "fig2a-scan", "fig2b", "fig2c", "fig2d", "fig3a", "fig3b", "fig3c", "fig3d", "fig4a", "fig4b", "fig5a",
-          "fig5b", "claim6-seeds")
+PANELS = ("fig2a", "fig2a-scan", "fig2b", "fig2c", "fig2d", "claim7", "fig3a", "fig3b", "fig3c", "fig3d", "fig4a", "fig4b",
+          "fig5a", "fig5b", "fig5c", "claim6-seeds", "materials", "start-cost")
 
 
 def number_list(values):
@@ -138,7 +155,8 @@ class Runner:
         commands = folder / f"commands-{stamp}.txt"
         with open(commands, "w") as handle:
             for run_folder, arguments, _ in self.pending:
-                handle.write(shlex.join(["mkdir", "-p", str(run_folder.parent)]) + " && " + shlex.join(arguments) + "\n")
+                handle.write(shlex.join(["cd", str(ROOT)]) + " && " + shlex.join(["mkdir", "-p", str(run_folder.parent)])
+                             + " && " + shlex.join(arguments) + "\n")
         array = folder / f"array-{stamp}.sh"
         array.write_text("#!/bin/bash\n# One pdem run of scripts/paper per array task: line OFFSET + SLURM_ARRAY_TASK_ID "
                          "of its commands file.\nset -euo pipefail\n"
@@ -176,7 +194,7 @@ class Runner:
         def one(job):
             folder, arguments, output = job
             folder.parent.mkdir(parents=True, exist_ok=True)
-            result = subprocess.run(arguments, capture_output=True, text=True)
+            result = subprocess.run(arguments, capture_output=True, text=True, cwd=ROOT)
             if result.returncode != 0:
                 raise RuntimeError(f"{' '.join(arguments)} failed ({result.returncode}):\n{result.stderr[-2000:]}")
             return folder
@@ -548,10 +566,6 @@ def main():
     runner = Runner(args.pdem, out, args.jobs)
     settings = CONFIG["settings"]
     frf = CONFIG["frf_frequencies"]
-    # pdem's own reading of the frequency list (a:b:step), for the shard counts.
-    listed = subprocess.run([args.pdem, "model", "sdof", "--f", frf, "--json"], check=True, capture_output=True,
-                            text=True)
-    frf_count = len(json.loads(listed.stdout)["points"])
     resonance = ["--resonance"] + CONFIG["resonance"]
     gamma_n, gamma_t = CONFIG["gamma_n"], CONFIG["gamma_t"]
     counts = CONFIG["counts"]
@@ -564,48 +578,88 @@ def main():
     def want(name):
         return wanted is None or name in wanted
 
+    def count(frequencies):
+        """pdem's own reading of a frequency list (a:b:step), for the shard counts."""
+        listed = subprocess.run([args.pdem, "model", "sdof", "--f", frequencies, "--json"], check=True,
+                                capture_output=True, text=True)
+        return len(json.loads(listed.stdout)["points"])
+
+    frf_count = count(frf)
     runs = {}
     if want("fig2a"):
-        runs["fig2a"] = runner.add_sweep("fig2a", [str(OPTIMUM), "--f", frf, "--grid",
-                                                   f"enclosure.height={number_list(CONFIG['fig2a_heights'])}"]
-                                         + CONFIG["fig2a_settings"], frf_count * len(CONFIG["fig2a_heights"]))
+        heights = CONFIG["fig2a_heights"]
+        runs["fig2a"] = runner.add_sweep("fig2a", [OPTIMUM, "--f", CONFIG["fig2a_frequencies"], "--grid",
+                                                   f"enclosure.height={number_list(heights)}"] + settings,
+                                         count(CONFIG["fig2a_frequencies"]) * len(heights))
     if want("fig2a-scan"):
-        runs["fig2a-scan"] = runner.add_sweep("fig2a-scan", [str(OPTIMUM), "--grid",
+        runs["fig2a-scan"] = runner.add_sweep("fig2a-scan", [OPTIMUM, "--grid",
                                                              f"enclosure.height={number_list(CONFIG['scan_heights'])}"]
                                               + resonance + settings, len(CONFIG["scan_heights"]), resonance=True)
         # The zero-restitution model's z_r at many heights (it is cheap), the clearance above each settled bed.
         runs["fig2a-scan-model"] = runner.add(
-            "fig2a-scan-model", [args.pdem, "sweep", str(OPTIMUM), "--resonance", "--model", "zero-restitution",
+            "fig2a-scan-model", [args.pdem, "sweep", OPTIMUM, "--resonance", "--model", "zero-restitution",
                                  "--grid", f"enclosure.height={number_list(MODEL_SCAN_HEIGHTS)}"], "resonance.json") \
             / "resonance.json"
-    for panel, f in TRACES:
-        if want(f"fig2{panel}"):
-            runs[f"fig2{panel}"] = runner.add(f"fig2{panel}", [args.pdem, "trace", str(OPTIMUM), "--f", str(f),
-                                                               "--cycles", "3"] + settings, "trace.csv")
-    if want("fig3a") or want("fig3b"):
-        runs["fig3a"] = runner.add_sweep("fig3a", [str(OPTIMUM), "--f", frf,
+    # Figs. 2b-d and claim 7's traces: one stationary state each, --cycles recorded.
+    if want("fig2b") or want("fig2c") or want("fig2d") or want("claim7"):
+        frequencies = sorted(set(CONFIG["trace_frequencies"] if want("claim7") else [])
+                             | {f for panel, f in TRACES if want(f"fig2{panel}")})
+        runs["traces"] = {f: runner.add("trace", [args.pdem, "trace", OPTIMUM, "--f", repr(f), "--cycles", "3"]
+                                        + settings, "trace.csv") for f in frequencies}
+    if want("fig3a") or want("fig3b") or want("materials") or want("start-cost"):
+        runs["fig3a"] = runner.add_sweep("fig3a", [OPTIMUM, "--f", frf,
                                                    "--zip", f"contact.gamma_n={number_list([s[0] for s in GAMMA_SETS])}",
                                                    "--zip", f"contact.gamma_t={number_list([s[1] for s in GAMMA_SETS])}"]
                                          + settings, frf_count * len(GAMMA_SETS))
-        runs["model"] = runner.add("model", [args.pdem, "model", "zero-restitution", str(OPTIMUM), "--f",
+        runs["model"] = runner.add("model", [args.pdem, "model", "zero-restitution", OPTIMUM, "--f",
                                              CONFIG["model_frequencies"]], "model.json") / "model.json"
+    if want("start-cost"):
+        # Item 2's measurement: Fig. 3a's reference set from the zero-restitution start.
+        runs["start-cost"] = runner.add_sweep("start-cost", [OPTIMUM, "--f", frf, "--set", "run.start=zero-restitution"]
+                                              + settings, frf_count)
+    if want("materials"):
+        # Young's modulus x0.1 and x10 (k_n follows, as Hertz's law has it:
+        # the scene gives k_n for E = 200 GPa) and friction coefficients 0.1
+        # and 0.5, gamma_n and gamma_t held at the reference values.
+        kn = [REFERENCE_KN * m for m, _ in MATERIALS]
+        mu = [u for _, u in MATERIALS]
+        runs["materials"] = runner.add_sweep("materials", [OPTIMUM, "--f", CONFIG["material_frequencies"],
+                                                           "--zip", f"contact.kn={number_list(kn)}",
+                                                           "--zip", f"contact.mu={number_list(mu)}"] + settings,
+                                             count(CONFIG["material_frequencies"]) * len(MATERIALS))
+        if not QUICK_RUN:
+            runs["materials-resonance"] = runner.add_sweep(
+                "materials-resonance", [OPTIMUM, "--zip", f"contact.kn={number_list([REFERENCE_KN] + kn)}",
+                                        "--zip", f"contact.mu={number_list([0.3] + mu)}"] + resonance + settings,
+                len(MATERIALS) + 1, resonance=True)
     against = {"fig3c": (OPTIMUM, "contact.gamma_n", gamma_n), "fig3d": (OPTIMUM, "contact.gamma_t", gamma_t),
                "fig5a": (TALL, "contact.gamma_n", gamma_n), "fig5b": (TALL, "contact.gamma_t", gamma_t)}
     # Without N = 250 among the counts, Fig. 4 takes it from Figs. 3c and 3d.
     needed_by_fig4 = {"fig3c": "fig4a", "fig3d": "fig4b"} if 250 not in counts else {}
     for name, (scene, key, values) in against.items():
         if want(name) or (name in needed_by_fig4 and want(needed_by_fig4[name])):
-            runs[name] = runner.add_sweep(name, [str(scene), "--grid", f"{key}={number_list(values)}"] + resonance
+            runs[name] = runner.add_sweep(name, [scene, "--grid", f"{key}={number_list(values)}"] + resonance
                                           + settings, len(values), resonance=True)
+    if want("fig5c"):
+        # Claim 6 at fixed frequencies: the tall box's energy against each gamma.
+        tall_count = count(CONFIG["tall_frequencies"])
+        for name, key, values in (("fig5c-n", "contact.gamma_n", gamma_n), ("fig5c-t", "contact.gamma_t", gamma_t)):
+            runs[name] = runner.add_sweep(name, [TALL, "--f", CONFIG["tall_frequencies"], "--grid",
+                                                 f"{key}={number_list(values)}"] + settings, tall_count * len(values))
+        # and the bed's expansion there: a trace at the lowest, reference and highest gamma_n.
+        f_tall = float(CONFIG["tall_frequencies"].split(",")[0])
+        runs["fig5c-traces"] = {g: runner.add("trace-tall", [args.pdem, "trace", TALL, "--f", repr(f_tall), "--cycles", "3",
+                                                             "--set", f"contact.gamma_n={g!r}"] + settings, "trace.csv")
+                                for g in sorted({gamma_n[0], REFERENCE_GAMMA_N, gamma_n[-1]})}
     if (wanted is None and not QUICK_RUN) or (wanted and "claim6-seeds" in wanted):
         # Claim 6's check: the tall box at two gamma_n with three seeds each.
-        runs["claim6-seeds"] = runner.add_sweep("claim6-seeds", [str(TALL), "--grid", "contact.gamma_n=3660,10000",
+        runs["claim6-seeds"] = runner.add_sweep("claim6-seeds", [TALL, "--grid", "contact.gamma_n=3660,10000",
                                                                  "--grid", "grains.seed=1,2,3"] + resonance + settings,
                                                 6, resonance=True)
     fixed_mass = ["--set", "grains.total_mass=0.227", "--grid", f"grains.count={number_list(counts)}"]
     for name, key, values in (("fig4a", "contact.gamma_n", gamma_n), ("fig4b", "contact.gamma_t", gamma_t)):
         if want(name):
-            runs[name] = runner.add_sweep(name, [str(OPTIMUM)] + fixed_mass + ["--grid", f"{key}={number_list(values)}"]
+            runs[name] = runner.add_sweep(name, [OPTIMUM] + fixed_mass + ["--grid", f"{key}={number_list(values)}"]
                                           + resonance + settings, len(counts) * len(values), resonance=True)
     if args.slurm:
         rerun = [sys.executable, str(Path(__file__).resolve())] + [a for a in sys.argv[1:] if a != "--slurm"]
