@@ -1,27 +1,32 @@
 #!/usr/bin/python3
 """Every panel of the paper's Figs. 2 to 5 (Sanchez, Rosenthal, Pugnaloni,
-"Universal response of optimal granular damping devices") from pdem, each as
-a PNG and the CSV of what it plots, and summary.md with the numbers behind
-the claims that paper/REPORT.md discusses.
+"Universal response of optimal granular damping devices") from pdem, and the
+checks the paper states without a figure (claim 7's traces from 15 to 24 Hz,
+the tall box at fixed frequencies, other grain materials), each as a PNG and
+the CSV of what it plots; then paper/write_report.py writes the report from
+those CSVs.
 
 Usage: make_figures.py [--quick] [--only PANELS] [--out DIR] [--jobs N] [--pdem PATH] [--slurm [--sbatch OPTIONS]]
 
 The work is split into many small pdem runs (sweep shards, resonance searches
 of one case, traces, the zero-restitution model), run --jobs at a time
-(default: every core). A run whose output exists is not run again, so an
-interrupted call resumes where it stopped (each run's folder is named by a
-hash of its command line, so a changed setting never reuses another's
-output); the shards of each sweep are then merged with `pdem merge`. To spread the work over machines, give each machine
-the same --out on a shared disk (or copy the runs/ folders together): a run
-is only started where its output is missing. --quick uses fewer frequencies,
-dissipation values and heights and looser stationary tolerances, to finish in
-minutes; the full run has the paper's resolution (at least 25 frequencies a
-curve, 8 dissipation values a panel) and checks claim 6 with three seeds
-(`--only claim6-seeds` runs that check alone, also with --quick). --only
-makes just the panels named, and writes summary-NAMES.md. --slurm submits
-the runs as Slurm job arrays instead (one run a task) and a job that,
-after them, merges and draws (perf/slurm_check.sh tests it on a one-node
-Slurm).
+(default: every core), each started in the repository's root. A run whose
+output exists is not run again, so an interrupted call resumes where it
+stopped, and a full run can be done in parts (each run's folder is named by
+a hash of its command line, the same in every checkout, so a changed
+setting never reuses another's output). The shards of each sweep are then
+merged with `pdem merge`. To spread the work over machines, give each
+machine the same --out on a shared disk (or copy the runs/ folders
+together): a run is only started where its output is missing. Each call
+appends its wall time and machine to out/parts.csv.
+
+The full run uses pdem's default stationarity settings and resolves f_r to
+0.05 Hz; --quick uses fewer frequencies, dissipation values and heights, a
+5 % tolerance and at most 60 cycles a point, to finish in minutes. --only
+makes just the panels named (the report holds every panel drawn in out so
+far). --slurm submits the runs as Slurm job arrays instead (one run a task)
+and a job that, after them, merges and draws (perf/slurm_check.sh tests it
+on a one-node Slurm).
 
 Run with Debian's /usr/bin/python3 (python3-matplotlib)."""
 import argparse
@@ -32,6 +37,7 @@ import json
 import math
 import os
 import shlex
+import statistics
 import subprocess
 import sys
 import time
@@ -40,6 +46,7 @@ from pathlib import Path
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.lines  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -78,16 +85,19 @@ FULL = {
     "settings": [],
 }
 QUICK = {
-    "frf_frequencies": "6,13.5,14.5,15.5,21",  # 5 frequencies a curve, 3 of them near resonance
-    "fig2a_frequencies": "6,13.5,14.5,15.5,21",
+    # 4 frequencies a curve, 3 of them near resonance (a point costs in
+    # proportion to its cycles' length: low frequencies are the dearest).
+    "frf_frequencies": "12,14.5,15.5,21",
+    "fig2a_frequencies": "13.5,15,21",
     "model_frequencies": "0.5:30:0.1",
     "fig2a_heights": [0.057, 0.12255, 0.19],
     "scan_heights": [0.06, 0.12255, 0.28],
     "gamma_n": [0.0, 10000.0],
     "gamma_t": [0.0, 20000.0],
     "counts": [10],  # N = 250 is Fig. 3c's and 3d's runs
-    "resonance": ["--df", "0.5", "--grid-points", "3", "--f", "13.8:15.8"],
-    "material_frequencies": "13.5,14.5,15.5",
+    # f_r from the parabola through a 3-point grid, 1 Hz apart.
+    "resonance": ["--df", "1.0", "--grid-points", "3", "--f", "13.8:15.8"],
+    "material_frequencies": "14.5",
     "trace_frequencies": [5.5, 14.5, 18, 21],
     "tall_frequencies": "14.9",
     "points_per_shard": 2,
@@ -103,6 +113,17 @@ TRACES = (("b", 5.5), ("c", 14.5), ("d", 21.0))
 MODEL_SCAN_HEIGHTS = [0.06, 0.07, 0.08, 0.09, 0.10, 0.11, 0.12255, 0.13, 0.14, 0.15, 0.16, 0.18, 0.20, 0.22, 0.25, 0.28]
 PANELS = ("fig2a", "fig2a-scan", "fig2b", "fig2c", "fig2d", "claim7", "fig3a", "fig3b", "fig3c", "fig3d", "fig4a", "fig4b",
           "fig5a", "fig5b", "fig5c", "claim6-seeds", "materials", "start-cost")
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as handle:
+            for line in handle:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return "unknown"
 
 
 def number_list(values):
@@ -212,13 +233,25 @@ class Runner:
                 except RuntimeError as error:
                     failures.append(str(error))
                     print(f"paper: [{done}/{total}] failed: {error}", flush=True)
+        wall_s = time.time() - started
+        if total:
+            # Each call's share of the computation, for the run's cost: a full
+            # run is done in parts, on whatever machines resume it.
+            log = self.out / "parts.csv"
+            new_log = not log.exists()
+            with open(log, "a", newline="") as handle:
+                writer = csv.writer(handle)
+                if new_log:
+                    writer.writerow(["finished_utc", "runs_done", "runs_failed", "jobs", "wall_s", "cpu", "host_cores"])
+                writer.writerow([time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), total - len(failures),
+                                 len(failures), self.jobs, f"{wall_s:.0f}", cpu_model(), os.cpu_count()])
         if failures:
             sys.exit(f"paper: {len(failures)} runs failed (above); run again to retry them")
         for name, folders, merged, output in self.sweeps:
             if not (merged / output).exists():
                 arguments = [self.pdem, "merge"] + [str(f) for f in folders] + ["--out", str(merged)]
                 subprocess.run(arguments, check=True, capture_output=True, text=True)
-        return time.time() - started
+        return wall_s
 
 
 def load(path):
@@ -233,17 +266,142 @@ def write_csv(path, header, rows):
         writer.writerows(rows)
 
 
+# What every figure's CSV holds of a point, and of a resonance case: the
+# value, its uncertainty (one standard error: the correlation-corrected
+# standard error of the mean and the transient the point reports left, in
+# quadrature), how the point ended, and the pdem commit that ran it.
+POINT_COLUMNS = ["f", "z_amp", "z_amp_error", "z_amp_std", "E_coll", "E_coll_sem", "E_fric", "E_fric_sem", "E_grains",
+                 "E_grains_error", "E_dashpot", "W_base", "cycles", "measured_cycles", "start", "stationarity",
+                 "converged", "commit"]
+CASE_COLUMNS = ["f_r", "f_r_uncertainty", "resolved", "noise_limited", "z_r", "z_r_std", "E_grains_r", "E_grains_r_std",
+                "E_coll", "E_coll_sem", "E_fric", "E_fric_sem", "stationarity", "converged", "evaluations",
+                "search_cycles", "commit"]
+
+
+def error(p, name):
+    """One standard error of a point's field: its s.e.m. and its transient left, in quadrature."""
+    return math.hypot(p.get(f"{name}_sem") or 0.0, p.get(f"{name}_transient") or 0.0)
+
+
+def point_row(p, commit):
+    return [p["f"], p["z_amp"], error(p, "z_amp"), p["z_amp_std"], p["E_coll"], p["E_coll_sem"], p["E_fric"],
+            p["E_fric_sem"], p["E_grains"], error(p, "E_grains"), p["E_dashpot"], p["W_base"], p["cycles"],
+            p["measured_cycles"], p["start"], p["stationarity"], p["converged"], commit]
+
+
+def case_row(c, commit):
+    return [c["f_r"], c["f_r_uncertainty"], c["resolved"], c["noise_limited"], c["z_r"], c["z_r_std"], c["E_grains_r"],
+            c["E_grains_r_std"], c["E_coll"], c["E_coll_sem"], c["E_fric"], c["E_fric_sem"], c["stationarity"],
+            c["converged"], c["evaluations"], sum(p["cycles"] for p in c["points"]), commit]
+
+
+def sweep_points(path):
+    document = load(path)
+    return document["points"], document["meta"]["commit"]
+
+
+def resonance_cases(path):
+    document = load(path)
+    return document["cases"], document["meta"]["commit"]
+
+
 def sdof_ratio(mass, spring, dashpot, f):
     w = 2 * math.pi * f
     return math.sqrt((spring**2 + (dashpot * w) ** 2) / ((spring - mass * w * w) ** 2 + (dashpot * w) ** 2))
 
 
-def save(fig, ax, path, legend=True):
-    if legend:
-        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
-    ax.grid(True, alpha=0.3)
+# Data series take these colours in turn; the reference lines are black and greys.
+COLOURS = ["tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown", "tab:cyan", "tab:olive"]
+MARKERS = "os^vDP<>"
+F_RANGE = (0.5, 30.0)  # the paper's frequency axis
+Z_LABEL = "z_max (mm): each cycle's half range, mean"
+E_LABEL = "energy the grains dissipate per cycle (J)"
+
+
+def save(fig, path, axes, beside=None):
+    """One legend for the figure, of the first panel's series and of what
+    open markers mean, to the right of the panel `beside` (default the
+    first; the last where panels stand side by side)."""
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    handles, labels = axes[0].get_legend_handles_labels()
+    handles.append(matplotlib.lines.Line2D([], [], ls="none", marker="o", mfc="none", color="gray"))
+    labels.append("open marker: not stationary within run.max_cycles (flagged)")
+    (beside or axes[0]).legend(handles, labels, fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0),
+                               borderaxespad=0.0)
     fig.savefig(path, dpi=130, bbox_inches="tight")
     plt.close(fig)
+
+
+def plot_points(ax, x, y, yerr, accepted, colour, marker, label, scale=1.0, line="-"):
+    """A series with two-standard-error bars: accepted points filled, the flagged ones open."""
+    ax.plot(x, [scale * v for v in y], line, color=colour, lw=0.8, alpha=0.6)
+    for filled in (True, False):
+        chosen = [k for k in range(len(x)) if bool(accepted[k]) == filled]
+        if not chosen:
+            continue
+        ax.errorbar([x[k] for k in chosen], [scale * y[k] for k in chosen], yerr=[2 * scale * yerr[k] for k in chosen],
+                    fmt=marker, ms=4.5, capsize=2, color=colour, mfc=colour if filled else "none",
+                    label=label if filled or not any(accepted) else None, elinewidth=0.8)
+
+
+def analytic_lines(ax, amplitude, mass, grains, spring=21500.0, dashpot=7.6):
+    fine = [F_RANGE[0] + (F_RANGE[1] - F_RANGE[0]) * k / 2000 for k in range(2001)]
+    ax.plot(fine, [1e3 * amplitude * sdof_ratio(mass, spring, dashpot, f) for f in fine], "--", color="0.55", lw=1.1,
+            label="empty enclosure, M (exact)")
+    if grains:
+        ax.plot(fine, [1e3 * amplitude * sdof_ratio(mass + grains, spring, dashpot, f) for f in fine], "-.",
+                color="0.3", lw=1.1, label="M + m_p, grains as a lumped mass (exact)")
+
+
+def frf_axes(ax, log=True):
+    if log:
+        ax.set_yscale("log")
+    ax.set_xlim(*F_RANGE)
+    ax.set_xlabel("drive frequency f (Hz)")
+
+
+def figure_2a(out, sweep):
+    points, commit = sweep_points(sweep)
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    analytic_lines(ax, 0.0045, 2.37, 0.0)
+    rows = []
+    for k, (height, group) in enumerate(sorted(by_case(points, "enclosure.height").items())):
+        plot_points(ax, [p["f"] for p in group], [p["z_amp"] for p in group], [error(p, "z_amp") for p in group],
+                    [p["converged"] for p in group], COLOURS[k], MARKERS[k], f"DEM, L_z = {height} m", scale=1e3)
+        rows += [[height] + point_row(p, commit) for p in group]
+    frf_axes(ax)
+    ax.set_ylabel(Z_LABEL, fontsize=8)
+    ax.set_title("Fig. 2a: N = 250 at three enclosure heights")
+    save(fig, out / "fig2a.png", [ax])
+    write_csv(out / "fig2a.csv", ["L_z"] + POINT_COLUMNS, rows)
+
+
+def figure_2a_scan(out, resonance, model):
+    cases, commit = resonance_cases(resonance)
+    cases.sort(key=lambda c: c["enclosure.height"])
+    model_cases = sorted(resonance_cases(model)[0], key=lambda c: c["enclosure.height"])
+    fig, (ax, below) = plt.subplots(2, 1, figsize=(6.4, 6.0), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
+    heights = [c["enclosure.height"] for c in cases]
+    plot_points(ax, heights, [c["z_r"] for c in cases], [c["z_r_std"] for c in cases], [c["converged"] for c in cases],
+                COLOURS[0], "o", "DEM, N = 250 (z_r at f_r)", scale=1e3)
+    ax.plot([c["enclosure.height"] for c in model_cases], [1e3 * c["z_r"] for c in model_cases], "k-", lw=1.2,
+            label="zero-restitution model: z_r, the window's half range")
+    ax.plot([c["enclosure.height"] for c in model_cases], [1e3 * c["z_amp_cycle_mean"] for c in model_cases], "k:",
+            lw=1.2, label="zero-restitution model: mean of each cycle's half range at its f_r")
+    for a in (ax, below):
+        a.axvline(0.12255, color="0.6", ls=":", lw=1)
+    ax.set_ylabel("resonant amplitude z_r (mm)")
+    ax.set_title("Fig. 2a: the resonant amplitude against the enclosure height")
+    plot_points(below, heights, [c["f_r"] for c in cases], [c["f_r_uncertainty"] / 2 for c in cases],
+                [c["converged"] for c in cases], COLOURS[0], "o", None)
+    below.set_ylabel("f_r (Hz)")
+    below.set_xlabel("enclosure height L_z (m); dotted: the paper's optimum, 0.12255 m")
+    save(fig, out / "fig2a_scan.png", [ax, below])
+    write_csv(out / "fig2a_scan.csv", ["L_z"] + CASE_COLUMNS, [[c["enclosure.height"]] + case_row(c, commit) for c in cases])
+    write_csv(out / "fig2a_scan_model.csv", ["L_z", "clearance", "f_r", "z_r", "z_amp_cycle_mean", "period"],
+              [[c["enclosure.height"], c["clearance"], c["f_r"], c["z_r"], c["z_amp_cycle_mean"], c["period"]]
+               for c in model_cases])
 
 
 def by_case(points, key):
@@ -255,60 +413,6 @@ def by_case(points, key):
     return groups
 
 
-def analytic_lines(ax, f_min, f_max, amplitude, mass, grains, spring=21500.0, dashpot=7.6):
-    fine = [f_min + (f_max - f_min) * k / 1000 for k in range(1001)]
-    ax.plot(fine, [1e3 * amplitude * sdof_ratio(mass, spring, dashpot, f) for f in fine], "--", color="tab:orange",
-            lw=1.2, label="empty enclosure (analytic)")
-    if grains:
-        ax.plot(fine, [1e3 * amplitude * sdof_ratio(mass + grains, spring, dashpot, f) for f in fine], "--",
-                color="tab:brown", lw=1.2, label="M + m_p (analytic)")
-
-
-def figure_2a(out, sweep):
-    document = load(sweep)
-    groups = by_case(document["points"], "enclosure.height")
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    analytic_lines(ax, 2.0, 28.0, 0.0045, 2.37, 0.0)
-    rows = []
-    for height, group in sorted(groups.items()):
-        ax.plot([p["f"] for p in group], [1e3 * p["z_amp"] for p in group], "o-", ms=4, label=f"L_z = {height} m")
-        rows += [[height, p["f"], p["z_amp"], p["z_amp_std"], p["converged"]] for p in group]
-    ax.set_yscale("log")
-    ax.set_xlabel("drive frequency f (Hz)")
-    ax.set_ylabel("z_max (mm)")
-    ax.set_title("Fig. 2a: N = 250, three enclosure heights")
-    save(fig, ax, out / "fig2a.png")
-    write_csv(out / "fig2a.csv", ["L_z", "f", "z_amp", "z_amp_std", "converged"], rows)
-
-
-def resonance_cases(path):
-    return load(path)["cases"]
-
-
-def figure_2a_scan(out, resonance, model):
-    cases = sorted(resonance_cases(resonance), key=lambda c: c["enclosure.height"])
-    model_cases = sorted(resonance_cases(model), key=lambda c: c["enclosure.height"])
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.errorbar([c["enclosure.height"] for c in cases], [1e3 * c["z_r"] for c in cases],
-                yerr=[2e3 * c["z_r_std"] for c in cases], fmt="o-", ms=5, capsize=2, label="DEM, N = 250")
-    ax.plot([c["enclosure.height"] for c in model_cases], [1e3 * c["z_r"] for c in model_cases], "k-", lw=1.2,
-            label="zero-restitution model (z_amp)")
-    ax.plot([c["enclosure.height"] for c in model_cases], [1e3 * c["z_amp_cycle_mean"] for c in model_cases], "k:",
-            lw=1.2, label="model, cycle mean at its f_r")
-    ax.axvline(0.12255, color="gray", ls=":", label="the paper's optimum, 0.12255 m")
-    ax.set_xlabel("enclosure height L_z (m)")
-    ax.set_ylabel("resonant amplitude z_r (mm)")
-    ax.set_title("Fig. 2a, scan: z_r against L_z")
-    save(fig, ax, out / "fig2a_scan.png")
-    write_csv(out / "fig2a_scan.csv", ["L_z", "f_r", "f_r_uncertainty", "z_r", "z_r_std", "resolved"],
-              [[c["enclosure.height"], c["f_r"], c["f_r_uncertainty"], c["z_r"], c["z_r_std"], c["resolved"]]
-               for c in cases])
-    write_csv(out / "fig2a_scan_model.csv", ["L_z", "clearance", "f_r", "z_r", "z_amp_cycle_mean", "period"],
-              [[c["enclosure.height"], c["clearance"], c["f_r"], c["z_r"], c["z_amp_cycle_mean"], c["period"]]
-               for c in model_cases])
-    return cases, model_cases
-
-
 def trace_rows(folder):
     with open(folder / "trace.csv") as handle:
         reader = csv.DictReader(handle)
@@ -318,57 +422,98 @@ def trace_rows(folder):
 
 def figure_trace(out, folder, panel, f):
     rows = trace_rows(folder)
-    t = [r["t"] - rows[0]["t"] for r in rows]
+    t = [r["t"] for r in rows]
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.plot(t, [1e3 * r["floor"] for r in rows], "k-", lw=1.5, label="floor and ceiling")
     ax.plot(t, [1e3 * r["ceiling"] for r in rows], "k-", lw=1.5)
     ax.fill_between(t, [1e3 * r["grain_bottom"] for r in rows], [1e3 * r["grain_top"] for r in rows],
-                    color="tab:orange", alpha=0.5, label="grains: lowermost to uppermost centre")
+                    color="tab:orange", alpha=0.5, label="grains: lowest to highest centre")
     ax.plot(t, [1e3 * r["grain_centre_of_mass"] for r in rows], "r:", lw=1.5, label="grains' centre of mass")
-    ax.set_xlabel("time (s)")
+    ax.set_xlabel("time in the stationary state (s)")
     ax.set_ylabel("height (mm)")
     ax.set_title(f"Fig. 2{panel}: L_z = 0.12255 m, f = {f} Hz")
-    save(fig, ax, out / f"fig2{panel}.png")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
+    fig.savefig(out / f"fig2{panel}.png", dpi=130, bbox_inches="tight")
+    plt.close(fig)
     write_csv(out / f"fig2{panel}.csv", ["t", "floor", "ceiling", "grain_bottom", "grain_top", "grain_centre_of_mass"],
               [[r["t"], r["floor"], r["ceiling"], r["grain_bottom"], r["grain_top"], r["grain_centre_of_mass"]]
                for r in rows])
+
+
+def expansion(rows):
+    """The bed's state over a trace, in mm: the spread from its lowest to
+    its highest grain centre (mean and maximum over the recording) and its
+    centre of mass above the floor (mean and maximum). A bed that moves as a
+    lumped mass keeps both near their values at rest; a gas spreads."""
+    spread = [r["grain_top"] - r["grain_bottom"] for r in rows]
+    com = [r["grain_centre_of_mass"] - r["floor"] for r in rows]
+    return [1e3 * statistics.mean(spread), 1e3 * max(spread), 1e3 * statistics.mean(com), 1e3 * max(com)]
+
+
+EXPANSION_COLUMNS = ["spread_mean_mm", "spread_max_mm", "com_mean_mm", "com_max_mm"]
+
+
+def figure_claim7(out, traces):
+    frequencies = sorted(traces)
+    values = [expansion(trace_rows(traces[f])) for f in frequencies]
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for k, name in enumerate(("mean spread, lowest to highest grain centre", "largest spread",
+                              "mean height of the centre of mass above the floor",
+                              "largest height of the centre of mass")):
+        ax.plot(frequencies, [v[k] for v in values], MARKERS[k] + "-", color=COLOURS[k], ms=4.5, label=name)
+    ax.set_xlabel("drive frequency f (Hz)")
+    ax.set_ylabel("bed (mm), over 3 stationary cycles")
+    ax.set_title("Claim 7: the bed's expansion against frequency, L_z = 0.12255 m")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
+    fig.savefig(out / "claim7.png", dpi=130, bbox_inches="tight")
+    plt.close(fig)
+    write_csv(out / "claim7.csv", ["f"] + EXPANSION_COLUMNS, [[f] + v for f, v in zip(frequencies, values)])
 
 
 def set_label(gamma_n, gamma_t):
     return f"gamma_n = {gamma_n:g}, gamma_t = {gamma_t:g}"
 
 
-def fig3_groups(sweep):
+def fig3_groups(points):
     groups = {}
-    for p in load(sweep)["points"]:
+    for p in points:
         groups.setdefault((p["contact.gamma_n"], p["contact.gamma_t"]), []).append(p)
     for group in groups.values():
         group.sort(key=lambda p: p["f"])
     return groups
 
 
+def model_lines(ax, model_points, field="z_amp", scale=1e3):
+    if field == "z_amp":
+        ax.plot([p["f"] for p in model_points], [scale * p["z_amp"] for p in model_points], "k-", lw=1.0,
+                label="zero-restitution model: the window's half range")
+        ax.plot([p["f"] for p in model_points], [scale * p["z_amp_cycle_mean"] for p in model_points], "k:", lw=1.2,
+                label="zero-restitution model: mean of each cycle's half range (as the DEM)")
+    else:
+        ax.plot([p["f"] for p in model_points], [p["E_imp"] for p in model_points], "k-", lw=1.0,
+                label="zero-restitution model: impacts")
+
+
 def figure_3a(out, sweep, model):
-    groups = fig3_groups(sweep)
+    points, commit = sweep_points(sweep)
+    groups = fig3_groups(points)
     model_points = load(model)["points"]
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    analytic_lines(ax, 2.0, 28.0, 0.0045, 2.37, 0.227)
-    ax.plot([p["f"] for p in model_points], [1e3 * p["z_amp"] for p in model_points], "k-", lw=1.2,
-            label="zero-restitution model (window half range)")
-    ax.plot([p["f"] for p in model_points], [1e3 * p["z_amp_cycle_mean"] for p in model_points], "k:", lw=1.2,
-            label="zero-restitution model (cycle mean, as the DEM)")
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    analytic_lines(ax, 0.0045, 2.37, 0.227)
+    model_lines(ax, model_points)
     rows = []
-    for (gn, gt), marker in zip(GAMMA_SETS, "os^vD"):
+    for k, (gn, gt) in enumerate(GAMMA_SETS):
         group = groups[(gn, gt)]
-        ax.plot([p["f"] for p in group], [1e3 * p["z_amp"] for p in group], marker, ms=5, mfc="none",
-                label=set_label(gn, gt))
-        rows += [[gn, gt, p["f"], p["z_amp"], p["z_amp_std"], p["converged"], p["stored_change_ratio"]] for p in group]
-    ax.set_yscale("log")
-    ax.set_xlabel("drive frequency f (Hz)")
-    ax.set_ylabel("z_max (mm)")
+        plot_points(ax, [p["f"] for p in group], [p["z_amp"] for p in group], [error(p, "z_amp") for p in group],
+                    [p["converged"] for p in group], COLOURS[k], MARKERS[k], "DEM, " + set_label(gn, gt), scale=1e3)
+        rows += [[gn, gt] + point_row(p, commit) for p in group]
+    frf_axes(ax)
+    ax.set_ylabel(Z_LABEL, fontsize=8)
     ax.set_title("Fig. 3a: L_z = 0.12255 m, N = 250")
-    save(fig, ax, out / "fig3a.png")
-    write_csv(out / "fig3a.csv", ["gamma_n", "gamma_t", "f", "z_amp", "z_amp_std", "converged", "stored_change_ratio"],
-              rows)
+    save(fig, out / "fig3a.png", [ax])
+    write_csv(out / "fig3a.csv", ["gamma_n", "gamma_t"] + POINT_COLUMNS, rows)
     write_csv(out / "fig3a_model.csv", ["f", "z_amp", "z_amp_cycle_mean", "E_imp", "period", "impacts_floor",
                                         "impacts_ceiling"],
               [[p["f"], p["z_amp"], p["z_amp_cycle_mean"], p["E_imp"], p["period"], p["impacts_floor"],
@@ -377,44 +522,65 @@ def figure_3a(out, sweep, model):
 
 
 def figure_3b(out, groups, model_points):
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.plot([p["f"] for p in model_points], [p["E_imp"] for p in model_points], "k-", lw=1.2,
-            label="zero-restitution model (impacts)")
-    colours = ["tab:blue", "tab:green", "tab:red"]
-    rows = []
-    for (gn, gt), colour in zip(GAMMA_SETS[:3], colours):
+    """One panel per (gamma_n, gamma_t) set, each with the channels it has:
+    without gamma_n no collision dissipates, without gamma_t no friction."""
+    sets = GAMMA_SETS[:3]
+    fig, axes = plt.subplots(1, len(sets), figsize=(12.0, 3.8), sharey=True)
+    for ax, (gn, gt) in zip(axes, sets):
         group = groups[(gn, gt)]
         f = [p["f"] for p in group]
-        short = f"{gn:g} / {gt:g}"
-        ax.plot(f, [p["E_coll"] + p["E_fric"] for p in group], "o-", color=colour, ms=5, mfc="none",
-                label=f"total, gamma_n / gamma_t = {short}")
-        ax.plot(f, [p["E_fric"] for p in group], "s:", color=colour, ms=4, label=f"frictional, {short}")
-        ax.plot(f, [p["E_coll"] for p in group], "^--", color=colour, ms=4, label=f"collisional, {short}")
-        rows += [[gn, gt, p["f"], p["E_coll"], p["E_fric"], p["E_coll"] + p["E_fric"], p["E_dashpot"], p["W_base"]]
-                 for p in group]
-    ax.set_xlabel("drive frequency f (Hz)")
-    ax.set_ylabel("energy dissipated by the grains per cycle (J)")
-    ax.set_title("Fig. 3b: energy per cycle by mode")
-    save(fig, ax, out / "fig3b.png")
-    write_csv(out / "fig3b.csv", ["gamma_n", "gamma_t", "f", "E_coll", "E_fric", "E_grains", "E_dashpot", "W_base"],
-              rows)
+        accepted = [p["converged"] for p in group]
+        model_lines(ax, model_points, "E_imp")
+        plot_points(ax, f, [p["E_grains"] for p in group], [error(p, "E_grains") for p in group], accepted,
+                    COLOURS[0], "o", "DEM: total, collisional + frictional")
+        if gt > 0:
+            plot_points(ax, f, [p["E_fric"] for p in group], [p["E_fric_sem"] for p in group], accepted, COLOURS[2],
+                        "s", "DEM: frictional", line=":")
+        if gn > 0:
+            plot_points(ax, f, [p["E_coll"] for p in group], [p["E_coll_sem"] for p in group], accepted, COLOURS[1],
+                        "^", "DEM: collisional", line="--")
+        ax.set_xlim(*F_RANGE)
+        ax.set_xlabel("drive frequency f (Hz)")
+        ax.set_title(set_label(gn, gt), fontsize=9)
+    axes[0].set_ylabel(E_LABEL)
+    fig.suptitle("Fig. 3b: energy dissipated per cycle, by channel (L_z = 0.12255 m, N = 250)")
+    # The first panel has every channel: its legend is the figure's.
+    save(fig, out / "fig3b.png", list(axes), beside=axes[-1])
+    rows = [[gn, gt] + point_row(p, "") for gn, gt in sets for p in groups[(gn, gt)]]
+    write_csv(out / "fig3b.csv", ["gamma_n", "gamma_t"] + POINT_COLUMNS, rows)
+
+
+def resonance_panel(out, name, cases, commit, key, title, fixed, series, shared_cases):
+    """An "at resonance" panel against gamma, with each point's f_r below
+    (once where every series is of the same cases)."""
+    fig, (ax, below) = plt.subplots(2, 1, figsize=(6.4, 6.0), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
+    for k, (label, group, value, uncertainty, scale) in enumerate(series(cases)):
+        x = [c[key] for c in group]
+        accepted = [c["converged"] for c in group]
+        plot_points(ax, x, [value(c) for c in group], [uncertainty(c) for c in group], accepted, COLOURS[k],
+                    MARKERS[k], label, scale=scale)
+        if k == 0 or not shared_cases:
+            plot_points(below, x, [c["f_r"] for c in group], [c["f_r_uncertainty"] / 2 for c in group], accepted,
+                        COLOURS[k] if not shared_cases else "black", MARKERS[k], None)
+    ax.set_title(title)
+    below.set_ylabel("f_r (Hz), bar: f_r_uncertainty")
+    below.set_xlabel(f"{key.split('.')[1]} (kg m^-1/2 s^-1), {fixed}")
+    return fig, ax, below
 
 
 def energy_at_resonance(out, name, resonance, key, title, fixed):
-    cases = sorted(resonance_cases(resonance), key=lambda c: c[key])
-    x = [c[key] for c in cases]
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.plot(x, [c["E_coll"] + c["E_fric"] for c in cases], "o-", color="black", ms=5, mfc="none", label="total")
-    ax.plot(x, [c["E_fric"] for c in cases], "s:", color="tab:blue", ms=5, label="frictional")
-    ax.plot(x, [c["E_coll"] for c in cases], "^--", color="tab:red", ms=5, label="collisional")
-    ax.set_xlabel(f"{key.split('.')[1]} (kg m^-1/2 s^-1), {fixed}")
-    ax.set_ylabel("energy dissipated per cycle at resonance (J)")
-    ax.set_title(title)
-    save(fig, ax, out / f"{name}.png")
-    write_csv(out / f"{name}.csv", [key, "f_r", "f_r_uncertainty", "z_r", "z_r_std", "E_coll", "E_fric", "E_grains",
-                                    "W_base", "converged", "stored_change_ratio"],
-              [[c[key], c["f_r"], c["f_r_uncertainty"], c["z_r"], c["z_r_std"], c["E_coll"], c["E_fric"],
-                c["E_coll"] + c["E_fric"], c["W_base"], c["converged"], c["stored_change_ratio"]] for c in cases])
+    cases, commit = resonance_cases(resonance)
+    cases.sort(key=lambda c: (c[key], c.get("grains.seed", 1)))
+
+    def series(group):
+        return [("total (uncertainty with f_r's)", group, lambda c: c["E_grains_r"], lambda c: c["E_grains_r_std"], 1.0),
+                ("frictional", group, lambda c: c["E_fric"], lambda c: c["E_fric_sem"], 1.0),
+                ("collisional", group, lambda c: c["E_coll"], lambda c: c["E_coll_sem"], 1.0)]
+
+    fig, ax, below = resonance_panel(out, name, cases, commit, key, title, fixed, series, True)
+    ax.set_ylabel("energy per cycle at resonance (J)")
+    save(fig, out / f"{name}.png", [ax, below])
+    write_csv(out / f"{name}.csv", [key] + CASE_COLUMNS, [[c[key]] + case_row(c, commit) for c in cases])
     return cases
 
 
@@ -422,126 +588,99 @@ def figure_4(out, name, resonance, key, title, fixed, grains_250=None):
     """z_r against gamma per N at m_p = 0.227 kg. Where N = 250 is not among the
     counts run, its cases are Fig. 3c's or 3d's (grains_250): the
     same grains, since 250 grains of 0.227 kg are the paper's."""
-    cases = resonance_cases(resonance)
+    cases, commit = resonance_cases(resonance)
     if grains_250 is not None:
         cases = cases + [dict(c, **{"grains.count": 250}) for c in grains_250]
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    rows = []
-    for count in sorted({c["grains.count"] for c in cases}):
-        group = sorted([c for c in cases if c["grains.count"] == count], key=lambda c: c[key])
-        ax.errorbar([c[key] for c in group], [1e3 * c["z_r"] for c in group], yerr=[2e3 * c["z_r_std"] for c in group],
-                    fmt="o-", ms=4, capsize=2, label=f"N = {count}")
-        rows += [[count, c[key], c["f_r"], c["z_r"], c["z_r_std"], c["resolved"]] for c in group]
-    ax.set_xlabel(f"{key.split('.')[1]} (kg m^-1/2 s^-1), {fixed}")
+
+    def series(all_cases):
+        return [(f"N = {n}", sorted([c for c in all_cases if c["grains.count"] == n], key=lambda c: c[key]),
+                 lambda c: c["z_r"], lambda c: c["z_r_std"], 1e3) for n in sorted({c["grains.count"] for c in all_cases})]
+
+    fig, ax, below = resonance_panel(out, name, cases, commit, key, title, fixed, series, False)
     ax.set_ylabel("resonant amplitude z_r (mm)")
-    ax.set_title(title)
-    save(fig, ax, out / f"{name}.png")
-    write_csv(out / f"{name}.csv", ["N", key, "f_r", "z_r", "z_r_std", "resolved"], rows)
+    save(fig, out / f"{name}.png", [ax, below])
+    rows = [[c["grains.count"], c[key]] + case_row(c, commit) for c in sorted(cases, key=lambda c: (c["grains.count"], c[key]))]
+    write_csv(out / f"{name}.csv", ["N", key] + CASE_COLUMNS, rows)
     return cases
 
 
-def spread(values):
-    values = [v for v in values if v is not None]
-    mean = sum(values) / len(values)
-    return (max(values) - min(values)) / mean, mean
+def figure_5c(out, sweeps, traces):
+    """Claim 6 at fixed frequencies: the tall box's grain dissipation per
+    cycle against gamma_n and gamma_t, and the bed's expansion (traces)."""
+    fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.0), sharey=True)
+    rows = []
+    for ax, (name, key, fixed) in zip(axes, (("fig5c-n", "contact.gamma_n", "gamma_t = 10980"),
+                                             ("fig5c-t", "contact.gamma_t", "gamma_n = 3660"))):
+        points, commit = sweep_points(sweeps[name])
+        for k, (f, group) in enumerate(sorted(by_case_f(points).items())):
+            group.sort(key=lambda p: p[key])
+            plot_points(ax, [p[key] for p in group], [p["E_grains"] for p in group], [error(p, "E_grains") for p in group],
+                        [p["converged"] for p in group], COLOURS[k], MARKERS[k], f"f = {f} Hz")
+            rows += [[key.split(".")[1], p[key]] + point_row(p, commit) for p in group]
+        ax.set_yscale("log")
+        ax.set_xlabel(f"{key.split('.')[1]} (kg m^-1/2 s^-1), {fixed}")
+    axes[0].set_ylabel(E_LABEL)
+    fig.suptitle("Claim 6 at fixed frequencies: tall enclosure (L_z = 0.282 m), N = 250")
+    save(fig, out / "fig5c.png", list(axes), beside=axes[-1])
+    write_csv(out / "fig5c.csv", ["varied", "gamma"] + POINT_COLUMNS, rows)
+    gammas = sorted(traces)
+    write_csv(out / "fig5c_expansion.csv", ["gamma_n"] + EXPANSION_COLUMNS,
+              [[g] + expansion(trace_rows(traces[g])) for g in gammas])
 
 
-def summary(path, data, wall_s):
-    """The numbers behind claims 1 to 7, for REPORT.md."""
-    lines = [f"# Summary of a {'quick' if QUICK_RUN else 'full'} run", "",
-             f"Wall time of the computations: {wall_s:.0f} s with {JOBS} jobs.", ""]
-    if "scan" in data:
-        scan, model_scan = data["scan"]
-        best = min(scan, key=lambda c: c["z_r"])
-        model_best = min(model_scan, key=lambda c: c["z_r"])
-        lines += ["## Claim 1: optimum height", "",
-                  "| L_z (m) | f_r (Hz) | z_r (mm) | 2 s.e. (mm) |", "|---|---|---|---|"]
-        lines += [f"| {c['enclosure.height']} | {c['f_r']:.2f} | {1e3 * c['z_r']:.2f} | {2e3 * c['z_r_std']:.2f} |"
-                  for c in sorted(scan, key=lambda c: c["enclosure.height"])]
-        lines += ["", f"Smallest DEM z_r at L_z = {best['enclosure.height']} m ({1e3 * best['z_r']:.2f} mm); the "
-                  f"zero-restitution model's smallest z_r at L_z = {model_best['enclosure.height']} m "
-                  f"({1e3 * model_best['z_r']:.2f} mm, clearance {1e3 * model_best['clearance']:.1f} mm).", "",
-                  "| L_z (m) | model clearance (mm) | model f_r (Hz) | model z_r (mm) | cycle mean at f_r (mm) | period |",
-                  "|---|---|---|---|---|---|"]
-        lines += [f"| {c['enclosure.height']} | {1e3 * c['clearance']:.1f} | {c['f_r']:.2f} | {1e3 * c['z_r']:.2f} | "
-                  f"{1e3 * c['z_amp_cycle_mean']:.2f} | {c['period']} |" for c in model_scan]
-        lines.append("")
-    if "fig3" in data:
-        lines += fig3_summary(data["fig3"], data["model"])
-    if "traces" in data:
-        lines += ["## Claim 7: the bed at 5.5, 14.5 and 21 Hz (Figs. 2b-d)", "",
-                  "Heights above the floor over the traced cycles: the grains' centre of mass, and the spread from the",
-                  "lowermost to the uppermost grain centre (a lumped mass keeps both nearly constant; a gas spreads).", "",
-                  "| f (Hz) | centre of mass: min to max (mm) | spread: min to max (mm) | lowest grain centre: max (mm) |",
-                  "|---|---|---|---|"]
-        for f, rows in data["traces"]:
-            com = [r["grain_centre_of_mass"] - r["floor"] for r in rows]
-            band = [r["grain_top"] - r["grain_bottom"] for r in rows]
-            low = [r["grain_bottom"] - r["floor"] for r in rows]
-            lines.append(f"| {f} | {1e3 * min(com):.1f} to {1e3 * max(com):.1f} | {1e3 * min(band):.1f} to "
-                         f"{1e3 * max(band):.1f} | {1e3 * max(low):.1f} |")
-        lines.append("")
-    lines += resonance_summary(data)
-    path.write_text("\n".join(lines) + "\n")
+def by_case_f(points):
+    groups = {}
+    for p in points:
+        groups.setdefault(p["f"], []).append(p)
+    return groups
 
 
-def fig3_summary(groups, model):
-    lines = []
-    lines += ["## Claims 2 and 4: FRF at the optimum height", "",
-              "| set | peak z_amp on the grid (mm) | at f (Hz) |", "|---|---|---|"]
-    for gn, gt in GAMMA_SETS:
-        peak = max(groups[(gn, gt)], key=lambda p: p["z_amp"])
-        lines.append(f"| {set_label(gn, gt)} | {1e3 * peak['z_amp']:.2f} | {peak['f']} |")
-    model_peak = max(model, key=lambda p: p["z_amp"])
-    lines += [f"| zero-restitution model | {1e3 * model_peak['z_amp']:.2f} | {model_peak['f']:.2f} |", ""]
-    frequencies = sorted({p["f"] for p in groups[GAMMA_SETS[0]]})
-    lines += ["Per frequency: the spread (max - min) / mean over the four dissipative sets of z_amp and of the grains'",
-              "energy per cycle; the model's z_amp (window half range), z_amp_cycle_mean and E_imp against the DEM",
-              "means; the model's period (0: aperiodic):", "",
-              "| f (Hz) | z_amp spread | energy spread | model z_amp / DEM | model cycle mean / DEM | model E_imp / DEM |"
-              " period |", "|---|---|---|---|---|---|---|"]
-    for f in frequencies:
-        points = [next(p for p in groups[s] if p["f"] == f) for s in GAMMA_SETS[:4]]
-        z_spread, z_mean = spread([p["z_amp"] for p in points])
-        e_spread, e_mean = spread([p["E_coll"] + p["E_fric"] for p in points])
-        nearest = min(model, key=lambda p: abs(p["f"] - f))
-        lines.append(f"| {f} | {100 * z_spread:.1f} % | {100 * e_spread:.1f} % | {nearest['z_amp'] / z_mean:.3f} | "
-                     f"{nearest['z_amp_cycle_mean'] / z_mean:.3f} | {nearest['E_imp'] / e_mean:.3f} | "
-                     f"{nearest['period']} |")
-    return lines + [""]
+def figure_materials(out, sweep, reference):
+    """The optimum's FRF at other Young's moduli and friction coefficients,
+    against the reference grains (Fig. 3a's reference set)."""
+    points, commit = sweep_points(sweep)
+    fig, (ax, right) = plt.subplots(1, 2, figsize=(12.0, 4.2))
+    rows = []
+    series = [("steel: E = 200 GPa, mu = 0.3 (Fig. 3a)", reference, 1.0, 0.3)]
+    for m, u in MATERIALS:
+        group = sorted([p for p in points if math.isclose(p["contact.kn"], REFERENCE_KN * m)
+                        and math.isclose(p["contact.mu"], u)], key=lambda p: p["f"])
+        series.append((f"E x {m:g}, mu = {u:g}", group, m, u))
+    low, high = min(p["f"] for p in points), max(p["f"] for p in points)
+    for k, (label, group, m, u) in enumerate(series):
+        group = [p for p in group if low <= p["f"] <= high]
+        f = [p["f"] for p in group]
+        accepted = [p["converged"] for p in group]
+        plot_points(ax, f, [p["z_amp"] for p in group], [error(p, "z_amp") for p in group], accepted, COLOURS[k],
+                    MARKERS[k], label, scale=1e3)
+        plot_points(right, f, [p["E_grains"] for p in group], [error(p, "E_grains") for p in group], accepted,
+                    COLOURS[k], MARKERS[k], label)
+        rows += [[m, u] + point_row(p, commit) for p in group]
+    ax.set_yscale("log")
+    ax.set_ylabel(Z_LABEL, fontsize=8)
+    right.set_ylabel(E_LABEL)
+    for a in (ax, right):
+        a.set_xlabel("drive frequency f (Hz)")
+    fig.suptitle("Material properties at the optimum (L_z = 0.12255 m, N = 250; gamma_n, gamma_t at the reference)")
+    save(fig, out / "materials.png", [ax, right], beside=right)
+    write_csv(out / "materials.csv", ["young_ratio", "mu"] + POINT_COLUMNS, rows)
 
 
-def resonance_summary(data):
-    lines = ["## Claims 3 and 6: energy per cycle at resonance against gamma", ""]
-    for name in ("fig3c", "fig3d", "fig5a", "fig5b", "claim6-seeds"):
-        if name not in data:
-            continue
-        cases = data[name]
-        key = "contact.gamma_t" if name in ("fig3d", "fig5b") else "contact.gamma_n"
-        s, mean = spread([c["E_coll"] + c["E_fric"] for c in cases])
-        seeded = "grains.seed" in cases[0]
-        lines += [f"{name}: total grain dissipation at resonance {mean:.3f} J per cycle on average, spread {100 * s:.1f} %"
-                  f" over {len(cases)} cases:", "",
-                  "| gamma | seed | f_r (Hz) | f_r unc. | z_r (mm) | E_coll | E_fric | total | converged |",
-                  "|---|---|---|---|---|---|---|---|---|"]
-        lines += [f"| {c[key]:g} | {c['grains.seed'] if seeded else 1} | {c['f_r']:.2f} | {c['f_r_uncertainty']:.2f} | "
-                  f"{1e3 * c['z_r']:.2f} | {c['E_coll']:.3f} | {c['E_fric']:.3f} | {c['E_coll'] + c['E_fric']:.3f} | "
-                  f"{c['converged']} |" for c in sorted(cases, key=lambda c: (c[key], c.get("grains.seed", 1)))]
-        lines.append("")
-    lines += ["## Claim 5: z_r against gamma at m_p = 0.227 kg", ""]
-    for name in ("fig4a", "fig4b"):
-        if name not in data:
-            continue
-        key = "contact.gamma_n" if name == "fig4a" else "contact.gamma_t"
-        lines += [f"{name}:", "", "| N | " + " | ".join(f"{key.split('.')[1]} = {g:g}" for g in
-                                                        sorted({c[key] for c in data[name]})) + " | spread |",
-                  "|---" * (len({c[key] for c in data[name]}) + 2) + "|"]
-        for count in sorted({c["grains.count"] for c in data[name]}):
-            group = sorted([c for c in data[name] if c["grains.count"] == count], key=lambda c: c[key])
-            s, _ = spread([c["z_r"] for c in group])
-            lines.append(f"| {count} | " + " | ".join(f"{1e3 * c['z_r']:.2f}" for c in group) + f" | {100 * s:.1f} % |")
-        lines.append("")
-    return lines
+def materials_resonance(out, resonance):
+    cases, commit = resonance_cases(resonance)
+    write_csv(out / "materials_resonance.csv", ["young_ratio", "mu"] + CASE_COLUMNS,
+              [[c["contact.kn"] / REFERENCE_KN, c["contact.mu"]] + case_row(c, commit) for c in cases])
+
+
+def start_cost(out, linear, zero_restitution):
+    """Item 2's measurement: Fig. 3a's reference set from each start."""
+    rows = []
+    for start, path in (("linear", linear), ("zero-restitution", zero_restitution)):
+        points, commit = sweep_points(path)
+        rows += [[start] + point_row(p, commit) for p in points
+                 if (p.get("contact.gamma_n", REFERENCE_GAMMA_N), p.get("contact.gamma_t", REFERENCE_GAMMA_T))
+                 == (REFERENCE_GAMMA_N, REFERENCE_GAMMA_T)]
+    write_csv(out / "start_cost.csv", ["run_start"] + POINT_COLUMNS, rows)
 
 
 def main():
@@ -675,35 +814,48 @@ def main():
 
     figures = out / "figures"
     figures.mkdir(exist_ok=True)
-    data = {}
     if "fig2a" in runs:
         figure_2a(figures, runs["fig2a"])
     if "fig2a-scan" in runs:
-        data["scan"] = figure_2a_scan(figures, runs["fig2a-scan"], runs["fig2a-scan-model"])
+        figure_2a_scan(figures, runs["fig2a-scan"], runs["fig2a-scan-model"])
     for panel, f in TRACES:
-        if f"fig2{panel}" in runs:
-            figure_trace(figures, runs[f"fig2{panel}"], panel, f)
-            data.setdefault("traces", []).append((f, trace_rows(runs[f"fig2{panel}"])))
+        if want(f"fig2{panel}"):
+            figure_trace(figures, runs["traces"][f], panel, f)
+    if want("claim7"):
+        figure_claim7(figures, runs["traces"])
     if "fig3a" in runs:
-        data["fig3"], data["model"] = figure_3a(figures, runs["fig3a"], runs["model"])
-        figure_3b(figures, data["fig3"], data["model"])
-    titles = {"fig3c": ("Fig. 3c: at resonance, N = 250", "gamma_t = 10980"),
-              "fig3d": ("Fig. 3d: at resonance, N = 250", "gamma_n = 3660"),
-              "fig5a": ("Fig. 5a: tall enclosure (L_z = 0.282 m), at resonance", "gamma_t = 10980"),
-              "fig5b": ("Fig. 5b: tall enclosure (L_z = 0.282 m), at resonance", "gamma_n = 3660")}
+        groups, model_points = figure_3a(figures, runs["fig3a"], runs["model"])
+        figure_3b(figures, groups, model_points)
+    titles = {"fig3c": ("Fig. 3c: at resonance, L_z = 0.12255 m, N = 250", "gamma_t = 10980"),
+              "fig3d": ("Fig. 3d: at resonance, L_z = 0.12255 m, N = 250", "gamma_n = 3660"),
+              "fig5a": ("Fig. 5a: at resonance, tall enclosure (L_z = 0.282 m)", "gamma_t = 10980"),
+              "fig5b": ("Fig. 5b: at resonance, tall enclosure (L_z = 0.282 m)", "gamma_n = 3660")}
+    at_resonance = {}
     for name, (title, fixed) in titles.items():
         if name in runs:
-            data[name] = energy_at_resonance(figures, name, runs[name], against[name][1], title, fixed)
-    reuse_250 = 250 not in counts
+            at_resonance[name] = energy_at_resonance(figures, name, runs[name], against[name][1], title, fixed)
     for name, key, fixed, same in (("fig4a", "contact.gamma_n", "gamma_t = 10980", "fig3c"),
                                    ("fig4b", "contact.gamma_t", "gamma_n = 3660", "fig3d")):
         if name in runs:
-            data[name] = figure_4(figures, name, runs[name], key, f"Fig. {name[3:]}: m_p = 0.227 kg", fixed,
-                                  data.get(same) if reuse_250 else None)
+            figure_4(figures, name, runs[name], key, f"Fig. {name[3:]}: at resonance, m_p = 0.227 kg", fixed,
+                     at_resonance.get(same) if 250 not in counts else None)
+    if "fig5c-n" in runs:
+        figure_5c(figures, runs, runs["fig5c-traces"])
     if "claim6-seeds" in runs:
-        data["claim6-seeds"] = resonance_cases(runs["claim6-seeds"])
-    summary(out / (f"summary-{'-'.join(sorted(wanted))}.md" if wanted else "summary.md"), data, wall_s)
-    print(f"paper: figures in {figures}, numbers in {out}/summary*.md")
+        energy_at_resonance(figures, "claim6_seeds", runs["claim6-seeds"], "contact.gamma_n",
+                            "Claim 6: the tall box at two gamma_n, three seeds each", "gamma_t = 10980")
+    if "materials" in runs:
+        figure_materials(figures, runs["materials"], groups[GAMMA_SETS[0]])
+    if "materials-resonance" in runs:
+        materials_resonance(figures, runs["materials-resonance"])
+    if "start-cost" in runs:
+        start_cost(figures, runs["fig3a"], runs["start-cost"])
+    print(f"paper: figures and their CSVs in {figures}")
+    # paper/REPORT.md is the full run's (of every panel drawn so far, when
+    # it is run in parts); any other run's report stays in its folder.
+    report = ROOT / "paper" / "REPORT.md" if out == (ROOT / "paper" / "results").resolve() else out / "REPORT.md"
+    subprocess.run([sys.executable, str(ROOT / "paper" / "write_report.py"), "--results", str(out), "--report",
+                    str(report)] + (["--quick"] if QUICK_RUN else []), check=True)
 
 
 if __name__ == "__main__":
