@@ -63,6 +63,8 @@ add_test(NAME consumer_links_installed_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${CMAKE_CXX_COMPILER})
 add_test(NAME vector_code_defines_no_shared_symbols
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_isa_symbols.sh $<TARGET_FILE:pdem_kernel>)
+add_test(NAME paper_report_verdicts_follow_their_rules COMMAND ${Python3_EXECUTABLE}
+  ${CMAKE_CURRENT_SOURCE_DIR}/check_write_report.py ${PROJECT_SOURCE_DIR})
 add_test(NAME resonance_search_on_the_analytic_oscillator COMMAND ${Python3_EXECUTABLE}
   ${CMAKE_CURRENT_SOURCE_DIR}/check_resonance_cli.py $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes/paper-empty.toml)
 

@@ -1,0 +1,93 @@
+"""paper/write_report.py's verdicts on synthetic CSVs whose answer is known:
+an energy at resonance constant within its errors is confirmed constant and
+one that changes beyond them is not; a trend that falls beyond its errors
+reads "falls", one within them does not; the bed's gas-like boundary is
+found where the spread doubles; a panel whose CSV is missing is reported as
+not computed; and every number the report prints of a case is the CSV's.
+Usage: check_write_report.py REPOSITORY_ROOT"""
+import csv
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+root = Path(sys.argv[1])
+failures = []
+
+
+def check(condition, what):
+    if not condition:
+        failures.append(what)
+
+
+CASE = ["f_r", "f_r_uncertainty", "resolved", "noise_limited", "z_r", "z_r_std", "E_grains_r", "E_grains_r_std", "E_coll",
+        "E_coll_sem", "E_fric", "E_fric_sem", "stationarity", "converged", "evaluations", "search_cycles", "commit"]
+
+
+def case(key_value, energy, energy_std, z_r=0.032):
+    return [key_value, 15.0, 0.02, True, False, z_r, 1e-4, energy, energy_std, energy / 2, 0.01, energy / 2, 0.01,
+            "stationary", True, 20, 1000, "abc123"]
+
+
+def write(folder, name, header, rows):
+    with open(folder / f"{name}.csv", "w", newline="") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(header)
+        writer.writerows(rows)
+
+
+def report(cases):
+    """The report of a results folder holding the given CSVs."""
+    with tempfile.TemporaryDirectory() as tmp:
+        figures = Path(tmp) / "figures"
+        figures.mkdir()
+        for name, (header, rows) in cases.items():
+            write(figures, name, header, rows)
+        out = Path(tmp) / "REPORT.md"
+        subprocess.run([sys.executable, str(root / "paper" / "write_report.py"), "--results", tmp, "--report", str(out)],
+                       check=True, capture_output=True)
+        return out.read_text()
+
+
+def section(text, title):
+    start = text.index(title)
+    end = text.find("\n## ", start + 1)
+    return text[start:end if end > 0 else len(text)]
+
+
+gammas = [0.0, 1000.0, 3660.0, 10000.0]
+# Claim 3: a total constant within its errors (7.00 +- 0.05 J) and one 20 % apart.
+constant = [case(g, 7.0 + 0.02 * (-1) ** k, 0.05) for k, g in enumerate(gammas)]
+changing = [case(g, 7.0 + (1.4 if g == 10000.0 else 0.0), 0.05) for g in gammas]
+text = report({"fig3c": (["contact.gamma_n"] + CASE, constant), "fig3d": (["contact.gamma_t"] + CASE, constant)})
+claim3 = section(text, "## Claim 3")
+check("**Verdict: confirmed.**" in claim3, "a total constant within its errors is confirmed constant")
+check("7.020 ± 0.100" in claim3, "the report prints the CSV's total and twice its uncertainty")
+check("Not computed yet" in section(text, "## Claim 1"), "a missing panel is reported as not computed")
+text = report({"fig3c": (["contact.gamma_n"] + CASE, changing), "fig3d": (["contact.gamma_t"] + CASE, constant)})
+check("**Verdict: not confirmed" in section(text, "## Claim 3"), "a total 20 % off at one gamma is not confirmed constant")
+
+# Claim 6: a total that falls by 1 J per 1000 (errors 0.05 J) and one whose
+# fall (0.01 J over the range) is well within its errors.
+falling = [case(g, 12.0 - 1e-3 * g, 0.05) for g in gammas]
+flat = [case(g, 8.0 - 1e-6 * g + 0.03 * (-1) ** k, 0.3) for k, g in enumerate(gammas)]
+text = report({"fig5a": (["contact.gamma_n"] + CASE, falling), "fig5b": (["contact.gamma_t"] + CASE, falling)})
+claim6 = section(text, "## Claim 6")
+check("falls with gamma_n" in claim6 and "**Verdict: confirmed.**" in claim6, "a significant fall is read as falling")
+text = report({"fig5a": (["contact.gamma_n"] + CASE, flat), "fig5b": (["contact.gamma_t"] + CASE, falling)})
+claim6 = section(text, "## Claim 6")
+check("shows no trend" in claim6 and "**Verdict: not confirmed" in claim6, "a fall within the errors is not a trend")
+
+# Claim 7: the bed's mean spread doubles from 18 Hz on.
+expansion = ["f", "spread_mean_mm", "spread_max_mm", "com_mean_mm", "com_max_mm"]
+rows = [[f, 30.0 if f < 18 else 75.0, 40.0, 20.0, 25.0] for f in (5.5, 14.5, 16, 17, 18, 20, 22)]
+claim7 = section(report({"claim7": (expansion, rows)}), "## Claim 7")
+check("Gas-like from 18 Hz on" in claim7 and "**Verdict: confirmed.**" in claim7, "the boundary at 18 Hz is found")
+rows = [[f, 30.0 if f < 15 else 75.0, 40.0, 20.0, 25.0] for f in (5.5, 14.5, 16, 17, 18, 20, 22)]
+claim7 = section(report({"claim7": (expansion, rows)}), "## Claim 7")
+check("Gas-like from 16 Hz on" in claim7 and "not confirmed" in claim7, "a boundary at 16 Hz is not the claim's")
+
+if failures:
+    print("FAILED:\n  " + "\n  ".join(failures))
+    sys.exit(1)
+print("write_report: every verdict as expected")
