@@ -47,6 +47,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.lines  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -61,7 +62,7 @@ REFERENCE_KN = 4.02e9  # the scenes' k_n (N m^-3/2), Hertz's law for steel, E = 
 MATERIALS = [(0.1, 0.3), (10.0, 0.3), (1.0, 0.1), (1.0, 0.5)]
 
 FULL = {
-    # 26 frequencies a curve, 0.25 Hz apart near the resonance (13 to 16 Hz);
+    # 26 frequencies a curve, 0.25 Hz apart near the resonance (13.5 to 16 Hz);
     # Fig. 2a adds 1, 3 and 30 Hz for the paper's range of 0.5 to 30 Hz.
     "frf_frequencies": "5,7,9,10,11,12,12.5,13,13.5,13.75,14,14.25,14.5,14.75,15,15.25,15.5,15.75,16,16.5,17,18,20,22,25,28",
     "fig2a_frequencies": "1,3,5,7,9,10,11,12,12.5,13,13.5,13.75,14,14.25,14.5,14.75,15,15.25,15.5,15.75,16,16.5,17,18,20,22,25,28,30",
@@ -101,7 +102,7 @@ QUICK = {
     "trace_frequencies": [5.5, 14.5, 18, 21],
     "tall_frequencies": "14.9",
     "points_per_shard": 2,
-    # Stationary to 5 % (2.5 times looser than pdem's default in z_amp and
+    # Stationary to 5 % (5 times looser than pdem's default in z_amp and
     # the grains' energy), and at most 60 cycles: minutes, not hours. Points
     # that do not meet it are flagged, and drawn open.
     "settings": ["--set", "run.tolerance=0.05", "--set", "run.max_cycles=60"],
@@ -144,10 +145,12 @@ class Runner:
         digest = hashlib.sha1("\0".join(arguments[1:]).encode()).hexdigest()[:10]
         return self.out / "runs" / name / digest
 
-    def add(self, name, arguments, output):
+    def add(self, name, arguments, output, stdout=False):
+        """A run into its folder, unless its output is there; with stdout,
+        the output is what the run prints (its --json document)."""
         folder = self.folder(name, arguments)
         if not (folder / output).exists():
-            self.pending.append((folder, arguments + ["--out", str(folder)], output))
+            self.pending.append((folder, arguments + ["--out", str(folder)], output, stdout))
         return folder
 
     def add_sweep(self, name, arguments, points, resonance=False):
@@ -175,9 +178,14 @@ class Runner:
         stamp = time.strftime("%Y%m%d-%H%M%S")
         commands = folder / f"commands-{stamp}.txt"
         with open(commands, "w") as handle:
-            for run_folder, arguments, _ in self.pending:
+            for run_folder, arguments, output, stdout in self.pending:
+                target = shlex.quote(str(run_folder / output))
+                # As Runner.run does: a --json document kept from stdout, and
+                # a failed run's output set aside for the final job to redo.
+                keep = f" > {target}.part && mv {target}.part {target}" if stdout else ""
                 handle.write(shlex.join(["cd", str(ROOT)]) + " && " + shlex.join(["mkdir", "-p", str(run_folder.parent)])
-                             + " && " + shlex.join(arguments) + "\n")
+                             + " && { " + shlex.join(arguments) + keep + f"; }} || {{ [ -e {target} ] && mv {target} "
+                             f"{target}.failed; exit 1; }}\n")
         array = folder / f"array-{stamp}.sh"
         array.write_text("#!/bin/bash\n# One pdem run of scripts/paper per array task: line OFFSET + SLURM_ARRAY_TASK_ID "
                          "of its commands file.\nset -euo pipefail\n"
@@ -213,11 +221,17 @@ class Runner:
         print(f"paper: {total} runs to do with {self.jobs} at a time", flush=True)
 
         def one(job):
-            folder, arguments, output = job
+            folder, arguments, output, stdout = job
             folder.parent.mkdir(parents=True, exist_ok=True)
             result = subprocess.run(arguments, capture_output=True, text=True, cwd=ROOT)
             if result.returncode != 0:
+                # pdem writes a sweep whose point failed, then exits 1: set
+                # it aside, so that the next call runs it again.
+                if (folder / output).exists():
+                    (folder / output).replace(folder / f"{output}.failed")
                 raise RuntimeError(f"{' '.join(arguments)} failed ({result.returncode}):\n{result.stderr[-2000:]}")
+            if stdout:
+                (folder / output).write_text(result.stdout)
             return folder
 
         done, failures = 0, []
@@ -267,42 +281,65 @@ def write_csv(path, header, rows):
 
 
 # What every figure's CSV holds of a point, and of a resonance case: the
-# value, its uncertainty (one standard error: the correlation-corrected
-# standard error of the mean and the transient the point reports left, in
-# quadrature), how the point ended, and the pdem commit that ran it.
-POINT_COLUMNS = ["f", "z_amp", "z_amp_error", "z_amp_std", "E_coll", "E_coll_sem", "E_fric", "E_fric_sem", "E_grains",
+# value, its uncertainty (*_error: one standard error, the
+# correlation-corrected standard error of the mean and the transient the
+# point reports left, in quadrature), how the point ended, the tolerance it
+# was run to and the pdem commit that ran it. Missing values are nan.
+POINT_COLUMNS = ["f", "z_amp", "z_amp_error", "z_amp_std", "E_coll", "E_coll_error", "E_fric", "E_fric_error", "E_grains",
                  "E_grains_error", "E_dashpot", "W_base", "cycles", "measured_cycles", "start", "stationarity",
-                 "converged", "commit"]
+                 "converged", "tolerance", "commit"]
 CASE_COLUMNS = ["f_r", "f_r_uncertainty", "resolved", "noise_limited", "z_r", "z_r_std", "E_grains_r", "E_grains_r_std",
-                "E_coll", "E_coll_sem", "E_fric", "E_fric_sem", "stationarity", "converged", "evaluations",
-                "search_cycles", "commit"]
+                "E_coll", "E_coll_error", "E_fric", "E_fric_error", "stationarity", "converged", "evaluations",
+                "search_cycles", "tolerance", "commit"]
+
+
+def known(value):
+    return float("nan") if value is None else value
 
 
 def error(p, name):
     """One standard error of a point's field: its s.e.m. and its transient left, in quadrature."""
-    return math.hypot(p.get(f"{name}_sem") or 0.0, p.get(f"{name}_transient") or 0.0)
+    return math.hypot(known(p.get(f"{name}_sem")), known(p.get(f"{name}_transient")))
 
 
-def point_row(p, commit):
-    return [p["f"], p["z_amp"], error(p, "z_amp"), p["z_amp_std"], p["E_coll"], p["E_coll_sem"], p["E_fric"],
-            p["E_fric_sem"], p["E_grains"], error(p, "E_grains"), p["E_dashpot"], p["W_base"], p["cycles"],
-            p["measured_cycles"], p["start"], p["stationarity"], p["converged"], commit]
+def channel_error(p, name):
+    """A channel's (E_coll's, E_fric's) standard error: its own s.e.m. and its
+    share of the grains' transient, in quadrature (as pdem check takes it)."""
+    share = p[name] / p["E_grains"] if p["E_grains"] else 0.0
+    return math.hypot(known(p.get(f"{name}_sem")), share * known(p.get("E_grains_transient")))
 
 
-def case_row(c, commit):
-    return [c["f_r"], c["f_r_uncertainty"], c["resolved"], c["noise_limited"], c["z_r"], c["z_r_std"], c["E_grains_r"],
-            c["E_grains_r_std"], c["E_coll"], c["E_coll_sem"], c["E_fric"], c["E_fric_sem"], c["stationarity"],
-            c["converged"], c["evaluations"], sum(p["cycles"] for p in c["points"]), commit]
+def point_row(p):
+    return [p["f"], p["z_amp"], error(p, "z_amp"), p["z_amp_std"], p["E_coll"], channel_error(p, "E_coll"), p["E_fric"],
+            channel_error(p, "E_fric"), p["E_grains"], error(p, "E_grains"), p["E_dashpot"], p["W_base"], p["cycles"],
+            p["measured_cycles"], p["start"], p["stationarity"], p["converged"], p["tolerance"], p["commit"]]
+
+
+def case_row(c):
+    return [c["f_r"], known(c["f_r_uncertainty"]), c["resolved"], c["noise_limited"], c["z_r"], c["z_r_std"],
+            c["E_grains_r"], known(c["E_grains_r_std"]), c["E_coll"], channel_error(c, "E_coll"), c["E_fric"],
+            channel_error(c, "E_fric"), c["stationarity"], c["converged"], c["evaluations"],
+            sum(p["cycles"] for p in c["points"]), c["tolerance"], c["commit"]]
+
+
+def provenance(document, rows):
+    """Each point or case with the commit and tolerance of the run it came from."""
+    for row in rows:
+        row["commit"] = document["meta"]["commit"]
+        row["tolerance"] = document["meta"]["scene_resolved"]["run"]["tolerance"]
+    return rows
 
 
 def sweep_points(path):
+    """The points of a sweep; a point whose run failed (its `error`) is left out."""
     document = load(path)
-    return document["points"], document["meta"]["commit"]
+    return provenance(document, [p for p in document["points"] if not p.get("error")])
 
 
 def resonance_cases(path):
+    """The cases of a resonance sweep; a case whose search failed is left out."""
     document = load(path)
-    return document["cases"], document["meta"]["commit"]
+    return provenance(document, [c for c in document["cases"] if not c.get("error") and c.get("f_r") is not None])
 
 
 def sdof_ratio(mass, spring, dashpot, f):
@@ -312,6 +349,9 @@ def sdof_ratio(mass, spring, dashpot, f):
 
 # Data series take these colours in turn; the reference lines are black and greys.
 COLOURS = ["tab:blue", "tab:red", "tab:green", "tab:purple", "tab:orange", "tab:brown", "tab:cyan", "tab:olive"]
+# The grains' dissipation channels keep one colour in every figure.
+CHANNELS = (("total", "E_grains", "tab:blue", "o", "-"), ("frictional", "E_fric", "tab:green", "s", ":"),
+            ("collisional", "E_coll", "tab:red", "^", "--"))
 MARKERS = "os^vDP<>"
 F_RANGE = (0.5, 30.0)  # the paper's frequency axis
 Z_LABEL = "z_max (mm): each cycle's half range, mean"
@@ -333,8 +373,11 @@ def save(fig, path, axes, beside=None):
     plt.close(fig)
 
 
-def plot_points(ax, x, y, yerr, accepted, colour, marker, label, scale=1.0, line="-"):
-    """A series with two-standard-error bars: accepted points filled, the flagged ones open."""
+def plot_points(ax, x, y, yerr, accepted, colour, marker, label, scale=1.0, line="-", dx=0.0):
+    """A series with two-standard-error bars: accepted points filled, the
+    flagged ones open; dx shifts it sideways, so that series at the same x
+    stay apart."""
+    x = [v + dx for v in x]
     ax.plot(x, [scale * v for v in y], line, color=colour, lw=0.8, alpha=0.6)
     for filled in (True, False):
         chosen = [k for k in range(len(x)) if bool(accepted[k]) == filled]
@@ -362,14 +405,14 @@ def frf_axes(ax, log=True):
 
 
 def figure_2a(out, sweep):
-    points, commit = sweep_points(sweep)
+    points = sweep_points(sweep)
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     analytic_lines(ax, 0.0045, 2.37, 0.0)
     rows = []
     for k, (height, group) in enumerate(sorted(by_case(points, "enclosure.height").items())):
         plot_points(ax, [p["f"] for p in group], [p["z_amp"] for p in group], [error(p, "z_amp") for p in group],
                     [p["converged"] for p in group], COLOURS[k], MARKERS[k], f"DEM, L_z = {height} m", scale=1e3)
-        rows += [[height] + point_row(p, commit) for p in group]
+        rows += [[height] + point_row(p) for p in group]
     frf_axes(ax)
     ax.set_ylabel(Z_LABEL, fontsize=8)
     ax.set_title("Fig. 2a: N = 250 at three enclosure heights")
@@ -378,9 +421,9 @@ def figure_2a(out, sweep):
 
 
 def figure_2a_scan(out, resonance, model):
-    cases, commit = resonance_cases(resonance)
+    cases = resonance_cases(resonance)
     cases.sort(key=lambda c: c["enclosure.height"])
-    model_cases = sorted(resonance_cases(model)[0], key=lambda c: c["enclosure.height"])
+    model_cases = sorted(load(model)["cases"], key=lambda c: c["enclosure.height"])
     fig, (ax, below) = plt.subplots(2, 1, figsize=(6.4, 6.0), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
     heights = [c["enclosure.height"] for c in cases]
     plot_points(ax, heights, [c["z_r"] for c in cases], [c["z_r_std"] for c in cases], [c["converged"] for c in cases],
@@ -393,12 +436,12 @@ def figure_2a_scan(out, resonance, model):
         a.axvline(0.12255, color="0.6", ls=":", lw=1)
     ax.set_ylabel("resonant amplitude z_r (mm)")
     ax.set_title("Fig. 2a: the resonant amplitude against the enclosure height")
-    plot_points(below, heights, [c["f_r"] for c in cases], [c["f_r_uncertainty"] / 2 for c in cases],
+    plot_points(below, heights, [c["f_r"] for c in cases], [known(c["f_r_uncertainty"]) / 2 for c in cases],
                 [c["converged"] for c in cases], COLOURS[0], "o", None)
     below.set_ylabel("f_r (Hz)")
     below.set_xlabel("enclosure height L_z (m); dotted: the paper's optimum, 0.12255 m")
     save(fig, out / "fig2a_scan.png", [ax, below])
-    write_csv(out / "fig2a_scan.csv", ["L_z"] + CASE_COLUMNS, [[c["enclosure.height"]] + case_row(c, commit) for c in cases])
+    write_csv(out / "fig2a_scan.csv", ["L_z"] + CASE_COLUMNS, [[c["enclosure.height"]] + case_row(c) for c in cases])
     write_csv(out / "fig2a_scan_model.csv", ["L_z", "clearance", "f_r", "z_r", "z_amp_cycle_mean", "period"],
               [[c["enclosure.height"], c["clearance"], c["f_r"], c["z_r"], c["z_amp_cycle_mean"], c["period"]]
                for c in model_cases])
@@ -413,15 +456,19 @@ def by_case(points, key):
     return groups
 
 
-def trace_rows(folder):
+def load_trace(folder):
+    """A trace's samples (trace.csv) and how it ended (its --json document:
+    whether the point was stationary before the recording, the commit)."""
     with open(folder / "trace.csv") as handle:
         reader = csv.DictReader(handle)
         next(reader)  # the units line
-        return [{k: float(v) for k, v in row.items()} for row in reader]
+        rows = [{k: float(v) for k, v in row.items()} for row in reader]
+    document = load(folder / "trace.json")
+    return {"rows": rows, "f": document["f"], "converged": document["converged"], "commit": document["meta"]["commit"]}
 
 
-def figure_trace(out, folder, panel, f):
-    rows = trace_rows(folder)
+def figure_trace(out, trace, panel, f):
+    rows = trace["rows"]
     t = [r["t"] for r in rows]
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     ax.plot(t, [1e3 * r["floor"] for r in rows], "k-", lw=1.5, label="floor and ceiling")
@@ -429,7 +476,8 @@ def figure_trace(out, folder, panel, f):
     ax.fill_between(t, [1e3 * r["grain_bottom"] for r in rows], [1e3 * r["grain_top"] for r in rows],
                     color="tab:orange", alpha=0.5, label="grains: lowest to highest centre")
     ax.plot(t, [1e3 * r["grain_centre_of_mass"] for r in rows], "r:", lw=1.5, label="grains' centre of mass")
-    ax.set_xlabel("time in the stationary state (s)")
+    state = "stationary" if trace["converged"] else "NOT stationary within run.max_cycles"
+    ax.set_xlabel(f"time since the recording began (s); the point was {state}")
     ax.set_ylabel("height (mm)")
     ax.set_title(f"Fig. 2{panel}: L_z = 0.12255 m, f = {f} Hz")
     ax.grid(True, alpha=0.3)
@@ -441,34 +489,35 @@ def figure_trace(out, folder, panel, f):
                for r in rows])
 
 
-def expansion(rows):
+def expansion(trace):
     """The bed's state over a trace, in mm: the spread from its lowest to
     its highest grain centre (mean and maximum over the recording) and its
     centre of mass above the floor (mean and maximum). A bed that moves as a
-    lumped mass keeps both near their values at rest; a gas spreads."""
+    lumped mass keeps both near their values at rest; a gas spreads. Then
+    whether the point was stationary, and the commit."""
+    rows = trace["rows"]
     spread = [r["grain_top"] - r["grain_bottom"] for r in rows]
     com = [r["grain_centre_of_mass"] - r["floor"] for r in rows]
-    return [1e3 * statistics.mean(spread), 1e3 * max(spread), 1e3 * statistics.mean(com), 1e3 * max(com)]
+    return [1e3 * statistics.mean(spread), 1e3 * max(spread), 1e3 * statistics.mean(com), 1e3 * max(com),
+            trace["converged"], trace["commit"]]
 
 
-EXPANSION_COLUMNS = ["spread_mean_mm", "spread_max_mm", "com_mean_mm", "com_max_mm"]
+EXPANSION_COLUMNS = ["spread_mean_mm", "spread_max_mm", "com_mean_mm", "com_max_mm", "converged", "commit"]
 
 
 def figure_claim7(out, traces):
     frequencies = sorted(traces)
-    values = [expansion(trace_rows(traces[f])) for f in frequencies]
+    values = [expansion(traces[f]) for f in frequencies]
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for k, name in enumerate(("mean spread, lowest to highest grain centre", "largest spread",
                               "mean height of the centre of mass above the floor",
                               "largest height of the centre of mass")):
-        ax.plot(frequencies, [v[k] for v in values], MARKERS[k] + "-", color=COLOURS[k], ms=4.5, label=name)
+        plot_points(ax, frequencies, [v[k] for v in values], [0.0] * len(values), [v[4] for v in values], COLOURS[k],
+                    MARKERS[k], name)
     ax.set_xlabel("drive frequency f (Hz)")
-    ax.set_ylabel("bed (mm), over 3 stationary cycles")
+    ax.set_ylabel("bed (mm), over 3 recorded cycles")
     ax.set_title("Claim 7: the bed's expansion against frequency, L_z = 0.12255 m")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
-    fig.savefig(out / "claim7.png", dpi=130, bbox_inches="tight")
-    plt.close(fig)
+    save(fig, out / "claim7.png", [ax])
     write_csv(out / "claim7.csv", ["f"] + EXPANSION_COLUMNS, [[f] + v for f, v in zip(frequencies, values)])
 
 
@@ -497,7 +546,7 @@ def model_lines(ax, model_points, field="z_amp", scale=1e3):
 
 
 def figure_3a(out, sweep, model):
-    points, commit = sweep_points(sweep)
+    points = sweep_points(sweep)
     groups = fig3_groups(points)
     model_points = load(model)["points"]
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
@@ -508,7 +557,7 @@ def figure_3a(out, sweep, model):
         group = groups[(gn, gt)]
         plot_points(ax, [p["f"] for p in group], [p["z_amp"] for p in group], [error(p, "z_amp") for p in group],
                     [p["converged"] for p in group], COLOURS[k], MARKERS[k], "DEM, " + set_label(gn, gt), scale=1e3)
-        rows += [[gn, gt] + point_row(p, commit) for p in group]
+        rows += [[gn, gt] + point_row(p) for p in group]
     frf_axes(ax)
     ax.set_ylabel(Z_LABEL, fontsize=8)
     ax.set_title("Fig. 3a: L_z = 0.12255 m, N = 250")
@@ -531,14 +580,13 @@ def figure_3b(out, groups, model_points):
         f = [p["f"] for p in group]
         accepted = [p["converged"] for p in group]
         model_lines(ax, model_points, "E_imp")
-        plot_points(ax, f, [p["E_grains"] for p in group], [error(p, "E_grains") for p in group], accepted,
-                    COLOURS[0], "o", "DEM: total, collisional + frictional")
-        if gt > 0:
-            plot_points(ax, f, [p["E_fric"] for p in group], [p["E_fric_sem"] for p in group], accepted, COLOURS[2],
-                        "s", "DEM: frictional", line=":")
-        if gn > 0:
-            plot_points(ax, f, [p["E_coll"] for p in group], [p["E_coll_sem"] for p in group], accepted, COLOURS[1],
-                        "^", "DEM: collisional", line="--")
+        # With one channel, the total is that channel: it is drawn once.
+        present = [c for c in CHANNELS[1:] if (c[1] == "E_fric" and gt > 0) or (c[1] == "E_coll" and gn > 0)]
+        for label, name, colour, marker, line in (list(CHANNELS[:1]) if len(present) > 1 else []) + present:
+            plot_points(ax, f, [p[name] for p in group],
+                        [error(p, name) if name == "E_grains" else channel_error(p, name) for p in group], accepted,
+                        colour, marker, "DEM: " + label + (", collisional + frictional" if name == "E_grains" else ""),
+                        line=line)
         ax.set_xlim(*F_RANGE)
         ax.set_xlabel("drive frequency f (Hz)")
         ax.set_title(set_label(gn, gt), fontsize=9)
@@ -546,22 +594,22 @@ def figure_3b(out, groups, model_points):
     fig.suptitle("Fig. 3b: energy dissipated per cycle, by channel (L_z = 0.12255 m, N = 250)")
     # The first panel has every channel: its legend is the figure's.
     save(fig, out / "fig3b.png", list(axes), beside=axes[-1])
-    rows = [[gn, gt] + point_row(p, "") for gn, gt in sets for p in groups[(gn, gt)]]
+    rows = [[gn, gt] + point_row(p) for gn, gt in sets for p in groups[(gn, gt)]]
     write_csv(out / "fig3b.csv", ["gamma_n", "gamma_t"] + POINT_COLUMNS, rows)
 
 
-def resonance_panel(out, name, cases, commit, key, title, fixed, series, shared_cases):
+def resonance_panel(key, title, fixed, series, shared_cases):
     """An "at resonance" panel against gamma, with each point's f_r below
     (once where every series is of the same cases)."""
     fig, (ax, below) = plt.subplots(2, 1, figsize=(6.4, 6.0), sharex=True, gridspec_kw={"height_ratios": [2, 1]})
-    for k, (label, group, value, uncertainty, scale) in enumerate(series(cases)):
+    for k, (label, group, value, uncertainty, scale, colour, marker, line) in enumerate(series):
         x = [c[key] for c in group]
         accepted = [c["converged"] for c in group]
-        plot_points(ax, x, [value(c) for c in group], [uncertainty(c) for c in group], accepted, COLOURS[k],
-                    MARKERS[k], label, scale=scale)
+        plot_points(ax, x, [value(c) for c in group], [uncertainty(c) for c in group], accepted, colour, marker, label,
+                    scale=scale, line=line)
         if k == 0 or not shared_cases:
-            plot_points(below, x, [c["f_r"] for c in group], [c["f_r_uncertainty"] / 2 for c in group], accepted,
-                        COLOURS[k] if not shared_cases else "black", MARKERS[k], None)
+            plot_points(below, x, [c["f_r"] for c in group], [known(c["f_r_uncertainty"]) / 2 for c in group],
+                        accepted, "black" if shared_cases else colour, marker, None)
     ax.set_title(title)
     below.set_ylabel("f_r (Hz), bar: f_r_uncertainty")
     below.set_xlabel(f"{key.split('.')[1]} (kg m^-1/2 s^-1), {fixed}")
@@ -569,18 +617,17 @@ def resonance_panel(out, name, cases, commit, key, title, fixed, series, shared_
 
 
 def energy_at_resonance(out, name, resonance, key, title, fixed):
-    cases, commit = resonance_cases(resonance)
+    cases = resonance_cases(resonance)
     cases.sort(key=lambda c: (c[key], c.get("grains.seed", 1)))
 
-    def series(group):
-        return [("total (uncertainty with f_r's)", group, lambda c: c["E_grains_r"], lambda c: c["E_grains_r_std"], 1.0),
-                ("frictional", group, lambda c: c["E_fric"], lambda c: c["E_fric_sem"], 1.0),
-                ("collisional", group, lambda c: c["E_coll"], lambda c: c["E_coll_sem"], 1.0)]
-
-    fig, ax, below = resonance_panel(out, name, cases, commit, key, title, fixed, series, True)
+    series = [("total (its bar with f_r's uncertainty)", cases, lambda c: c["E_grains_r"],
+               lambda c: known(c["E_grains_r_std"]), 1.0) + CHANNELS[0][2:]]
+    series += [(label, cases, lambda c, n=name: c[n], lambda c, n=name: channel_error(c, n), 1.0, colour, marker, line)
+               for label, name, colour, marker, line in CHANNELS[1:]]
+    fig, ax, below = resonance_panel(key, title, fixed, series, True)
     ax.set_ylabel("energy per cycle at resonance (J)")
     save(fig, out / f"{name}.png", [ax, below])
-    write_csv(out / f"{name}.csv", [key] + CASE_COLUMNS, [[c[key]] + case_row(c, commit) for c in cases])
+    write_csv(out / f"{name}.csv", [key] + CASE_COLUMNS, [[c[key]] + case_row(c) for c in cases])
     return cases
 
 
@@ -588,20 +635,18 @@ def figure_4(out, name, resonance, key, title, fixed, grains_250=None):
     """z_r against gamma per N at m_p = 0.227 kg. Where N = 250 is not among the
     counts run, its cases are Fig. 3c's or 3d's (grains_250): the
     same grains, since 250 grains of 0.227 kg are the paper's."""
-    cases, commit = resonance_cases(resonance)
+    cases = resonance_cases(resonance)
     if grains_250 is not None:
         cases = cases + [dict(c, **{"grains.count": 250}) for c in grains_250]
 
-    def series(all_cases):
-        return [(f"N = {n}", sorted([c for c in all_cases if c["grains.count"] == n], key=lambda c: c[key]),
-                 lambda c: c["z_r"], lambda c: c["z_r_std"], 1e3) for n in sorted({c["grains.count"] for c in all_cases})]
-
-    fig, ax, below = resonance_panel(out, name, cases, commit, key, title, fixed, series, False)
+    series = [(f"N = {n}", sorted([c for c in cases if c["grains.count"] == n], key=lambda c: c[key]),
+               lambda c: c["z_r"], lambda c: c["z_r_std"], 1e3, COLOURS[k], MARKERS[k], "-")
+              for k, n in enumerate(sorted({c["grains.count"] for c in cases}))]
+    fig, ax, below = resonance_panel(key, title, fixed, series, False)
     ax.set_ylabel("resonant amplitude z_r (mm)")
     save(fig, out / f"{name}.png", [ax, below])
-    rows = [[c["grains.count"], c[key]] + case_row(c, commit) for c in sorted(cases, key=lambda c: (c["grains.count"], c[key]))]
+    rows = [[c["grains.count"], c[key]] + case_row(c) for c in sorted(cases, key=lambda c: (c["grains.count"], c[key]))]
     write_csv(out / f"{name}.csv", ["N", key] + CASE_COLUMNS, rows)
-    return cases
 
 
 def figure_5c(out, sweeps, traces):
@@ -611,34 +656,30 @@ def figure_5c(out, sweeps, traces):
     rows = []
     for ax, (name, key, fixed) in zip(axes, (("fig5c-n", "contact.gamma_n", "gamma_t = 10980"),
                                              ("fig5c-t", "contact.gamma_t", "gamma_n = 3660"))):
-        points, commit = sweep_points(sweeps[name])
-        for k, (f, group) in enumerate(sorted(by_case_f(points).items())):
+        points = sweep_points(sweeps[name])
+        for k, (f, group) in enumerate(sorted(by_case(points, "f").items())):
             group.sort(key=lambda p: p[key])
-            plot_points(ax, [p[key] for p in group], [p["E_grains"] for p in group], [error(p, "E_grains") for p in group],
-                        [p["converged"] for p in group], COLOURS[k], MARKERS[k], f"f = {f} Hz")
-            rows += [[key.split(".")[1], p[key]] + point_row(p, commit) for p in group]
+            plot_points(ax, [1e-3 * p[key] for p in group], [p["E_grains"] for p in group],
+                        [error(p, "E_grains") for p in group], [p["converged"] for p in group], COLOURS[k], MARKERS[k],
+                        f"f = {f} Hz")
+            rows += [[key.split(".")[1], p[key]] + point_row(p) for p in group]
+        # Energies an order of magnitude apart on either side of the peak.
         ax.set_yscale("log")
-        ax.set_xlabel(f"{key.split('.')[1]} (kg m^-1/2 s^-1), {fixed}")
+        ax.yaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
+        ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+        ax.set_xlabel(f"{key.split('.')[1]} (1000 kg m^-1/2 s^-1), {fixed}")
     axes[0].set_ylabel(E_LABEL)
     fig.suptitle("Claim 6 at fixed frequencies: tall enclosure (L_z = 0.282 m), N = 250")
     save(fig, out / "fig5c.png", list(axes), beside=axes[-1])
     write_csv(out / "fig5c.csv", ["varied", "gamma"] + POINT_COLUMNS, rows)
-    gammas = sorted(traces)
-    write_csv(out / "fig5c_expansion.csv", ["gamma_n"] + EXPANSION_COLUMNS,
-              [[g] + expansion(trace_rows(traces[g])) for g in gammas])
-
-
-def by_case_f(points):
-    groups = {}
-    for p in points:
-        groups.setdefault(p["f"], []).append(p)
-    return groups
+    write_csv(out / "fig5c_expansion.csv", ["gamma_n", "f"] + EXPANSION_COLUMNS,
+              [[g, traces[g]["f"]] + expansion(traces[g]) for g in sorted(traces)])
 
 
 def figure_materials(out, sweep, reference):
     """The optimum's FRF at other Young's moduli and friction coefficients,
     against the reference grains (Fig. 3a's reference set)."""
-    points, commit = sweep_points(sweep)
+    points = sweep_points(sweep)
     fig, (ax, right) = plt.subplots(1, 2, figsize=(12.0, 4.2))
     rows = []
     series = [("steel: E = 200 GPa, mu = 0.3 (Fig. 3a)", reference, 1.0, 0.3)]
@@ -646,17 +687,18 @@ def figure_materials(out, sweep, reference):
         group = sorted([p for p in points if math.isclose(p["contact.kn"], REFERENCE_KN * m)
                         and math.isclose(p["contact.mu"], u)], key=lambda p: p["f"])
         series.append((f"E x {m:g}, mu = {u:g}", group, m, u))
-    low, high = min(p["f"] for p in points), max(p["f"] for p in points)
+    frequencies = {p["f"] for p in points}
     for k, (label, group, m, u) in enumerate(series):
-        group = [p for p in group if low <= p["f"] <= high]
+        group = [p for p in group if p["f"] in frequencies]
         f = [p["f"] for p in group]
         accepted = [p["converged"] for p in group]
+        # The five series side by side at each frequency, 0.04 Hz apart.
+        dx = 0.04 * (k - (len(series) - 1) / 2)
         plot_points(ax, f, [p["z_amp"] for p in group], [error(p, "z_amp") for p in group], accepted, COLOURS[k],
-                    MARKERS[k], label, scale=1e3)
+                    MARKERS[k], label, scale=1e3, dx=dx)
         plot_points(right, f, [p["E_grains"] for p in group], [error(p, "E_grains") for p in group], accepted,
-                    COLOURS[k], MARKERS[k], label)
-        rows += [[m, u] + point_row(p, commit) for p in group]
-    ax.set_yscale("log")
+                    COLOURS[k], MARKERS[k], label, dx=dx)
+        rows += [[m, u] + point_row(p) for p in group]
     ax.set_ylabel(Z_LABEL, fontsize=8)
     right.set_ylabel(E_LABEL)
     for a in (ax, right):
@@ -667,24 +709,24 @@ def figure_materials(out, sweep, reference):
 
 
 def materials_resonance(out, resonance):
-    cases, commit = resonance_cases(resonance)
+    cases = resonance_cases(resonance)
     write_csv(out / "materials_resonance.csv", ["young_ratio", "mu"] + CASE_COLUMNS,
-              [[c["contact.kn"] / REFERENCE_KN, c["contact.mu"]] + case_row(c, commit) for c in cases])
+              [[c["contact.kn"] / REFERENCE_KN, c["contact.mu"]] + case_row(c) for c in cases])
 
 
 def start_cost(out, linear, zero_restitution):
     """Item 2's measurement: Fig. 3a's reference set from each start."""
     rows = []
     for start, path in (("linear", linear), ("zero-restitution", zero_restitution)):
-        points, commit = sweep_points(path)
-        rows += [[start] + point_row(p, commit) for p in points
+        points = sweep_points(path)
+        rows += [[start] + point_row(p) for p in points
                  if (p.get("contact.gamma_n", REFERENCE_GAMMA_N), p.get("contact.gamma_t", REFERENCE_GAMMA_T))
                  == (REFERENCE_GAMMA_N, REFERENCE_GAMMA_T)]
     write_csv(out / "start_cost.csv", ["run_start"] + POINT_COLUMNS, rows)
 
 
 def main():
-    global CONFIG, QUICK_RUN, JOBS
+    global CONFIG, QUICK_RUN
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--quick", action="store_true", help="fewer points and looser tolerances (minutes)")
     parser.add_argument("--out", type=Path, help="output folder (default paper/results or paper/results-quick)")
@@ -696,7 +738,9 @@ def main():
     parser.add_argument("--sbatch", default="",
                         help="more sbatch options for every job, as one string: --sbatch='--partition=NAME' (with --slurm)")
     args = parser.parse_args()
-    QUICK_RUN, JOBS = args.quick, args.jobs
+    QUICK_RUN = args.quick
+    # Runs start in ROOT: a relative --pdem is the caller's.
+    args.pdem = str(Path(args.pdem).resolve())
     CONFIG = QUICK if args.quick else FULL
     out = (args.out or ROOT / "paper" / ("results-quick" if args.quick else "results")).resolve()
     out.mkdir(parents=True, exist_ok=True)
@@ -743,8 +787,8 @@ def main():
     if want("fig2b") or want("fig2c") or want("fig2d") or want("claim7"):
         frequencies = sorted(set(CONFIG["trace_frequencies"] if want("claim7") else [])
                              | {f for panel, f in TRACES if want(f"fig2{panel}")})
-        runs["traces"] = {f: runner.add("trace", [args.pdem, "trace", OPTIMUM, "--f", repr(f), "--cycles", "3"]
-                                        + settings, "trace.csv") for f in frequencies}
+        runs["traces"] = {f: runner.add("trace", [args.pdem, "trace", OPTIMUM, "--f", repr(f), "--cycles", "3", "--json"]
+                                        + settings, "trace.json", stdout=True) for f in frequencies}
     if want("fig3a") or want("fig3b") or want("materials") or want("start-cost"):
         runs["fig3a"] = runner.add_sweep("fig3a", [OPTIMUM, "--f", frf,
                                                    "--zip", f"contact.gamma_n={number_list([s[0] for s in GAMMA_SETS])}",
@@ -788,7 +832,8 @@ def main():
         # and the bed's expansion there: a trace at the lowest, reference and highest gamma_n.
         f_tall = float(CONFIG["tall_frequencies"].split(",")[0])
         runs["fig5c-traces"] = {g: runner.add("trace-tall", [args.pdem, "trace", TALL, "--f", repr(f_tall), "--cycles", "3",
-                                                             "--set", f"contact.gamma_n={g!r}"] + settings, "trace.csv")
+                                                             "--json", "--set", f"contact.gamma_n={g!r}"] + settings,
+                                              "trace.json", stdout=True)
                                 for g in sorted({gamma_n[0], REFERENCE_GAMMA_N, gamma_n[-1]})}
     if (wanted is None and not QUICK_RUN) or (wanted and "claim6-seeds" in wanted):
         # Claim 6's check: the tall box at two gamma_n with three seeds each.
@@ -820,9 +865,9 @@ def main():
         figure_2a_scan(figures, runs["fig2a-scan"], runs["fig2a-scan-model"])
     for panel, f in TRACES:
         if want(f"fig2{panel}"):
-            figure_trace(figures, runs["traces"][f], panel, f)
+            figure_trace(figures, load_trace(runs["traces"][f]), panel, f)
     if want("claim7"):
-        figure_claim7(figures, runs["traces"])
+        figure_claim7(figures, {f: load_trace(folder) for f, folder in runs["traces"].items()})
     if "fig3a" in runs:
         groups, model_points = figure_3a(figures, runs["fig3a"], runs["model"])
         figure_3b(figures, groups, model_points)
@@ -840,7 +885,7 @@ def main():
             figure_4(figures, name, runs[name], key, f"Fig. {name[3:]}: at resonance, m_p = 0.227 kg", fixed,
                      at_resonance.get(same) if 250 not in counts else None)
     if "fig5c-n" in runs:
-        figure_5c(figures, runs, runs["fig5c-traces"])
+        figure_5c(figures, runs, {g: load_trace(folder) for g, folder in runs["fig5c-traces"].items()})
     if "claim6-seeds" in runs:
         energy_at_resonance(figures, "claim6_seeds", runs["claim6-seeds"], "contact.gamma_n",
                             "Claim 6: the tall box at two gamma_n, three seeds each", "gamma_t = 10980")

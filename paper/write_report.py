@@ -4,7 +4,7 @@ number in the report is computed here from them, and every verdict follows
 a rule stated next to it, so the report cannot drift from its data nor say
 more than it holds.
 
-Usage: write_report.py [--results DIR] [--report FILE] [--quick]
+Usage: write_report.py [--results DIR] [--report FILE]
 (default: paper/results and paper/REPORT.md). A panel whose CSV is missing
 is reported as not computed yet."""
 import argparse
@@ -15,22 +15,22 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 OPTIMUM_HEIGHT = 0.12255
-# Differences are called significant beyond 3 combined standard errors:
-# a report compares many pairs, and 2 would flag one pair in twenty by chance.
+REFERENCE = (3660.0, 10980.0)  # Fig. 3a's reference (gamma_n, gamma_t)
+# Two values differ where they are more than SIGNIFICANT combined standard
+# errors apart (a report compares many pairs, and 2 would flag one pair in
+# twenty by chance) and more than the tolerance the points were run to.
 SIGNIFICANT = 3.0
-# and only where larger than the accuracy the points are run to
-# (run.tolerance: 1 % in the full run, 5 % in the quick one; main sets it).
-TOLERANCE = 0.01
-
-
-def differs(a, a_error, b, b_error):
-    """Whether two values differ, significantly and by more than TOLERANCE."""
-    return abs(a - b) > SIGNIFICANT * combined(a_error, b_error) and abs(a - b) > TOLERANCE * 0.5 * abs(a + b)
+# A verdict says "confirmed" only where the values it compares are known to
+# RESOLVED (two standard errors); else it says "consistent, not resolved".
+RESOLVED = 0.10
+TOLERANCE = 0.01  # main reads it from the CSVs: the largest `tolerance` of any point
 
 
 def number(text):
     if text in ("True", "False"):
         return text == "True"
+    if text == "":
+        return float("nan")
     try:
         return float(text)
     except ValueError:
@@ -43,6 +43,10 @@ def read(folder, name):
         return None
     with open(path) as handle:
         return [{k: number(v) for k, v in row.items()} for row in csv.DictReader(handle)]
+
+
+def finite(x):
+    return isinstance(x, float) and math.isfinite(x)
 
 
 def mm(value):
@@ -58,42 +62,58 @@ def combined(a, b):
     return math.hypot(a, b)
 
 
+def differs(a, a_error, b, b_error):
+    """Whether two values differ, significantly and by more than TOLERANCE."""
+    return abs(a - b) > SIGNIFICANT * combined(a_error, b_error) and abs(a - b) > TOLERANCE * 0.5 * abs(a + b)
+
+
+def resolved(value, error):
+    return finite(error) and 2 * error <= RESOLVED * abs(value)
+
+
+def verdict(holds, all_resolved, what=""):
+    if not holds:
+        return "not confirmed" + what
+    return "confirmed" + what if all_resolved else "consistent, not resolved" + what
+
+
+def weights(e):
+    return [1.0 / v**2 if finite(v) and v > 0 else 0.0 for v in e]
+
+
 def weighted_trend(x, y, e):
     """Weighted least-squares slope of y against x and its standard error;
     the errors are scaled up by sqrt(chi^2 / dof) where the line does not
     fit within them, so the trend's uncertainty includes the scatter.
-    None with fewer than three values: no trend can be told from scatter."""
-    if len(set(x)) < 3:
+    None with fewer than three values of known error: no trend can be told
+    from scatter."""
+    w = weights(e)
+    used = [(wi, xi, yi) for wi, xi, yi in zip(w, x, y) if wi > 0]
+    if len({xi for _, xi, _ in used}) < 3:
         return None
-    w = [1.0 / max(v, 1e-300) ** 2 for v in e]
-    sw = sum(w)
-    mx = sum(wi * xi for wi, xi in zip(w, x)) / sw
-    my = sum(wi * yi for wi, yi in zip(w, y)) / sw
-    sxx = sum(wi * (xi - mx) ** 2 for wi, xi in zip(w, x))
-    slope = sum(wi * (xi - mx) * (yi - my) for wi, xi, yi in zip(w, x, y)) / sxx
-    chi2 = sum(wi * (yi - my - slope * (xi - mx)) ** 2 for wi, xi, yi in zip(w, x, y))
-    dof = max(1, len(x) - 2)
-    return slope, math.sqrt(1.0 / sxx) * max(1.0, math.sqrt(chi2 / dof))
+    sw = sum(wi for wi, _, _ in used)
+    mx = sum(wi * xi for wi, xi, _ in used) / sw
+    my = sum(wi * yi for wi, _, yi in used) / sw
+    sxx = sum(wi * (xi - mx) ** 2 for wi, xi, _ in used)
+    slope = sum(wi * (xi - mx) * (yi - my) for wi, xi, yi in used) / sxx
+    chi2 = sum(wi * (yi - my - slope * (xi - mx)) ** 2 for wi, xi, yi in used)
+    return slope, math.sqrt(1.0 / sxx) * max(1.0, math.sqrt(chi2 / max(1, len(used) - 2)))
 
 
-def constant_fit(y, e):
-    """The weighted mean, chi^2 per degree of freedom, and how many values lie
-    beyond SIGNIFICANT standard errors of the mean."""
-    w = [1.0 / max(v, 1e-300) ** 2 for v in e]
-    mean = sum(wi * yi for wi, yi in zip(w, y)) / sum(w)
-    chi2 = sum(wi * (yi - mean) ** 2 for wi, yi in zip(w, y))
-    outside = sum(abs(yi - mean) > SIGNIFICANT * ei for yi, ei in zip(y, e))
-    return mean, chi2 / max(1, len(y) - 1), outside
-
-
-def trend_words(slope, slope_error):
-    if slope is None:
+def trend_words(trend):
+    if trend is None:
         return "has too few values for a trend"
+    slope, slope_error = trend
     if slope < -2 * slope_error:
         return "falls"
     if slope > 2 * slope_error:
         return "rises"
     return "shows no trend beyond two standard errors"
+
+
+def weighted_mean(y, e):
+    w = weights(e)
+    return sum(wi * yi for wi, yi in zip(w, y)) / sum(w) if sum(w) > 0 else statistics.mean(y)
 
 
 def spread(values):
@@ -109,37 +129,49 @@ def flagged(rows):
     return [r for r in rows if not r["converged"]]
 
 
+def state(row):
+    return row["stationarity"] if "stationarity" in row else ("stationary" if row["converged"] else "flagged")
+
+
 def the_run(folder, quick):
     lines = ["## The run behind it", ""]
     parts = read(folder.parent, "parts") or []
     commits = set()
-    for path in sorted((folder).glob("*.csv")):
+    for path in sorted(folder.glob("*.csv")):
         with open(path) as handle:
             for row in csv.DictReader(handle):
                 if row.get("commit"):
                     commits.add(row["commit"])
-    kind = "quick run (`scripts/paper --quick`: 5 % tolerance, fewer points)" if quick else \
+    kind = "quick run (`scripts/paper --quick`)" if quick else \
         "full run (`scripts/paper`: pdem's default stationarity settings, f_r to 0.05 Hz)"
     where = folder.relative_to(ROOT) if folder.is_relative_to(ROOT) else folder
-    lines += [f"A {kind}; the figures and the CSVs every number here comes from are in `{where}`.", ""]
+    lines += [f"A {kind}, its points run to a tolerance of {100 * TOLERANCE:g} % (the largest `tolerance` in its CSVs);",
+              f"the figures and the CSVs every number here comes from are in `{where}`.", ""]
     if quick:
-        lines += ["A quick run checks that every panel can be made: its verdicts rest on two to five points a panel,",
-                  "each to 5 %, and stand for nothing more; the full run's report is `paper/REPORT.md`.", ""]
+        lines += ["A quick run checks that every panel can be made: its verdicts rest on a few points a panel and",
+                  "stand for nothing more; the full run's report is `paper/REPORT.md`.", ""]
     if commits:
         lines += [f"pdem commit of every point: {', '.join(sorted(commits))}"
                   + (" (more than one: the parts were not run from one commit)" if len(commits) > 1 else "") + ".", ""]
     if parts:
         total = sum(p["wall_s"] for p in parts)
         cpus = sorted({f"{p['cpu']} ({int(p['host_cores'])} cores, {int(p['jobs'])} jobs)" for p in parts})
-        lines += [f"Computation: {len(parts)} part(s), {total / 3600:.2f} h of wall time in all, on {'; '.join(cpus)}.",
-                  ""]
-    lines += ["Conventions: z_amp is the mean over the measured cycles of each cycle's half range of the enclosure's",
-              "motion; \"energy\" is what the grains dissipate per cycle, collisional plus frictional. Every ±",
-              "is two standard errors: the correlation-corrected standard error of the point's mean and the",
-              "transient it reports left, in quadrature (docs/stationarity.md); at resonance also what f_r's",
-              f"uncertainty moves the value by. Two values are said to differ where they are more than {SIGNIFICANT:g}",
-              f"combined standard errors and more than {100 * TOLERANCE:g} % (the points' run.tolerance) apart.",
-              "\"Flagged\" points did not pass the stationarity test within run.max_cycles.", ""]
+        lines += [f"Computation so far: {len(parts)} part(s), {total / 3600:.2f} h of wall time in all, on "
+                  f"{'; '.join(cpus)} (`parts.csv`).", ""]
+    lines += ["Conventions:", "",
+              "- z_amp is the mean over the measured cycles of each cycle's half range of the enclosure's motion;",
+              "  \"energy\" is what the grains dissipate per cycle, collisional plus frictional.",
+              "- Every ± of a value is two standard errors: the correlation-corrected standard error of the point's",
+              "  mean and the transient it reports left, in quadrature (docs/stationarity.md). The total energy at",
+              "  resonance also holds what f_r's uncertainty moves it by; z_r and the channels at f_r do not.",
+              "- f_r ± is `f_r_uncertainty` itself: the search's final bracket half-width, or the fitted vertex's",
+              "  standard error where the search stopped on the scatter (docs/paper.md).",
+              f"- Two values differ where they are more than {SIGNIFICANT:g} combined standard errors and more than the",
+              f"  tolerance ({100 * TOLERANCE:g} %) apart. A verdict says \"confirmed\" only where every value it compares",
+              f"  is known to {100 * RESOLVED:g} % (two standard errors) and none is flagged; otherwise \"consistent, not",
+              "  resolved\" where nothing differs.",
+              "- Flagged points did not pass the stationarity test within run.max_cycles; they are listed and left",
+              "  out of every comparison.", ""]
     return lines
 
 
@@ -151,32 +183,39 @@ def claim1(folder):
     if scan is None:
         return lines + not_yet("Fig. 2a's scan")
     lines += ["| L_z (m) | f_r (Hz) | z_r (mm) | stationarity |", "|---|---|---|---|"]
-    lines += [f"| {c['L_z']:g} | {c['f_r']:.2f} ± {c['f_r_uncertainty']:.2f} | {pm(c['z_r'], c['z_r_std'], 1e3)} | "
-              f"{c['stationarity']} |" for c in scan]
-    best = min(scan, key=lambda c: c["z_r"])
-    others = [c for c in scan if c is not best]
-    apart = [(c["z_r"] - best["z_r"]) / combined(c["z_r_std"], best["z_r_std"]) for c in others]
+    lines += [f"| {c['L_z']:g} | {c['f_r']:.3f} ± {c['f_r_uncertainty']:.3f} | {pm(c['z_r'], c['z_r_std'], 1e3)} | "
+              f"{state(c)} |" for c in scan]
+    accepted = [c for c in scan if c["converged"]]
+    if len(accepted) < 2:
+        return lines + ["", "**Verdict: not decided:** fewer than two accepted heights.", ""]
+    best = min(accepted, key=lambda c: c["z_r"])
+    others = [c for c in accepted if c is not best]
     higher = all(differs(c["z_r"], c["z_r_std"], best["z_r"], best["z_r_std"]) for c in others)
     below = [c["L_z"] for c in scan if c["L_z"] < best["L_z"]]
     above = [c["L_z"] for c in scan if c["L_z"] > best["L_z"]]
-    lines += ["", f"Smallest z_r: {pm(best['z_r'], best['z_r_std'], 1e3)} mm at L_z = {best['L_z']:g} m; the other "
-              f"heights lie {min(apart):.1f} to {max(apart):.1f} combined standard errors above it."]
+    lines += ["", f"Smallest accepted z_r: {pm(best['z_r'], best['z_r_std'], 1e3)} mm at L_z = {best['L_z']:g} m."]
+    if flagged(scan):
+        lines.append("Flagged, left out: " + ", ".join(f"L_z = {c['L_z']:g} m" for c in flagged(scan)) + ".")
     if model:
         m = min(model, key=lambda c: c["z_r"])
-        lines.append(f"The zero-restitution model (16 heights) has its smallest z_r, {mm(m['z_r'])} mm, at L_z = "
-                     f"{m['L_z']:g} m (clearance {mm(m['clearance'])} mm).")
-    bracket = f"between {max(below):g} and {min(above):g} m" if below and above else "at the edge of the scan"
-    verdict = ("confirmed" if best["L_z"] == OPTIMUM_HEIGHT and higher
-               else "consistent, not resolved" if best["L_z"] == OPTIMUM_HEIGHT else "not confirmed")
-    lines += ["", f"**Verdict: {verdict}.** Rule: confirmed if the smallest z_r is at 0.12255 m and every other height's",
-              f"differs from it. The scan locates the optimum only {bracket}, its neighbouring heights.", ""]
+        c = min(model, key=lambda c: c["z_amp_cycle_mean"])
+        lines.append(f"The zero-restitution model ({len(model)} heights) has its smallest z_r (the window's half range "
+                     f"at its peak), {mm(m['z_r'])} mm, at L_z = {m['L_z']:g} m (clearance {mm(m['clearance'])} mm); "
+                     f"the smallest mean of each cycle's half range at that peak, {mm(c['z_amp_cycle_mean'])} mm, at "
+                     f"L_z = {c['L_z']:g} m.")
+    bracket = (f"between {max(below):g} and {min(above):g} m, the neighbouring heights scanned" if below and above
+               else "at the edge of the heights scanned")
+    holds = best["L_z"] == OPTIMUM_HEIGHT and higher
+    lines += ["", f"**Verdict: {verdict(holds, resolved(best['z_r'], best['z_r_std']) and not flagged(scan))}.** "
+              "Rule: confirmed if the smallest z_r is at 0.12255 m and every other height's differs from it. The "
+              f"minimum lies {bracket}: the scan says no more about where exactly it is.", ""]
     return lines
 
 
-def fig3a_sets(rows):
+def by_set(rows):
     sets = {}
     for r in rows:
-        sets.setdefault((r["gamma_n"], r["gamma_t"]), []).append(r)
+        sets.setdefault((r["gamma_n"], r["gamma_t"]), {})[r["f"]] = r
     return sets
 
 
@@ -188,35 +227,43 @@ def claim2(folder):
     rows = read(folder, "fig3a")
     if rows is None:
         return lines + not_yet("Fig. 3a")
-    sets = fig3a_sets(rows)
+    sets = by_set(rows)
     damped = [s for s in sets if s != (0.0, 0.0)]
-    frequencies = sorted({r["f"] for r in rows})
-    lines += ["Per frequency, over the four damped sets " + ", ".join(f"({gn:g}, {gt:g})" for gn, gt in damped)
-              + ": the spread (max - min) / mean of z_amp, and the largest difference between two sets in combined",
-              "standard errors.", "", "| f (Hz) | z_amp, mean (mm) | spread | largest difference (s.e.) | flagged |",
-              "|---|---|---|---|---|"]
-    significant = []
+    frequencies = sorted({f for s in damped for f in sets[s]})
+    lines += [f"Per frequency, over the {len(damped)} damped sets " + ", ".join(f"({gn:g}, {gt:g})" for gn, gt in damped)
+              + ": the spread (max - min) / mean of the accepted points' z_amp, and the largest difference between",
+              "two of them in combined standard errors.", "",
+              "| f (Hz) | z_amp, mean (mm) | spread | largest difference (s.e.) | flagged |", "|---|---|---|---|---|"]
+    differing, all_resolved, largest = [], True, 0.0
     for f in frequencies:
-        points = [next(r for r in sets[s] if r["f"] == f) for s in damped]
-        z = [p["z_amp"] for p in points]
-        worst = max(abs(a["z_amp"] - b["z_amp"]) / combined(a["z_amp_error"], b["z_amp_error"])
-                    for i, a in enumerate(points) for b in points[i + 1:])
-        if any(differs(a["z_amp"], a["z_amp_error"], b["z_amp"], b["z_amp_error"])
-               for i, a in enumerate(points) for b in points[i + 1:]):
-            significant.append((f, spread(z)))
+        points = [sets[s][f] for s in damped if f in sets[s]]
+        used = [p for p in points if p["converged"]]
+        pairs = [(a, b) for i, a in enumerate(used) for b in used[i + 1:]]
+        if not pairs:
+            lines.append(f"| {f:g} | - | - | - | {len(flagged(points))} |")
+            all_resolved = False
+            continue
+        z = [p["z_amp"] for p in used]
+        worst = max(abs(a["z_amp"] - b["z_amp"]) / combined(a["z_amp_error"], b["z_amp_error"]) for a, b in pairs)
+        largest = max(largest, spread(z))
+        all_resolved = all_resolved and all(resolved(p["z_amp"], p["z_amp_error"]) for p in used) \
+            and len(used) == len(damped)
+        if any(differs(a["z_amp"], a["z_amp_error"], b["z_amp"], b["z_amp_error"]) for a, b in pairs):
+            differing.append((f, spread(z)))
         lines.append(f"| {f:g} | {mm(statistics.mean(z))} | {100 * spread(z):.1f} % | {worst:.1f} | "
                      f"{len(flagged(points))} |")
-    largest = max(spread([next(r for r in sets[s] if r["f"] == f)["z_amp"] for s in damped]) for f in frequencies)
     lines.append("")
     elastic = sets.get((0.0, 0.0))
     if elastic:
-        peak = max(elastic, key=lambda r: r["z_amp"])
-        lines.append(f"The elastic bed (gamma_n = gamma_t = 0): {len(flagged(elastic))} of {len(elastic)} points "
-                     f"flagged (drawn open); its largest z_amp is {mm(peak['z_amp'])} mm at {peak['f']:g} Hz.")
-    verdict = "confirmed" if not significant else "not confirmed at every frequency"
-    lines += ["", f"**Verdict: {verdict}.** Rule: confirmed if no two damped sets differ at any frequency. "
-              f"Largest spread: {100 * largest:.1f} %; frequencies where two sets differ: "
-              + (", ".join(f"{f:g} Hz ({100 * s:.1f} %)" for f, s in significant) or "none") + ".", ""]
+        peak = max(elastic.values(), key=lambda r: r["z_amp"])
+        lines += [f"The elastic bed (gamma_n = gamma_t = 0): {len(flagged(list(elastic.values())))} of {len(elastic)} "
+                  f"points flagged; its largest z_amp is {mm(peak['z_amp'])} mm at {peak['f']:g} Hz. Flagged points",
+                  "are not stationary, so the claim's second half (no attenuation, only the M + m_p shift) is not",
+                  "tested here beyond what Fig. 3a shows of them.", ""]
+    lines += [f"**Verdict: {verdict(not differing, all_resolved, ' for the damped sets')}.** Rule: confirmed if no "
+              "two damped sets differ at any frequency. Largest spread: "
+              f"{100 * largest:.1f} %; frequencies where two sets differ: "
+              + (", ".join(f"{f:g} Hz ({100 * s:.1f} %)" for f, s in differing) or "none") + ".", ""]
     return lines
 
 
@@ -224,17 +271,9 @@ def at_resonance_table(cases, key, label):
     lines = [f"| {label} | f_r (Hz) | z_r (mm) | E_coll (J) | E_fric (J) | total (J) | stationarity |",
              "|---|---|---|---|---|---|---|"]
     lines += [f"| {c[key]:g} | {c['f_r']:.3f} ± {c['f_r_uncertainty']:.3f} | {pm(c['z_r'], c['z_r_std'], 1e3)} | "
-              f"{pm(c['E_coll'], c['E_coll_sem'], digits=3)} | {pm(c['E_fric'], c['E_fric_sem'], digits=3)} | "
-              f"{pm(c['E_grains_r'], c['E_grains_r_std'], digits=3)} | {c['stationarity']} |" for c in cases]
+              f"{pm(c['E_coll'], c['E_coll_error'], digits=3)} | {pm(c['E_fric'], c['E_fric_error'], digits=3)} | "
+              f"{pm(c['E_grains_r'], c['E_grains_r_std'], digits=3)} | {state(c)} |" for c in cases]
     return lines
-
-
-def energy_constancy(cases):
-    e = [c["E_grains_r"] for c in cases]
-    errors = [c["E_grains_r_std"] for c in cases]
-    mean, chi2, outside = constant_fit(e, errors)
-    outside = sum(differs(v, ve, mean, 0.0) for v, ve in zip(e, errors))
-    return mean, chi2, outside, spread(e)
 
 
 def claim3(folder):
@@ -242,24 +281,40 @@ def claim3(folder):
              "> The total energy dissipated per cycle is independent of gamma_n and gamma_t even though its split",
              "> between the collisional and frictional modes changes (Fig. 3b-d).", ""]
     panels = [(name, key, read(folder, name)) for name, key in (("fig3c", "contact.gamma_n"), ("fig3d", "contact.gamma_t"))]
-    if all(rows is None for _, _, rows in panels):
+    missing = [name for name, _, rows in panels if rows is None]
+    if len(missing) == 2:
         return lines + not_yet("Figs. 3c and 3d")
-    verdicts = []
+    holds, all_resolved = True, True
     for name, key, cases in panels:
         if cases is None:
             lines += not_yet(name)
             continue
         lines += [f"{name} (N = 250, L_z = 0.12255 m), at each case's f_r:", ""]
         lines += at_resonance_table(cases, key, key.split(".")[1]) + [""]
-        mean, chi2, outside, s = energy_constancy(cases)
-        share = [c["E_coll"] / (c["E_coll"] + c["E_fric"]) for c in cases if c["E_coll"] + c["E_fric"] > 0]
-        lines += [f"Total: weighted mean {mean:.3f} J, spread {100 * s:.1f} %, chi^2 per degree of freedom about "
-                  f"the mean {chi2:.1f}, {outside} of {len(cases)} cases differ from it. The collisional "
-                  f"share runs from {100 * min(share):.0f} to {100 * max(share):.0f} %.", ""]
-        verdicts.append(outside == 0)
-    verdict = "confirmed" if all(verdicts) else "not confirmed: the total depends on gamma beyond its uncertainty"
-    lines += [f"**Verdict: {verdict}.** Rule: confirmed if no case's total differs from the weighted mean of its "
-              "panel while the split changes.", ""]
+        used = [c for c in cases if c["converged"]]
+        if len(used) < 2:
+            lines += ["Fewer than two accepted cases.", ""]
+            holds = False
+            continue
+        e = [c["E_grains_r"] for c in used]
+        mean = weighted_mean(e, [c["E_grains_r_std"] for c in used])
+        off = [c for c in used if differs(c["E_grains_r"], c["E_grains_r_std"], mean, 0.0)]
+        low, high = min(used, key=lambda c: c["E_coll"]), max(used, key=lambda c: c["E_coll"])
+        split_changes = differs(low["E_coll"], low["E_coll_error"], high["E_coll"], high["E_coll_error"])
+        share = [c["E_coll"] / c["E_grains_r"] for c in used if c["E_grains_r"] > 0]
+        lines += [f"Total: weighted mean {mean:.3f} J, spread {100 * spread(e):.1f} %; {len(off)} of {len(used)} accepted "
+                  f"cases differ from the mean. The collisional share runs from {100 * min(share):.0f} to "
+                  f"{100 * max(share):.0f} % (the split {'changes' if split_changes else 'does not change'})."
+                  + (f" Flagged, left out: {len(flagged(cases))}." if flagged(cases) else ""), ""]
+        holds = holds and not off and split_changes
+        all_resolved = all_resolved and not flagged(cases) and all(resolved(c["E_grains_r"], c["E_grains_r_std"])
+                                                                  for c in used)
+    if missing:
+        lines += [f"**Verdict: not decided:** {', '.join(missing)} not computed yet.", ""]
+    else:
+        lines += [f"**Verdict: {verdict(holds, all_resolved)}.** Rule: confirmed if, in each panel, no accepted "
+                  "case's total differs from the panel's weighted mean while the collisional energy differs between "
+                  "two of its cases.", ""]
     return lines
 
 
@@ -270,27 +325,42 @@ def claim4(folder):
     rows, model = read(folder, "fig3a"), read(folder, "fig3a_model")
     if rows is None or model is None:
         return lines + not_yet("Fig. 3a and the model")
-    reference = sorted(fig3a_sets(rows)[(3660.0, 10980.0)], key=lambda r: r["f"])
-    lines += ["The reference set (3660, 10980) against the model at the nearest of its frequencies (0.05 Hz apart):",
-              "", "| f (Hz) | DEM z_amp (mm) | model cycle mean / DEM | DEM energy (J) | model E_imp / DEM | model period |",
+    reference = [r for _, r in sorted(by_set(rows).get(REFERENCE, {}).items()) if r["converged"]]
+    if not reference:
+        return lines + ["No accepted point of the reference set.", ""]
+    f_model = sorted(p["f"] for p in model)
+    step = statistics.median(b - a for a, b in zip(f_model, f_model[1:])) if len(f_model) > 1 else float("nan")
+    largest_energy = max(r["E_grains"] for r in reference)
+    lines += [f"The reference set (3660, 10980), its accepted points, against the model at the nearest of its "
+              f"frequencies ({step:.3g} Hz apart):", "",
+              "| f (Hz) | DEM z_amp (mm) | model cycle mean / DEM | DEM energy (J) | model E_imp / DEM | model period |",
               "|---|---|---|---|---|---|"]
-    ratios, energy_ratios = [], []
+    z_ratios, e_ratios = [], []
     for r in reference:
         m = min(model, key=lambda p: abs(p["f"] - r["f"]))
         z_ratio = m["z_amp_cycle_mean"] / r["z_amp"]
         e_ratio = m["E_imp"] / r["E_grains"] if r["E_grains"] > 0 else float("nan")
-        ratios.append((r["f"], z_ratio))
-        energy_ratios.append((r["f"], e_ratio))
+        z_ratios.append((r["f"], z_ratio))
+        # The energy where the grains dissipate at least a tenth of their
+        # largest: on the flanks both are near zero and their ratio is noise.
+        if r["E_grains"] >= 0.1 * largest_energy:
+            e_ratios.append((r["f"], e_ratio))
         lines.append(f"| {r['f']:g} | {pm(r['z_amp'], r['z_amp_error'], 1e3)} | {z_ratio:.3f} | "
                      f"{pm(r['E_grains'], r['E_grains_error'], digits=3)} | {e_ratio:.3f} | {int(m['period'])} |")
-    within = [f for f, q in ratios if abs(q - 1) <= 0.05]
-    e_within = [f for f, q in energy_ratios if abs(q - 1) <= 0.10]
-    worst = max(ratios, key=lambda t: abs(t[1] - 1))
-    lines += ["", f"z_amp within 5 % at {len(within)} of {len(ratios)} frequencies (worst {worst[1]:.3f} at "
-              f"{worst[0]:g} Hz); the energy within 10 % at {len(e_within)} of {len(energy_ratios)}.", "",
-              "**Verdict: " + ("confirmed" if len(within) == len(ratios) else "partly confirmed") +
-              ".** Rule: confirmed if the model's cycle-mean amplitude is within 5 % of the DEM's at every frequency "
-              "(5 %: the model is a different system, a point mass, not a measurement of this one).", ""]
+    z_within = [f for f, q in z_ratios if abs(q - 1) <= 0.05]
+    e_within = [f for f, q in e_ratios if abs(q - 1) <= 0.10]
+    worst = max(z_ratios, key=lambda t: abs(t[1] - 1))
+    worst_e = max(e_ratios, key=lambda t: abs(t[1] - 1)) if e_ratios else (float("nan"), float("nan"))
+    holds_z, holds_e = len(z_within) == len(z_ratios), len(e_within) == len(e_ratios)
+    words = "confirmed" if holds_z and holds_e else "confirmed for z_amp, not for the energy" if holds_z else \
+        "confirmed for the energy, not for z_amp" if holds_e else "not confirmed"
+    lines += ["", f"z_amp within 5 % at {len(z_within)} of {len(z_ratios)} frequencies (worst {worst[1]:.3f} at "
+              f"{worst[0]:g} Hz); the energy within 10 % at {len(e_within)} of the {len(e_ratios)} frequencies where "
+              f"the grains dissipate at least a tenth of their largest (worst {worst_e[1]:.3f} at {worst_e[0]:g} Hz).",
+              "", f"**Verdict: {words}.** Rule: the model's cycle-mean amplitude within 5 % of the DEM's at every "
+              "frequency, its impact loss within 10 % of the grains' dissipation where that is at least a tenth of "
+              "its largest (the model is another system, a point mass: these are closeness criteria, not "
+              "measurement errors).", ""]
     return lines
 
 
@@ -305,17 +375,24 @@ def claim5(folder):
         if cases is None:
             lines += not_yet(name)
             continue
-        lines += [f"{name}: z_r (mm) against {key.split('.')[1]}, and its weighted trend:", "",
-                  "| N | z_r: smallest to largest gamma | spread | trend (mm per 1000) | reading |", "|---|---|---|---|---|"]
+        lines += [f"{name}: z_r (mm) of the accepted cases against {key.split('.')[1]}, and its weighted trend:", "",
+                  "| N | z_r: smallest to largest gamma | spread | trend (mm per 1000) | reading | flagged |",
+                  "|---|---|---|---|---|---|"]
         for count in sorted({c["N"] for c in cases}):
             group = sorted([c for c in cases if c["N"] == count], key=lambda c: c[key])
-            trend = weighted_trend([c[key] for c in group], [c["z_r"] for c in group], [c["z_r_std"] for c in group])
-            lines.append(f"| {int(count)} | " + ", ".join(mm(c["z_r"]) for c in group)
-                         + f" | {100 * spread([c['z_r'] for c in group]):.1f} % | "
-                         + (pm(1e6 * trend[0], 1e6 * trend[1]) if trend else "-") + f" | {trend_words(*(trend or (None, 0)))} |")
+            used = [c for c in group if c["converged"]]
+            if not used:
+                lines.append(f"| {int(count)} | - | - | - | no accepted case | {len(group)} |")
+                continue
+            trend = weighted_trend([c[key] for c in used], [c["z_r"] for c in used], [c["z_r_std"] for c in used])
+            lines.append(f"| {int(count)} | " + ", ".join(mm(c["z_r"]) for c in used)
+                         + f" | {100 * spread([c['z_r'] for c in used]):.1f} % | "
+                         + (pm(1e6 * trend[0], 1e6 * trend[1]) if trend else "-")
+                         + f" | {trend_words(trend)} | {len(flagged(group))} |")
         lines.append("")
-    lines += ["**Verdict:** read per N above. Rule: a trend is called falling or rising where the weighted slope is "
-              "beyond two of its standard errors (scaled by the scatter about the line).", ""]
+    lines += ["**Verdict:** read per N above; no overall verdict is drawn. Rule: a trend is called falling or rising "
+              "where the weighted slope is beyond two of its standard errors (scaled by the scatter about the line).",
+              ""]
     return lines
 
 
@@ -324,7 +401,8 @@ def claim6(folder):
              "> In a tall enclosure (L_z = 0.282 m, N = 250) the bed is gas-like and the dissipated energy depends",
              "> on gamma_n and gamma_t, decreasing as they grow (Fig. 5).", ""]
     panels = [(n, k, read(folder, n)) for n, k in (("fig5a", "contact.gamma_n"), ("fig5b", "contact.gamma_t"))]
-    if all(rows is None for _, _, rows in panels):
+    missing = [name for name, _, rows in panels if rows is None]
+    if len(missing) == 2:
         return lines + not_yet("Figs. 5a and 5b")
     readings = []
     for name, key, cases in panels:
@@ -332,54 +410,54 @@ def claim6(folder):
             lines += not_yet(name)
             continue
         lines += [f"{name}, at each case's f_r:", ""] + at_resonance_table(cases, key, key.split(".")[1]) + [""]
-        damped = [c for c in cases if c[key] > 0]
+        damped = [c for c in cases if c[key] > 0 and c["converged"]]
         trend = weighted_trend([c[key] for c in damped], [c["E_grains_r"] for c in damped],
                                [c["E_grains_r_std"] for c in damped])
-        mean, chi2, outside, s = energy_constancy(cases)
-        words = trend_words(*(trend or (None, 0)))
+        words = trend_words(trend)
         readings.append(words)
         slope = f" (weighted slope {pm(1e3 * trend[0], 1e3 * trend[1], digits=3)} J per 1000)" if trend else ""
-        lines += [f"The total at resonance {words} with {key.split('.')[1]} > 0{slope}; spread {100 * s:.1f} %, "
-                  f"{outside} of {len(cases)} cases differ from the weighted mean {mean:.3f} J.", ""]
+        lines += [f"Over the accepted cases with {key.split('.')[1]} > 0, the total at resonance {words}{slope}."
+                  + (f" Flagged, left out: {len(flagged(cases))}." if flagged(cases) else ""), ""]
     seeds = read(folder, "claim6_seeds")
     if seeds:
         lines += ["Three seeds at two gamma_n (claim6_seeds.csv):", "",
-                  "| gamma_n | f_r (Hz) | total at f_r (J) |", "|---|---|---|"]
+                  "| gamma_n | f_r (Hz) | z_r (mm) | total at f_r (J) | stationarity |", "|---|---|---|---|---|"]
         lines += [f"| {c['contact.gamma_n']:g} | {c['f_r']:.3f} ± {c['f_r_uncertainty']:.3f} | "
-                  f"{pm(c['E_grains_r'], c['E_grains_r_std'], digits=3)} |" for c in seeds]
+                  f"{pm(c['z_r'], c['z_r_std'], 1e3)} | {pm(c['E_grains_r'], c['E_grains_r_std'], digits=3)} | "
+                  f"{state(c)} |" for c in seeds]
         lines.append("")
     fixed = read(folder, "fig5c")
     if fixed:
-        lines += ["At fixed frequencies (fig5c.csv), the total (J) against each gamma:", "",
-                  "| varied | f (Hz) | values, smallest to largest gamma | reading |", "|---|---|---|---|"]
+        lines += ["At fixed frequencies (fig5c.csv): the total (J) of the accepted points against each gamma (> 0),", "",
+                  "| varied | f (Hz) | values, smallest to largest gamma | reading | flagged |", "|---|---|---|---|---|"]
         for varied in ("gamma_n", "gamma_t"):
             for f in sorted({r["f"] for r in fixed}):
                 group = sorted([r for r in fixed if r["varied"] == varied and r["f"] == f and r["gamma"] > 0],
                                key=lambda r: r["gamma"])
-                if len(group) < 3:
-                    continue
-                trend = weighted_trend([r["gamma"] for r in group], [r["E_grains"] for r in group],
-                                       [r["E_grains_error"] for r in group])
-                lines.append(f"| {varied} | {f:g} | " + ", ".join(f"{r['E_grains']:.3f}" for r in group)
-                             + f" | {trend_words(*(trend or (None, 0)))} |")
+                used = [r for r in group if r["converged"]]
+                trend = weighted_trend([r["gamma"] for r in used], [r["E_grains"] for r in used],
+                                       [r["E_grains_error"] for r in used])
+                lines.append(f"| {varied} | {f:g} | " + (", ".join(f"{r['E_grains']:.3f}" for r in used) or "-")
+                             + f" | {trend_words(trend)} | {len(flagged(group))} |")
         lines.append("")
     expansion = read(folder, "fig5c_expansion")
     if expansion:
-        lines += ["The bed's expansion there (fig5c_expansion.csv, mm): mean and largest spread from the lowest to the",
-                  "highest grain centre, mean and largest height of the centre of mass above the floor.", "",
-                  "| gamma_n | spread, mean | spread, largest | centre of mass, mean | centre of mass, largest |",
-                  "|---|---|---|---|---|"]
-        lines += [f"| {r['gamma_n']:g} | {r['spread_mean_mm']:.1f} | {r['spread_max_mm']:.1f} | {r['com_mean_mm']:.1f} | "
-                  f"{r['com_max_mm']:.1f} |" for r in expansion]
+        lines += ["The bed there (fig5c_expansion.csv, mm, over the recorded cycles): mean and largest spread from the",
+                  "lowest to the highest grain centre, mean and largest height of the centre of mass above the floor.",
+                  "", "| gamma_n | f (Hz) | spread, mean | spread, largest | centre of mass, mean | largest | stationary |",
+                  "|---|---|---|---|---|---|---|"]
+        lines += [f"| {r['gamma_n']:g} | {r['f']:g} | {r['spread_mean_mm']:.1f} | {r['spread_max_mm']:.1f} | "
+                  f"{r['com_mean_mm']:.1f} | {r['com_max_mm']:.1f} | {r['converged']} |" for r in expansion]
         lines.append("")
-    if any(r.startswith("has too few") for r in readings):
-        verdict = "not decided: too few cases for a trend"
-    elif readings and all(r == "falls" for r in readings):
-        verdict = "confirmed"
+    if missing:
+        lines += [f"**Verdict: not decided:** {', '.join(missing)} not computed yet.", ""]
+    elif any(r.startswith("has too few") for r in readings):
+        lines += ["**Verdict: not decided:** too few accepted cases for a trend.", ""]
     else:
-        verdict = "not confirmed: the energy at resonance does not fall with both gammas"
-    lines += [f"**Verdict: {verdict}.** Rule: confirmed if the total at resonance falls significantly with gamma_n "
-              "and with gamma_t (weighted slopes over the damped cases).", ""]
+        words = "confirmed" if all(r == "falls" for r in readings) else \
+            "not confirmed: the energy at resonance does not fall with both gammas"
+        lines += [f"**Verdict: {words}.** Rule: confirmed if the total at resonance falls significantly with gamma_n "
+                  "and with gamma_t (weighted slopes over the accepted damped cases).", ""]
     return lines
 
 
@@ -391,22 +469,22 @@ def claim7(folder):
     if rows is None:
         return lines + not_yet("claim 7's traces")
     rest = rows[0]
-    lines += ["Over 3 stationary cycles at each frequency (claim7.csv, mm):", "",
+    lines += ["Over the recorded cycles at each frequency (claim7.csv, mm):", "",
               "| f (Hz) | spread, mean | spread, largest | centre of mass above the floor, mean | largest | "
-              "mean spread / at the lowest f |", "|---|---|---|---|---|---|"]
+              "mean spread / at the lowest f | stationary |", "|---|---|---|---|---|---|---|"]
     lines += [f"| {r['f']:g} | {r['spread_mean_mm']:.1f} | {r['spread_max_mm']:.1f} | {r['com_mean_mm']:.1f} | "
-              f"{r['com_max_mm']:.1f} | {r['spread_mean_mm'] / rest['spread_mean_mm']:.2f} |" for r in rows]
-    expanded = [r["f"] for r in rows if r["spread_mean_mm"] > 2 * rest["spread_mean_mm"]]
+              f"{r['com_max_mm']:.1f} | {r['spread_mean_mm'] / rest['spread_mean_mm']:.2f} | {r['converged']} |"
+              for r in rows]
+    gas = [r["f"] for r in rows if r["spread_mean_mm"] > 2 * rest["spread_mean_mm"]]
     lines += ["", f"Rule: the bed is called gas-like where its mean spread exceeds twice its value at {rest['f']:g} Hz, "
               "where it rests on the floor (its mean solid fraction then halved, as from a packing's 0.6 to 0.3). "
-              + (f"Gas-like from {min(expanded):g} Hz on (frequencies: {', '.join(f'{f:g}' for f in expanded)})."
-                 if expanded else "It is not gas-like at any traced frequency.")]
-    boundary = min(expanded) if expanded else None
-    verdict = ("confirmed" if boundary is not None and 17 <= boundary <= 19 and all(r["f"] in expanded for r in rows
-                                                                                    if r["f"] >= boundary)
-               else "not confirmed as stated")
-    lines += ["", f"**Verdict: {verdict}.** Rule: confirmed if the bed is gas-like at every traced frequency from one "
-              "between 17 and 19 Hz on, and at none below it.", ""]
+              + (f"Gas-like from {min(gas):g} Hz on (at {', '.join(f'{f:g}' for f in gas)} Hz)."
+                 if gas else "It is not gas-like at any traced frequency.")]
+    boundary = min(gas) if gas else None
+    holds = boundary is not None and 17 <= boundary <= 19 and all(r["f"] in gas for r in rows if r["f"] >= boundary)
+    lines += ["", f"**Verdict: {verdict(holds, not flagged(rows))}.** Rule: confirmed if the bed is gas-like at every "
+              "traced frequency from one between 17 and 19 Hz on, at none below it, and every trace is of a stationary "
+              "point.", ""]
     return lines
 
 
@@ -414,39 +492,52 @@ def statement8(folder):
     lines = ["## Statement 8: at the optimum the response does not depend on the grains' material", "",
              "> At optimal working conditions the damper's response does not depend on the grains' material",
              "> properties (the abstract).", ""]
-    rows, reference_rows = read(folder, "materials"), read(folder, "fig3a")
-    if rows is None or reference_rows is None:
+    rows = read(folder, "materials")
+    if rows is None:
         return lines + not_yet("the material-properties runs")
-    reference = {r["f"]: r for r in fig3a_sets(reference_rows)[(3660.0, 10980.0)]}
-    lines += ["Against the reference steel grains (E = 200 GPa, mu = 0.3) at each frequency run: the largest",
-              "relative difference of z_amp and of the energy, and the largest in combined standard errors.", "",
+    reference = {r["f"]: r for r in rows if (r["young_ratio"], r["mu"]) == (1.0, 0.3) and r["converged"]}
+    lines += ["Against the reference steel grains (E = 200 GPa, mu = 0.3) at each frequency run, over the accepted",
+              "points: the largest relative difference of z_amp and of the energy, and the largest in combined",
+              "standard errors.", "",
               "| grains | z_amp: largest difference | (s.e.) | energy: largest difference | (s.e.) | flagged |",
               "|---|---|---|---|---|---|"]
-    agree = True
+    agree, all_resolved = True, True
     for young, mu in sorted({(r["young_ratio"], r["mu"]) for r in rows} - {(1.0, 0.3)}):
-        group = [r for r in rows if (r["young_ratio"], r["mu"]) == (young, mu) and r["f"] in reference]
-        dz = [(r["z_amp"] / reference[r["f"]]["z_amp"] - 1,
-               abs(r["z_amp"] - reference[r["f"]]["z_amp"]) / combined(r["z_amp_error"], reference[r["f"]]["z_amp_error"]))
-              for r in group]
-        de = [(r["E_grains"] / reference[r["f"]]["E_grains"] - 1,
-               abs(r["E_grains"] - reference[r["f"]]["E_grains"])
-               / combined(r["E_grains_error"], reference[r["f"]]["E_grains_error"])) for r in group]
-        agree = agree and not any(differs(r["z_amp"], r["z_amp_error"], reference[r["f"]]["z_amp"],
-                                          reference[r["f"]]["z_amp_error"]) for r in group)
-        lines.append(f"| E x {young:g}, mu = {mu:g} | {100 * max(dz, key=lambda t: abs(t[0]))[0]:+.1f} % | "
-                     f"{max(s for _, s in dz):.1f} | {100 * max(de, key=lambda t: abs(t[0]))[0]:+.1f} % | "
-                     f"{max(s for _, s in de):.1f} | {len(flagged(group))} |")
+        group = [r for r in rows if (r["young_ratio"], r["mu"]) == (young, mu)]
+        used = [r for r in group if r["converged"] and r["f"] in reference]
+        if not used:
+            lines.append(f"| E x {young:g}, mu = {mu:g} | - | - | - | - | {len(flagged(group))} |")
+            all_resolved = False
+            continue
+        columns = []
+        for field in ("z_amp", "E_grains"):
+            relative = [r[field] / reference[r["f"]][field] - 1 for r in used]
+            apart = [abs(r[field] - reference[r["f"]][field]) / combined(r[f"{field}_error"],
+                                                                        reference[r["f"]][f"{field}_error"])
+                     for r in used]
+            columns += [f"{100 * max(relative, key=abs):+.1f} %", f"{max(apart):.1f}"]
+            agree = agree and not any(differs(r[field], r[f"{field}_error"], reference[r["f"]][field],
+                                              reference[r["f"]][f"{field}_error"]) for r in used)
+            all_resolved = all_resolved and all(resolved(r[field], r[f"{field}_error"]) for r in used)
+        all_resolved = all_resolved and not flagged(group)
+        lines.append(f"| E x {young:g}, mu = {mu:g} | " + " | ".join(columns) + f" | {len(flagged(group))} |")
     lines.append("")
     resonance = read(folder, "materials_resonance")
     if resonance:
         lines += ["At resonance (materials_resonance.csv):", "",
-                  "| grains | f_r (Hz) | z_r (mm) | total (J) |", "|---|---|---|---|"]
+                  "| grains | f_r (Hz) | z_r (mm) | total (J) | stationarity |", "|---|---|---|---|---|"]
         lines += [f"| E x {c['young_ratio']:g}, mu = {c['mu']:g} | {c['f_r']:.3f} ± {c['f_r_uncertainty']:.3f} | "
-                  f"{pm(c['z_r'], c['z_r_std'], 1e3)} | {pm(c['E_grains_r'], c['E_grains_r_std'], digits=3)} |"
-                  for c in resonance]
+                  f"{pm(c['z_r'], c['z_r_std'], 1e3)} | {pm(c['E_grains_r'], c['E_grains_r_std'], digits=3)} | "
+                  f"{state(c)} |" for c in resonance]
+        base = [c for c in resonance if (c["young_ratio"], c["mu"]) == (1.0, 0.3)]
+        if base:
+            for c in resonance:
+                agree = agree and not (c["converged"] and differs(c["z_r"], c["z_r_std"], base[0]["z_r"],
+                                                                  base[0]["z_r_std"]))
+                all_resolved = all_resolved and c["converged"] and resolved(c["z_r"], c["z_r_std"])
         lines.append("")
-    lines += [f"**Verdict: {'confirmed' if agree else 'not confirmed at every frequency'}.** Rule: confirmed if no "
-              "material's z_amp differs from the reference's at any frequency run.", ""]
+    lines += [f"**Verdict: {verdict(agree, all_resolved)}.** Rule: confirmed if no material's z_amp or energy differs "
+              "from the reference's at any frequency run, nor its z_r at resonance.", ""]
     return lines
 
 
@@ -460,29 +551,38 @@ def start_cost(folder):
               "| start | accepted | mean cycles per accepted point | median |", "|---|---|---|---|"]
     by_start = {}
     for r in rows:
-        by_start.setdefault(r["run_start"], []).append(r)
-    for start, group in by_start.items():
-        cycles = [r["cycles"] for r in group if r["converged"]]
-        lines.append(f"| {start} | {len(cycles)} of {len(group)} | {statistics.mean(cycles):.1f} | "
-                     f"{statistics.median(cycles):.0f} |")
+        by_start.setdefault(r["run_start"], {})[r["f"]] = r
+    for start, points in by_start.items():
+        cycles = [r["cycles"] for r in points.values() if r["converged"]]
+        lines.append(f"| {start} | {len(cycles)} of {len(points)} | "
+                     + (f"{statistics.mean(cycles):.1f} | {statistics.median(cycles):.0f} |" if cycles else "- | - |"))
     if len(by_start) == 2:
-        linear = {r["f"]: r for r in by_start["linear"]}
-        off = [f"{r['f']:g} Hz ({(r['z_amp'] / linear[r['f']]['z_amp'] - 1) * 100:+.1f} %)"
-               for r in by_start["zero-restitution"] if r["f"] in linear
-               and differs(r["z_amp"], r["z_amp_error"], linear[r["f"]]["z_amp"], linear[r["f"]]["z_amp_error"])]
-        lines += ["", "z_amp from the two starts differs at: " + (", ".join(off) or "no frequency") + "."]
+        linear, other = by_start["linear"], by_start["zero-restitution"]
+        off = [f"{f:g} Hz ({(r['z_amp'] / linear[f]['z_amp'] - 1) * 100:+.1f} %)" for f, r in sorted(other.items())
+               if f in linear and r["converged"] and linear[f]["converged"]
+               and differs(r["z_amp"], r["z_amp_error"], linear[f]["z_amp"], linear[f]["z_amp_error"])]
+        lines += ["", "The accepted points' z_amp from the two starts differs at: " + (", ".join(off) or "no frequency")
+                  + "."]
     return lines + [""]
 
 
+def tolerance_of(folder):
+    tolerances = []
+    for path in folder.glob("*.csv"):
+        with open(path) as handle:
+            tolerances += [float(row["tolerance"]) for row in csv.DictReader(handle) if row.get("tolerance")]
+    return max(tolerances) if tolerances else TOLERANCE
+
+
 def main():
+    global TOLERANCE
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", type=Path, default=ROOT / "paper" / "results")
     parser.add_argument("--report", type=Path, default=ROOT / "paper" / "REPORT.md")
-    parser.add_argument("--quick", action="store_true", help="the results are a quick run's")
+    parser.add_argument("--quick", action="store_true", help="the results are a quick run's (it says so)")
     args = parser.parse_args()
-    global TOLERANCE
-    TOLERANCE = 0.05 if args.quick else 0.01
     folder = (args.results / "figures").resolve()
+    TOLERANCE = tolerance_of(folder)
     lines = ["# The paper's claims, checked with pdem", "",
              "Generated by `paper/write_report.py` from the CSVs of the figures (do not edit by hand): the claims of",
              "Sánchez, Rosenthal and Pugnaloni, \"Universal response of optimal granular damping devices\", as",
