@@ -180,9 +180,11 @@ class Runner:
         with open(commands, "w") as handle:
             for run_folder, arguments, output, stdout in self.pending:
                 target = shlex.quote(str(run_folder / output))
-                # As Runner.run does: a --json document kept from stdout, and
-                # a failed run's output set aside for the final job to redo.
-                keep = f" > {target}.part && mv {target}.part {target}" if stdout else ""
+                # As Runner.run does: a --json document kept from stdout (held
+                # beside the folder, which pdem creates, until the run ends),
+                # and a failed run's output set aside for the final job to redo.
+                part = shlex.quote(str(run_folder.parent / f"{run_folder.name}.{output}.part"))
+                keep = f" > {part} && mv {part} {target}" if stdout else ""
                 handle.write(shlex.join(["cd", str(ROOT)]) + " && " + shlex.join(["mkdir", "-p", str(run_folder.parent)])
                              + " && { " + shlex.join(arguments) + keep + f"; }} || {{ [ -e {target} ] && mv {target} "
                              f"{target}.failed; exit 1; }}\n")
