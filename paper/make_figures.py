@@ -399,9 +399,8 @@ def analytic_lines(ax, amplitude, mass, grains, spring=21500.0, dashpot=7.6):
                 color="0.3", lw=1.1, label="M + m_p, grains as a lumped mass (exact)")
 
 
-def frf_axes(ax, log=True):
-    if log:
-        ax.set_yscale("log")
+def frf_axes(ax):
+    ax.set_yscale("log")
     ax.set_xlim(*F_RANGE)
     ax.set_xlabel("drive frequency f (Hz)")
 

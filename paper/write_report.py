@@ -267,6 +267,14 @@ def claim2(folder):
     return lines
 
 
+def panel_pair(folder, against_gamma_n, against_gamma_t):
+    """A pair of panels against gamma_n and gamma_t: (name, key, rows or
+    None) each, and the names of those not computed yet."""
+    panels = [(against_gamma_n, "contact.gamma_n", read(folder, against_gamma_n)),
+              (against_gamma_t, "contact.gamma_t", read(folder, against_gamma_t))]
+    return panels, [name for name, _, rows in panels if rows is None]
+
+
 def at_resonance_table(cases, key, label):
     lines = [f"| {label} | f_r (Hz) | z_r (mm) | E_coll (J) | E_fric (J) | total (J) | stationarity |",
              "|---|---|---|---|---|---|---|"]
@@ -280,8 +288,7 @@ def claim3(folder):
     lines = ["## Claim 3: the energy per cycle does not depend on gamma, while its split does", "",
              "> The total energy dissipated per cycle is independent of gamma_n and gamma_t even though its split",
              "> between the collisional and frictional modes changes (Fig. 3b-d).", ""]
-    panels = [(name, key, read(folder, name)) for name, key in (("fig3c", "contact.gamma_n"), ("fig3d", "contact.gamma_t"))]
-    missing = [name for name, _, rows in panels if rows is None]
+    panels, missing = panel_pair(folder, "fig3c", "fig3d")
     if len(missing) == 2:
         return lines + not_yet("Figs. 3c and 3d")
     holds, all_resolved = True, True
@@ -368,8 +375,8 @@ def claim5(folder):
     lines = ["## Claim 5: at constant m_p, N > 100 is universal and small N is not", "",
              "> At constant m_p = 0.227 kg, for N > 100 the resonant amplitude does not depend on gamma_n or",
              "> gamma_t; for small N it falls as either grows (Fig. 4).", ""]
-    panels = [(n, k, read(folder, n)) for n, k in (("fig4a", "contact.gamma_n"), ("fig4b", "contact.gamma_t"))]
-    if all(rows is None for _, _, rows in panels):
+    panels, missing = panel_pair(folder, "fig4a", "fig4b")
+    if len(missing) == 2:
         return lines + not_yet("Figs. 4a and 4b")
     for name, key, cases in panels:
         if cases is None:
@@ -400,8 +407,7 @@ def claim6(folder):
     lines = ["## Claim 6: in a tall box the energy depends on gamma and falls as it grows", "",
              "> In a tall enclosure (L_z = 0.282 m, N = 250) the bed is gas-like and the dissipated energy depends",
              "> on gamma_n and gamma_t, decreasing as they grow (Fig. 5).", ""]
-    panels = [(n, k, read(folder, n)) for n, k in (("fig5a", "contact.gamma_n"), ("fig5b", "contact.gamma_t"))]
-    missing = [name for name, _, rows in panels if rows is None]
+    panels, missing = panel_pair(folder, "fig5a", "fig5b")
     if len(missing) == 2:
         return lines + not_yet("Figs. 5a and 5b")
     readings = []
