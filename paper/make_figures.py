@@ -47,7 +47,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.lines  # noqa: E402
-import matplotlib.ticker  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -664,10 +663,6 @@ def figure_5c(out, sweeps, traces):
                         [error(p, "E_grains") for p in group], [p["converged"] for p in group], COLOURS[k], MARKERS[k],
                         f"f = {f} Hz")
             rows += [[key.split(".")[1], p[key]] + point_row(p) for p in group]
-        # Energies an order of magnitude apart on either side of the peak.
-        ax.set_yscale("log")
-        ax.yaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
-        ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_xlabel(f"{key.split('.')[1]} (1000 kg m^-1/2 s^-1), {fixed}")
     axes[0].set_ylabel(E_LABEL)
     fig.suptitle("Claim 6 at fixed frequencies: tall enclosure (L_z = 0.282 m), N = 250")
