@@ -133,8 +133,8 @@ def number_list(values):
 class Runner:
     """Runs pdem commands into folders under out/runs, skipping those done."""
 
-    def __init__(self, pdem, out, jobs):
-        self.pdem, self.out, self.jobs = pdem, out, jobs
+    def __init__(self, pdem, out, jobs, commit):
+        self.pdem, self.out, self.jobs, self.commit = pdem, out, jobs, commit
         self.pending = []  # (folder, arguments, output file)
         self.sweeps = []  # (name, shard folders, merged folder, file)
 
@@ -150,6 +150,11 @@ class Runner:
         folder = self.folder(name, arguments)
         if not (folder / output).exists():
             self.pending.append((folder, arguments + ["--out", str(folder)], output, stdout))
+        elif load(folder / output)["meta"]["commit"] != self.commit:
+            # A run is reused only from the same pdem: the parts of one run
+            # must all come from one commit.
+            sys.exit(f"paper: {folder / output} was made by pdem {load(folder / output)['meta']['commit']}, and "
+                     f"{self.pdem} is {self.commit}: run with that pdem, or remove {self.out / 'runs'} to start over")
         return folder
 
     def add_sweep(self, name, arguments, points, resonance=False):
@@ -742,7 +747,9 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     if not Path(args.pdem).exists():
         sys.exit(f"paper: no pdem at {args.pdem}: build it first (scripts/build)")
-    runner = Runner(args.pdem, out, args.jobs)
+    identity = subprocess.run([args.pdem, "model", "sdof", "--f", "1", "--json"], check=True, capture_output=True,
+                              text=True)
+    runner = Runner(args.pdem, out, args.jobs, json.loads(identity.stdout)["meta"]["commit"])
     settings = CONFIG["settings"]
     frf = CONFIG["frf_frequencies"]
     resonance = ["--resonance"] + CONFIG["resonance"]

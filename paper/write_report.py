@@ -24,6 +24,9 @@ SIGNIFICANT = 3.0
 # RESOLVED (two standard errors); else it says "consistent, not resolved".
 RESOLVED = 0.10
 TOLERANCE = 0.01  # main reads it from the CSVs: the largest `tolerance` of any point
+# The CSVs of a whole run (paper/make_figures.py).
+PANEL_CSVS = ["fig2a", "fig2a_scan", "claim7", "fig3a", "fig3b", "fig3c", "fig3d", "fig4a", "fig4b", "fig5a", "fig5b",
+              "fig5c", "claim6_seeds", "materials", "materials_resonance", "start_cost"]
 
 
 def number(text):
@@ -150,6 +153,9 @@ def the_run(folder, quick):
     if quick:
         lines += ["A quick run checks that every panel can be made: its verdicts rest on a few points a panel and",
                   "stand for nothing more; the full run's report is `paper/REPORT.md`.", ""]
+    present = [name for name in PANEL_CSVS if (folder / f"{name}.csv").exists()]
+    lines += [f"Panels computed so far: {len(present)} of {len(PANEL_CSVS)}"
+              + (f" ({', '.join(present)})" if present else "") + "; the rest are reported as not computed yet.", ""]
     if commits:
         lines += [f"pdem commit of every point: {', '.join(sorted(commits))}"
                   + (" (more than one: the parts were not run from one commit)" if len(commits) > 1 else "") + ".", ""]
