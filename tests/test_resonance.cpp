@@ -122,4 +122,34 @@ TEST(ResonanceSearch, ResolvesABroadPeakFromPointsWithMeasuredErrorBars) {
   }
 }
 
+TEST(ResonanceSearch, PreciseFlanksDoNotPinAnIrregularPeaksVertex) {
+  // The tall box's peak: its flanks are regular and known to 0.05 %, its
+  // top irregular, known to 5 % a point (a narrow bump of 16 mm on 56 mm).
+  // Precise flank points at equal heights pin a parabola's axis however
+  // far the top's points scatter, so the fit's own error alone comes out
+  // far too small; the stated uncertainty must still hold the true peak.
+  const double peak = 15.27;
+  int covered = 0;
+  const int seeds = 40;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    auto rng = std::make_shared<std::mt19937_64>(static_cast<unsigned>(seed));
+    auto bump = [=](const std::vector<double>& f) {
+      std::vector<ResonanceSample> out;
+      for (const double x : f) {
+        const double z = 0.056 + 0.016 * std::exp(-std::pow((x - peak) / 0.15, 2));
+        const double error = z > 0.060 ? 0.05 * z : 5e-4 * z;
+        out.push_back({x, z + std::normal_distribution<double>(0.0, error)(*rng), error});
+      }
+      return out;
+    };
+    ResonanceSettings settings;
+    settings.f_low = 13.5, settings.f_high = 16.5, settings.grid_points = 5, settings.tolerance = 0.05;
+    const ResonanceResult r = pdem::damper::find_resonance(bump, settings);
+    covered += std::fabs(r.f_r - peak) <= 2.0 * r.f_r_uncertainty;
+  }
+  std::printf("an irregular top between precise flanks: the peak within two stated uncertainties in %d of %d\n",
+              covered, seeds);
+  EXPECT_GE(covered, seeds * 8 / 10);
+}
+
 }  // namespace

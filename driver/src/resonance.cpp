@@ -31,11 +31,15 @@ double parabola_vertex(const ResonanceSample& a, const ResonanceSample& b, const
 }
 
 // The vertex of the weighted least-squares parabola through points (weights
-// 1/error^2) and its standard error (the fit's covariance, scaled by the
-// reduced chi-square where the points scatter more than their errors say,
-// through the vertex's derivatives in the linear and quadratic
-// coefficients; infinite where the vertex lies beyond the points, which it
-// is clamped to); `concave` false where the fit opens upwards.
+// 1/error^2, no error taken below the points' median: a parabola is only
+// the response near its top, and a flank point known far better than the
+// top's would otherwise pin the fit's axis however far the top's points
+// scatter, the tall box's case) and its standard error (the fit's
+// covariance, scaled by the reduced chi-square where the points scatter
+// more than their errors say, through the vertex's derivatives in the
+// linear and quadratic coefficients; infinite where the vertex lies beyond
+// the points, which it is clamped to); `concave` false where the fit opens
+// upwards.
 struct Vertex {
   double f = 0, error = std::numeric_limits<double>::infinity();
   bool concave = false;
@@ -46,6 +50,10 @@ Vertex fitted_vertex(const std::vector<ResonanceSample>& points, double centre) 
   Eigen::Vector3d right = Eigen::Vector3d::Zero();
   double floor = 0;  // an exact response still needs a finite weight
   for (const ResonanceSample& s : points) floor = std::max(floor, 1e-12 * std::fabs(s.z));
+  std::vector<double> errors;
+  for (const ResonanceSample& s : points) errors.push_back(s.error);
+  std::nth_element(errors.begin(), errors.begin() + static_cast<std::ptrdiff_t>(errors.size() / 2), errors.end());
+  floor = std::max(floor, errors[errors.size() / 2]);
   auto weight = [&](const ResonanceSample& s) { return 1.0 / std::max(s.error * s.error, floor * floor + 1e-300); };
   for (const ResonanceSample& s : points) {
     const double x = s.f - centre, w = weight(s);
