@@ -36,18 +36,23 @@ target_include_directories(pdem_damper PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/pdem/damper>)
 target_link_libraries(pdem_damper PUBLIC pdem::kernel nlohmann_json::nlohmann_json PRIVATE tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX Eigen3::Eigen)
 target_compile_options(pdem_damper PRIVATE ${PDEM_WARNINGS})
-# The commit every output names (meta.commit), read when CMake configures;
-# "-dirty" when the tree had uncommitted changes then.
-execute_process(COMMAND git describe --always --dirty --abbrev=12 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  OUTPUT_VARIABLE PDEM_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PDEM_COMMIT)
-  set(PDEM_COMMIT "unknown")
-endif()
+# The commit every output names (meta.commit), read at every build (not
+# once at configure: a pdem rebuilt from changed sources must say so);
+# "-dirty" where the tree has uncommitted changes.
+set(PDEM_COMMIT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/pdem_commit.hpp)
+add_custom_target(pdem_commit_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DOUTPUT=${PDEM_COMMIT_HEADER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/commit.cmake
+  BYPRODUCTS ${PDEM_COMMIT_HEADER})
+add_dependencies(pdem_damper pdem_commit_header)
+target_include_directories(pdem_damper PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(pdem_damper PRIVATE PDEM_PLOT_SCRIPTS="${PROJECT_SOURCE_DIR}/perf"
-  PDEM_VERSION="${PROJECT_VERSION}" PDEM_COMMIT="${PDEM_COMMIT}")
+  PDEM_VERSION="${PROJECT_VERSION}")
 
 add_executable(pdem src/main.cpp)
-target_compile_definitions(pdem PRIVATE PDEM_VERSION="${PROJECT_VERSION}" PDEM_COMMIT="${PDEM_COMMIT}")
+add_dependencies(pdem pdem_commit_header)
+target_include_directories(pdem PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(pdem PRIVATE PDEM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pdem PRIVATE pdem::damper CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pdem PRIVATE ${PDEM_WARNINGS})
 install(TARGETS pdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -41,9 +41,7 @@
 #ifndef PDEM_VERSION
 #define PDEM_VERSION "unknown"
 #endif
-#ifndef PDEM_COMMIT
-#define PDEM_COMMIT "unknown"
-#endif
+#include "pdem_commit.hpp"  // PDEM_COMMIT, generated at build time
 
 namespace pdem::damper {
 namespace {

@@ -16,6 +16,7 @@
 #include "collision.hpp"
 #include "commands.hpp"
 #include "pdem/error.hpp"
+#include "pdem_commit.hpp"  // PDEM_COMMIT, generated at build time
 #include "pdem/instruction_set.hpp"
 #include "scene.hpp"
 
