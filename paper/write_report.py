@@ -85,9 +85,11 @@ def weights(e):
 
 
 def weighted_trend(x, y, e):
-    """Weighted least-squares slope of y against x and its standard error;
-    the errors are scaled up by sqrt(chi^2 / dof) where the line does not
-    fit within them, so the trend's uncertainty includes the scatter.
+    """Weighted least-squares slope of y against x, its standard error, the
+    line's chi^2 per degree of freedom, and whether the values fall (-1) or
+    rise (1) at every step in the order of x; the errors are scaled up by
+    sqrt(chi^2 / dof) where the line does not fit within them, so the
+    trend's uncertainty includes the scatter.
     None with fewer than three values of known error: no trend can be told
     from scatter."""
     w = weights(e)
@@ -99,14 +101,25 @@ def weighted_trend(x, y, e):
     my = sum(wi * yi for wi, _, yi in used) / sw
     sxx = sum(wi * (xi - mx) ** 2 for wi, xi, _ in used)
     slope = sum(wi * (xi - mx) * (yi - my) for wi, xi, yi in used) / sxx
-    chi2 = sum(wi * (yi - my - slope * (xi - mx)) ** 2 for wi, xi, yi in used)
-    return slope, math.sqrt(1.0 / sxx) * max(1.0, math.sqrt(chi2 / max(1, len(used) - 2)))
+    chi2 = sum(wi * (yi - my - slope * (xi - mx)) ** 2 for wi, xi, yi in used) / max(1, len(used) - 2)
+    steps = [b - a for (_, _, a), (_, _, b) in zip(sorted(used, key=lambda u: u[1]), sorted(used, key=lambda u: u[1])[1:])]
+    monotonic = -1 if all(d < 0 for d in steps) else 1 if all(d > 0 for d in steps) else 0
+    return slope, math.sqrt(1.0 / sxx) * max(1.0, math.sqrt(chi2)), chi2, monotonic
+
+
+# A line that misses its points by more than this (chi^2 per degree of
+# freedom) does not describe them: no "falls" or "rises" is read from it.
+LINE_FITS = 3.0
 
 
 def trend_words(trend):
     if trend is None:
         return "has too few values for a trend"
-    slope, slope_error = trend
+    slope, slope_error, chi2, monotonic = trend
+    if chi2 > LINE_FITS:
+        # Not a line: read the values' order instead.
+        shape = {-1: "falls", 1: "rises", 0: "varies, neither falling nor rising throughout"}[monotonic]
+        return f"{shape}, not along a line (chi^2 per degree of freedom {chi2:.0f})"
     if slope < -2 * slope_error:
         return "falls"
     if slope > 2 * slope_error:
@@ -414,8 +427,6 @@ def claim6(folder):
              "> In a tall enclosure (L_z = 0.282 m, N = 250) the bed is gas-like and the dissipated energy depends",
              "> on gamma_n and gamma_t, decreasing as they grow (Fig. 5).", ""]
     panels, missing = panel_pair(folder, "fig5a", "fig5b")
-    if len(missing) == 2:
-        return lines + not_yet("Figs. 5a and 5b")
     readings = []
     for name, key, cases in panels:
         if cases is None:
@@ -466,10 +477,11 @@ def claim6(folder):
     elif any(r.startswith("has too few") for r in readings):
         lines += ["**Verdict: not decided:** too few accepted cases for a trend.", ""]
     else:
-        words = "confirmed" if all(r == "falls" for r in readings) else \
+        words = "confirmed" if all(r.startswith("falls") for r in readings) else \
             "not confirmed: the energy at resonance does not fall with both gammas"
-        lines += [f"**Verdict: {words}.** Rule: confirmed if the total at resonance falls significantly with gamma_n "
-                  "and with gamma_t (weighted slopes over the accepted damped cases).", ""]
+        lines += [f"**Verdict: {words}.** Rule: confirmed if the total at resonance falls with gamma_n and with "
+                  "gamma_t over the accepted damped cases: a weighted slope beyond two standard errors where a line "
+                  "fits, a fall at every step where it does not.", ""]
     return lines
 
 

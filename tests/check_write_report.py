@@ -4,7 +4,7 @@ is confirmed, and not where it changes beyond them, where the split does not
 change, or where one panel of two is missing; errors too large to resolve
 it, or a flagged case, give "consistent, not resolved"; a trend that falls
 beyond its errors reads "falls", one within them does not; the bed's
-gas-like boundary is found where the spread doubles; a missing value is
+gas-like boundary is found where the spread doubles; a U shape is no trend; a missing value is
 printed, not a crash; and the numbers printed are the CSV's.
 Usage: check_write_report.py REPOSITORY_ROOT"""
 import csv
@@ -101,6 +101,11 @@ text = report({"fig5a": (header, flat), "fig5b": (["contact.gamma_t"] + CASE, fa
 claim6 = section(text, "## Claim 6")
 check("shows no trend" in claim6 and "**Verdict: not confirmed" in claim6, "a fall within the errors is not a trend")
 check("not decided" in section(report({"fig5a": (header, falling)}), "## Claim 6"), "one panel of two decides nothing")
+# A U-shaped total (down, then up again, each known to 0.01 J) neither falls nor rises.
+u_gammas = [500.0, 1000.0, 2000.0, 3660.0, 5000.0, 7500.0, 10000.0]
+u_shape = [case(g, e, 0.01) for g, e in zip(u_gammas, (2.2, 1.8, 1.1, 0.9, 1.5, 1.7, 2.1))]
+claim6 = section(report({"fig5a": (header, u_shape), "fig5b": (["contact.gamma_t"] + CASE, falling)}), "## Claim 6")
+check("neither falling nor rising" in claim6 and "**Verdict: not confirmed" in claim6, "a U shape is not read as a fall")
 
 # Claim 7: the bed's mean spread doubles from 18 Hz on.
 expansion = ["f", "spread_mean_mm", "spread_max_mm", "com_mean_mm", "com_max_mm", "converged", "commit"]
