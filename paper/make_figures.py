@@ -222,6 +222,8 @@ class Runner:
         return figures
 
     def run(self):
+        """Runs what is pending, logs the call in out/parts.csv, then merges
+        each sweep's shards."""
         started = time.time()
         total = len(self.pending)
         print(f"paper: {total} runs to do with {self.jobs} at a time", flush=True)
@@ -271,7 +273,6 @@ class Runner:
             if not (merged / output).exists():
                 arguments = [self.pdem, "merge"] + [str(f) for f in folders] + ["--out", str(merged)]
                 subprocess.run(arguments, check=True, capture_output=True, text=True)
-        return wall_s
 
 
 def load(path):
@@ -858,7 +859,7 @@ def main():
         runner.submit_slurm(rerun + ["--out", str(out), "--pdem", str(Path(args.pdem).resolve())],
                             shlex.split(args.sbatch))
         return
-    wall_s = runner.run()
+    runner.run()
 
     figures = out / "figures"
     figures.mkdir(exist_ok=True)
