@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.20)
 project(pdem VERSION 0.1.0 LANGUAGES CXX)
 
@@ -76,3 +77,4 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pdem.pc DESTINATION ${CMAKE_INSTALL_LI
 # The Fortran module's source: a module file is specific to the compiler
 # that writes it, so the consumer compiles this with its own.
 install(FILES fortran/pdem.f90 DESTINATION ${CMAKE_INSTALL_DATADIR}/pdem/fortran)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 find_package(benchmark REQUIRED)
 
 add_executable(bench_bed bench_bed.cpp)

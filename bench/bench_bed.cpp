@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A dense bed: N grains on a simple cubic lattice compressed so that each
 // touches its six lattice neighbours (overlap 0.1 % of the diameter), with
 // small random displacements and velocities; no gravity, walls around. One

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One time step of the paper's damper (N = 250, L_z = 0.12255 m, driven at
 // 15 Hz): spring mode (the paper's device, near its stationary state) and
 // prescribed mode (the box shaken at 4.5 mm: gas-like), each with all

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Which list layout for the contact forces (the speed issue's first item):
 // the grain-grain forces and torques alone (the paper's law with every
 // feature; no walls, ledger or integration), AVX-512 only (it skips itself

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What a host pays to hand pdem its grains and take back the results, against
 // one step, on the dense bed of bench_bed (N = 1e3, 1e4, 1e5; one thread,
 // the widest kernel, the ledger on): the whole-array calls in id order, a

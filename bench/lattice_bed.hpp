@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The dense bed of the benchmarks: N grains of 6 mm on a simple cubic
 // lattice at `spacing` (0.999 of the diameter: each touches its six lattice

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The list-layout study (bench_list_layouts.cpp): the contact forces alone,
 // with the kernel's full list and with a conflict-free half list. The force

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The list-layout study's force loops, compiled for AVX-512 (list_layouts.hpp).
 #include <immintrin.h>
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Writes OUTPUT, a header defining PDEM_COMMIT (the commit every output
 # names as meta.commit: `git describe --always --dirty` of SOURCE, "unknown"
 # outside a git checkout), at every build, and touches it only when the

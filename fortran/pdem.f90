@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! pdem's C interface (pdem.h) for Fortran, through iso_c_binding. Compile
 ! this file with your own compiler (installed under share/pdem/fortran) and
 ! link with -lpdem (pkg-config pdem). Handles are type(c_ptr); statuses are

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 add_library(pdem_kernel
   src/system.cpp
   src/neighbor_list.cpp

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # pdem's LAMMPS plugin, built by scripts/lammps-plugin against the headers
 # of the LAMMPS it builds (LAMMPS_HEADER_DIR) and pdem's contact law
 # (PDEM_SOURCE_DIR/kernel/include, header only). The plugin resolves LAMMPS's

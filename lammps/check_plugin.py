@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Checks of pdem's LAMMPS plugin, run by scripts/lammps-plugin.
 
   check_plugin.py LMP PLUGIN PDEM

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "compute_pdem_dissipation.h"
 
 #include <cstring>

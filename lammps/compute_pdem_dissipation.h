@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // compute ID all pdem/dissipation
 // The energy the grains have dissipated, J, by pdem's
 // ledger accounts: collisional grain-grain, frictional grain-grain (pair

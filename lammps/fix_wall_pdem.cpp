@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fix_wall_pdem.h"
 
 #include <cstring>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fix ID group wall/pdem [xplane lo hi] [yplane lo hi] [zplane lo hi]
 // Flat walls at rest, normal to the axes (lo or hi may be NULL), against which
 // the grains of the group feel pair style pdem's contact law, as pdem's own

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "pair_pdem.h"
 
 #include <cmath>

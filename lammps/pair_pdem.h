@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pair_style pdem [kn gamma_n gamma_t mu [clamp yes|no] [torque_arm radius|contact_point] [max_radius R]]
 // (no arguments: the paper's law in SI units, pdem's defaults; max_radius:
 // the largest grain to come, for grains inserted after the run starts)

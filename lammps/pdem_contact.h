@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The paper's contact law for pdem's LAMMPS styles: pdem's own expressions
 // (kernel/include/pdem/contact_law.hpp) applied to one contact, with the
 // dissipation rates of pdem's ledger accounts. Shared by pair pdem and fix

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pdem's LAMMPS plugin (plugin load pdemplugin.so): pair style pdem, fix
 // wall/pdem and compute pdem/dissipation (docs/lammps.md).
 #include "compute_pdem_dissipation.h"

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Every panel of the paper's Figs. 2 to 5 (Sanchez, Rosenthal, Pugnaloni,
 "Universal response of optimal granular damping devices") from pdem, and the
 checks the paper states without a figure (claim 7's traces from 15 to 24 Hz,

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """paper/REPORT.md from the CSVs that paper/make_figures.py writes: every
 number in the report is computed here from them, and every verdict follows
 a rule stated next to it, so the report cannot drift from its data nor say

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Checks `pdem collide` against an independent solution of the same two-body
 problem: the relative motion and the spins in the collision plane, with the
 contact law of docs/physics.md, The contact law, integrated by scipy's DOP853 (rtol 1e-11)

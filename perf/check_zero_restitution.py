@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Checks `pdem model zero-restitution` against an independent, event-driven
 solution of the same model (docs/paper.md, The reference models, re-implemented from the
 written spec only, not from pdem's code) integrated piecewise with scipy's

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Measures two commits of pdem against each other on the same benchmarks, in
 # alternating rounds of one run (the machine is shared: only ratios measured
 # together mean anything), and writes a table of medians to

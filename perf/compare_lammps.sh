@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Times LAMMPS (GRANULAR, as Debian ships it: apt-get install lammps) and pdem
 # on equivalent scenes, one thread, in alternating rounds of one run, and
 # writes the medians to perf/results/lammps-STAMP.md:

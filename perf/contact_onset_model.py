@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Why restitution and the ledger converge slower than dt^2, and what the
 correction at the start of a contact buys: a model, not pdem.
 

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Plots the dense-bed benchmark (bench_bed JSON): median time per
 particle-step against N, one line per kernel. Usage: plot_benchmarks.py
 BENCH_BED.json OUTPUT.png (Debian's /usr/bin/python3 with matplotlib)."""

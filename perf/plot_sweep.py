@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Plots a pdem sweep (sweep.json): the frequency response with the analytic
 empty-enclosure and M + m_p curves (docs/paper.md, The reference models) and, where pdem's
 path is given, the zero-restitution model of each case; and the energy

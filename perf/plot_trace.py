@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Plots a pdem trace (trace.csv) in the style of the paper's Fig. 2b-d: floor
 and ceiling of the enclosure, the band between the lowermost and uppermost
 grain centres, and the grains' centre of mass. Usage: plot_trace.py TRACE.csv

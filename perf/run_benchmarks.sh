@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Runs pdem's benchmark suite (bench/) and saves the results, with the
 # machine's description, as JSON under perf/results/; then plots the cost per
 # particle-step against N (perf/plot_benchmarks.py).

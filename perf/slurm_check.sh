@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # scripts/paper --slurm against a real one-node Slurm started here: Debian's
 # slurmctld, slurmd and munge on this machine (root needed), with a
 # configuration of its own in a temporary folder. It submits the traces of

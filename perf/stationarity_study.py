@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """The stationarity test against long references (docs/stationarity.md).
 
 For each case: a reference run of 300 cycles that never stops early

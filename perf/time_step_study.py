@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Run time against error for the time step: the paper's optimum damper at one
 drive frequency, run to its stationary state (`pdem run`) at several time
 steps and grain seeds. The reference is the smallest time step; the spread over

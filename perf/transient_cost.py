@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """What a stationary point costs with each start (run.start): the cycles per
 accepted point of a sweep of the paper's optimum (Fig. 3a's frequencies and
 (gamma_n, gamma_t) sets), run at pdem's default settings once from the

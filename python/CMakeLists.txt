@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # `import pdem` (pdem_module.cpp), built where pybind11 and NumPy are found
 # for the Python of FindPython3 (scripts/setup.sh installs Debian's; the top
 # CMakeLists.txt prefers /usr/bin/python3, whose packages they are).

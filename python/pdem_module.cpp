@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // `import pdem`: the kernel's System with NumPy arrays, and the driver's
 // run, sweep, resonance search and reference models as functions that
 // return dictionaries (the JSON documents of docs/output.md, with each

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs pdem's build and run dependencies from Debian's packages.
 # Idempotent: packages already present are skipped, and the package index is
 # refreshed only when something has to be installed.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Portability guard: the code compiled for AVX2 or AVX-512 must define no
 # symbol another translation unit could share (an inline or template function
 # whose copy the linker might pick for everyone, and which would then crash a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """pdem bench writes Google Benchmark's JSON: the fields its tools read, one
 entry per repetition with the steps asked for, aggregates that are the
 repetitions' median and mean, per-step times that agree with the rate, and

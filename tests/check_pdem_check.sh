@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # pdem check: an unchanged result passes, a perturbed one fails (exit 1), and
 # what is not a pdem result is refused (exit 2).
 #   check_pdem_check.sh PDEM SCENES_DIR

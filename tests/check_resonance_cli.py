@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """pdem resonance and pdem sweep --resonance on the empty enclosure, whose
 response is the analytic base-excited oscillator: f_r within 1e-3 Hz of the
 closed-form peak, z_r within 1e-5 of the peak amplitude; the sweep's shards

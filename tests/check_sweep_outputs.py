@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """A sweep's CSV and JSON agree: same points, same fields, same numbers to
 round-off of the CSV's 17 significant digits; the CSV's second header line
 gives every column's unit. Usage: check_sweep_outputs.py PDEM SCENE"""

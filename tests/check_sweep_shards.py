@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """A sweep computed as three shards and merged equals the sweep computed
 whole, field for field except wall_s, in sweep.json and sweep.csv; pdem merge
 refuses what is not all the shares of one sweep (exit 2, nothing written).

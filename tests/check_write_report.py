@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """paper/write_report.py's verdicts on synthetic CSVs whose answer is known:
 an energy at resonance constant within its errors while its split changes
 is confirmed, and not where it changes beyond them, where the split does not

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The pdem CLI refuses bad input with exit code 2 and a message naming the
 # problem, and prints the documented JSON fields on success.
 set -u

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Hostile and careless use of the pdem CLI (issue 14's cases): every command
 # ends within its timeout, never by a signal, with the exit code that means
 # its outcome (2: bad input naming the key or argument, 1: a failed run naming

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Malformed scene files and overrides: each is refused with exit code 2, a
 # message naming the key (or the problem), and no output written.
 set -u

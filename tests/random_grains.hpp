@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Random, non-overlapping grain configurations for the kernel tests.
 

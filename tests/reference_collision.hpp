@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // An independent solution of the one-dimensional viscoelastic collision
 // m_eff a'' = -k_n a^{3/2} - gamma_n sqrt(a) a' (docs/physics.md, The contact law), by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The global operator new and delete replaced for a test program that
 // watches the heap: every allocation is counted, and one can be made to

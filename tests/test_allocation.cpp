@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The time step allocates nothing: this program replaces the global operator
 // new and counts its calls while the paper's damper steps (spring and
 // prescribed modes, ledger on). A neighbour-list rebuild may grow the list's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A failed allocation anywhere in a kernel call reaches the host as
 // pdem::Error of kind out_of_memory, never as std::bad_alloc or a crash:
 // this program replaces the global operator new with one that fails its

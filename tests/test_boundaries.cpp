@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Walls as planes and periodic boundaries (boundaries.hpp): the contacts and
 // elastic forces against an all-pairs, all-images search written here; the
 // vector kernels against the scalar one with the full law; and the ledger

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pdem check's pieces: the scene a result records (meta.scene_resolved) is
 // the scene that ran, every key included, and the comparison's tolerances
 // follow the results' own uncertainties.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Momentum and angular momentum in grain-grain collisions (no walls, no gravity).
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The damper driver: the empty enclosure against the exact FRF at default
 // settings, stationary detection on elastic beds (stationary below one g,
 // flagged where they keep taking up energy), the per-cycle energy balance of

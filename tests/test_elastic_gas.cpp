@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An elastic (gamma = 0) gas of 300 grains in a closed box, 1e5 steps.
 #include <gtest/gtest.h>
 

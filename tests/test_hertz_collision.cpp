@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Elastic Hertz collisions against the closed forms of docs/physics.md, The contact law.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Bad input is refused with a pdem::Error naming the problem; instabilities
 // are reported with the step; the library never aborts the host.
 #include <gtest/gtest.h>

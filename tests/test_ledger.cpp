@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The energy ledger closes (docs/physics.md, The energy ledger) in a dissipative, rotating,
 // walled scene under gravity with a moving floor, and its residual falls at
 // the scheme's order as the step is refined.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Memory per grain: the structure-of-arrays state, the neighbour list and the
 // build scratch stay within the 400 bytes per grain the design allows, once
 // the caller reserves room for its grains; and reserving changes no result.

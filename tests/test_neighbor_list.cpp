@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The Verlet list finds exactly the contacts an all-pairs search finds, on
 // dense random configurations, across many rebuilds as the grains move.
 #include <gtest/gtest.h>

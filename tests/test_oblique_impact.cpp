@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Oblique impacts of a sphere on a wall: the sliding regime against the
 // Coulomb impulse relations, the rolling condition in the sticking regime, and
 // the frictional dissipation against the energy balance.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Grain placement draws through portable_random.hpp, so that a seed places
 // the same grains on every platform: the draws are checked against values
 // recorded once (they must never change), and, built with libstdc++, against

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """`import pdem` (python): the System's arrays and physics, its
 refusals, and the driver's functions against the exact models.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The resonance search on responses whose peak is known: the analytic
 // base-excited oscillator (exact points), the same with scatter added, and a
 // peak beyond the initial range.

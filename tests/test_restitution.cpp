@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Normal restitution of viscoelastic spheres against an independent
 // high-accuracy solution of the one-dimensional collision ODE.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Each specialised kernel instance agrees with the general kernel (every term
 // computed): the same trajectory and the same ledger, on a dense, shaken,
 // spinning configuration.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The whole-array state and results in id order (System::get_positions and
 // the rest, and their Eigen forms), the contacts' forces and dissipation
 // rates, and a host that integrates the grains itself with pdem's forces.

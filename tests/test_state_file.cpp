@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // State files (--write-state, --state): extended XYZ that reads back to the
 // same numbers, and malformed files refused with the line named.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The stationarity test's statistics (stationarity.hpp) on synthetic series
 // of known answer: correlated noise of known autocorrelation time, an
 // exponential approach and a decaying beat of known amplitude, and an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A sweep's cases (--grid crossed with --zip), its shards, the points'
 // JSON read back, and the grains that grains.total_mass resolves to
 // (docs/physics.md, The device, paper Fig. 4: N varies at constant m_p).

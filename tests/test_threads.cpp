@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // OpenMP over grains: two and three threads give the trajectory of one, bit
 // for bit (each grain's force is computed by one thread, from the same data),
 // and the ledger's sums differ only by the order of additions. In the box all

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The vector force kernels (AVX2, AVX-512) against the scalar kernel: forces,
 // torques, every ledger channel and the contact energy, on random dense,
 // spinning configurations against moving walls, for every feature instance.

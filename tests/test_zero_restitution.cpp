@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The zero-restitution single-particle model (docs/paper.md, The reference models) against
 // closed forms: without separation it is the M + m_p oscillator; its energy
 // balance closes over the window; impacts conserve momentum; and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // `pdem check REF.json`: the energy-balance regression check. It reruns the
 // scene and the points a pdem run or sweep result records (meta.scene_resolved,

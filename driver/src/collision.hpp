@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // One two-body collision (`pdem collide`): two equal spheres in their centre-
 // of-mass frame, or one sphere on the fixed floor, without gravity, run until

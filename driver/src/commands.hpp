@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The pdem subcommands behind the CLI of DESIGN.md. Each returns the process
 // exit code; bad input surfaces as SceneError or pdem::Error (exit 2).

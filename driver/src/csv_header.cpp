@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "csv_header.hpp"
 
 #include <map>

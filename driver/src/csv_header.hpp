@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The two header lines every CSV file of pdem's starts with: the column
 // names (the JSON field names), then each column's unit, so that a program

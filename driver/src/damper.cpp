@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "damper.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The particle damper (docs/physics.md, The device): the kernel's grains in
 // an enclosure of mass M on a spring K and dashpot C whose other end, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The first zero of a smooth gap function g(tau) on (0, length], found so
 // that none is missed between samples: an interval is passed over only when

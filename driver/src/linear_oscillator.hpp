@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The base-excited linear oscillator of docs/physics.md (The device) and docs/paper.md (The reference models),
 //   m z'' = -K (z - z_b) - C (z' - z_b') - m g,   z_b = A cos(w t),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The `pdem` executable: subcommands of DESIGN.md "Driver and CLI".
 // Exit codes: 0 success, 1 a run failed (instability), 2 bad input.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The stationary-state measurement of docs/physics.md, What is measured at one drive
 // frequency: per-cycle amplitude and energies. After every run.block_cycles

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // pdem merge: the shards of one sweep (pdem sweep --shard K/N, one folder's
 // sweep.json each) put back together into the unsharded sweep's output.

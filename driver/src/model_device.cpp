@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "model_device.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The zero-restitution model's device taken from a scene (docs/paper.md, The
 // reference models): M, K, C, A and g as in the DEM, m_p = N m, and the clearance either

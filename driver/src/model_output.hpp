@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The reference models' points as JSON and CSV, with the field names of
 // DESIGN.md ("pdem model zero-restitution --json", "pdem model sdof --json").

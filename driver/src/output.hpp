@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Results as CSV and JSON with the field names of DESIGN.md (written by
 // output_folder.hpp).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The output folder of a command (--out). It is checked before the
 // computation, so that an unusable folder is refused before the work is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Independent work items run in parallel (OpenMP), with the first failure
 // rethrown on the calling thread once all have ended: an exception must not

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Random numbers that are the same on every platform. std::mt19937_64's
 // output is fixed by the C++ standard, but the distributions and

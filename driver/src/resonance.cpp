@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "resonance.hpp"
 
 #include <Eigen/Dense>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The resonance search (docs/physics.md, What is measured): f_r and z_r, the peak of a
 // frequency response z(f), with as few evaluations as the scatter of z

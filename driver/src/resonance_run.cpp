@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "resonance_run.hpp"
 
 #include <algorithm>

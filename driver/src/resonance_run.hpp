@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The resonance search (resonance.hpp) run on a scene: on the DEM damper
 // (each point a stationary measurement from one settled bed, the batches of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // pdem sweep --resonance: one resonance search (resonance_run.hpp) per case
 // of a sweep instead of a frequency list, the shard's cases only; and its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Scene files (TOML, DESIGN.md "Scene keys") and their command-line overrides.
 // Defaults are the paper's optimum device (scenes/paper-optimum.toml). Every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scene_bench.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // pdem bench: what a scene's time steps cost, measured apart: the settling,
 // the drive's steps and, within them, the neighbour-list builds; written in

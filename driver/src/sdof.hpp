@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The empty enclosure as a base-excited one-degree-of-freedom oscillator
 // (docs/paper.md, The reference models): exact amplitude ratio z_max / A.

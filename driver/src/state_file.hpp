@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The grains' state as a file that visualisers and other codes read:
 // extended XYZ (OVITO, ASE, ParaView through ASE), one line per grain with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "stationarity.hpp"
 
 #include <Eigen/Dense>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The statistics of a point's per-cycle series (docs/stationarity.md): a
 // mean with a standard error corrected for the correlation between cycles,

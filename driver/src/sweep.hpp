@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Sweeps: a list of drive frequencies times cases of scene keys (a grid of
 // every combination, crossed with axes zipped together). The grains are

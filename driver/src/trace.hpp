@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Time series of the damper in its stationary state (paper Fig. 2b-d): floor
 // and ceiling heights, the uppermost and lowermost grain centres, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // run.max_wall_time: a bound on a command's wall-clock time, counted from the
 // program's start. A run's cost depends on the machine, so unlike the step

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "zero_restitution.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The zero-restitution single-particle model (docs/paper.md, The reference models, after
 // Friend and Kinra 2000): the enclosure (M on K and C, base A cos(w t)) with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pdem.h: the C interface over pdem::System. Each entry point catches every
 // exception, keeps its text for pdem_last_error() and returns a status, so
 // that no C++ exception crosses into a C or Fortran caller.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Run-time choice of the step kernels: instruction set (cpuid) and the
 // compile-time instance for the features the scene uses; and the adapters
 // between the System's types and the vector code's plain ones.

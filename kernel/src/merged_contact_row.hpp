@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A merged contact row (simd_kernels.hpp): contact rows of a group whose
 // touching lanes are disjoint, blended by mask into one row for the contact

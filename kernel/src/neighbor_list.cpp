@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "pdem/neighbor_list.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "pdem/particles.hpp"
 
 namespace pdem {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The scalar reference: the drift of every grain, then the contact forces
 // written plainly, grain by grain (its neighbours, then the walls),
 // followed for each grain by the half-kick, the ledger's sums and the list

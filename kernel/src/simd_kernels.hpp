@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The vector pass of a step, one lane per grain. It walks the neighbour
 // list's groups (neighbor_list.hpp): the grains of a group are loaded

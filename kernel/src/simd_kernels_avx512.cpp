@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The vector pass for AVX512 (compiled for it: kernel/CMakeLists.txt).
 #include "simd/avx512.hpp"
 #include "simd_kernels.hpp"

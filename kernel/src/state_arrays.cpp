@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The System's state and results as whole arrays in id order (system.hpp:
 // "Every grain's state at once"), and the contact law's view of each
 // contact (System::contacts). The grains' slots are reordered at every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The pass of a velocity-Verlet step, chosen once per System for its
 // instruction set and the features its scene uses. In order, per grain:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "pdem/system.hpp"
 
 #include <algorithm>

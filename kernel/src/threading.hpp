@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // OpenMP over grains: fixed, contiguous ranges of neighbour-list groups, one
 // per thread, with partial results combined in thread order, so that a run's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Checks of caller input. Each failure is a pdem::Error (invalid_argument)
 // naming the quantity, the allowed range and the value received.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Outside projects that link the installed package, as a simulator would:
 # find_package(pdem) for pdem::kernel (a two-grain collision, its state in
 # Eigen arrays) and pdem::damper (the paper's damper from an installed scene).

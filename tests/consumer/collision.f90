@@ -1,3 +1,4 @@
+! SPDX-License-Identifier: MIT
 ! An outside Fortran program against the installed libpdem, through the
 ! installed module source (share/pdem/fortran/pdem.f90): two elastic grains
 ! collide head-on and must come apart at their approach speed, with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An outside C++ program against the installed pdem::damper: the installed
 // paper scene (PREFIX/share/pdem/scenes, its path the first argument) with
 // 30 grains, settled and driven for two cycles at 15 Hz; the damper's ledger

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An outside C++ program against the installed pdem::kernel. Two grains
 // collide head-on at 1 m/s without damping: they must come apart at 1 m/s
 // (restitution 1 to 1e-6) and the ledger must close; the whole-array state

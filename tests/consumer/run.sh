@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs pdem from the build tree into a temporary prefix, then builds and
 # runs outside programs against it, as other simulators would:
 #   - C++: the CMake project here (find_package(pdem), pdem::kernel with

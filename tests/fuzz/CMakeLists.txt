@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # libFuzzer targets (configure with -DCMAKE_CXX_COMPILER=clang++ -DPDEM_FUZZ=ON;
 # the top-level CMakeLists.txt then instruments every target with the
 # sanitizers and libFuzzer's coverage). fuzz_scene_bounded runs fuzz_scene for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libFuzzer target for the text pdem takes from its users. The whole input is
 // a scene file (parse_scene, load_scene's rules); each NUL-separated piece,
 // as one command-line argument can be (an argument holds no NUL), is a --set

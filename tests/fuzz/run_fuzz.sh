@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Runs fuzz_scene for a bounded time; fails on any finding.
 #   run_fuzz.sh FUZZ_SCENE [SECONDS [ARTIFACT_DIR]]
 # First replays tests/fuzz/findings/ (reproducers of earlier findings: each

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // parse_scene (the fuzz target's entry) follows load_scene's rules: on every
 // repository scene and every seed of the fuzz corpus both give the same scene,
 // or both refuse it with the same message.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A contiguous array of doubles (or ints) aligned to 64 bytes and padded to a
 // whole number of SIMD blocks, the storage unit of the structure-of-arrays

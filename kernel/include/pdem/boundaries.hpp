@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What bounds the grains: walls, each a plane with its own velocity, and
 // periodic boundaries along any of x, y, z (docs/physics.md, The device; the

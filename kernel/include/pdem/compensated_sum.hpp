@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Neumaier's compensated summation: the ledger adds about one increment per
 // time step for 1e7 steps and more; plain summation would lose digits that the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The contact law of docs/physics.md, The contact law, as stateless functions: every force
 // path (scalar reference, vectorised kernels, grain-grain and grain-wall)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Eigen views of the whole-array state (system.hpp: "Every grain's state at
 // once"), for C++ hosts that keep their grains in Eigen arrays: a vector

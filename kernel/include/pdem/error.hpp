@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Errors the kernel reports. The library never calls exit() or abort(): every
 // refusal and every detected instability is a pdem::Error the host can catch.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // What one evaluation of all contact forces yields besides the forces and
 // torques themselves: the contact energy, the wall loads and what the ledger

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Closed forms of the purely elastic Hertz collision (docs/physics.md, The contact law),
 // used to choose and to check the time step.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Which vector instructions the force kernel uses. The default build runs on
 // any x86-64 and picks the widest set the processor has at run time.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The energy ledger of docs/physics.md, The energy ledger, for everything the kernel owns
 // (the grains and their contacts). Stored energies describe the current state;

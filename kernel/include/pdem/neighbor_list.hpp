@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Cell list feeding a Verlet neighbour list with a skin (DESIGN.md, Kernel).
 // The cells span the grains (or, along a periodic axis, the period); the list

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Structure-of-arrays particle storage: one 64-byte aligned, SIMD-padded array
 // per component, the layout the vectorised kernels gather from. Slots are

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* pdem's C interface: the kernel (pdem/system.hpp) behind opaque handles,
  * for C, Fortran (fortran/pdem.f90) and any language with a C
  * foreign-function interface. Link with -lpdem (pkg-config pdem).

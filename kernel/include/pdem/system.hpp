@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // pdem's kernel: spheres between walls the caller moves, with periodic
 // boundaries where asked, under the contact law of docs/physics.md, The contact law,

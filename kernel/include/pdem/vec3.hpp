@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // A three-vector over any arithmetic type (double today; a SIMD register type
 // in the vectorised kernel), so the contact law is written once for both.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // The walls and periodic boundaries as the kernel's passes see them: each
 // wall's plane and surface velocity at the pass's instant (boundaries.hpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Eight doubles in an AVX-512 register, with the operations the contact law
 // (contact_law.hpp) and the vector passes (simd_kernels.hpp) use. Include
