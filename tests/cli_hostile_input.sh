@@ -171,5 +171,44 @@ long_key=$(printf 'k%.0s' $(seq 5000))
 err=$("$pdem" run "$empty" --set "grains.$long_key=1" 2>&1 >/dev/null)
 [ "${#err}" -lt 2000 ] || fail "an unknown key of 5000 characters gave a message of ${#err} characters"
 
+# 14. Issue 26's input defects: each used to run, or to run with something else than typed, with exit 0.
+q="--set run.max_cycles=15"
+# An empty string passed as 0 in every number option; an empty path or shard was taken as not given.
+expect 2 "--clearance: must be a number" resonance "$optimum" --model zero-restitution --clearance ""
+expect 2 "--vt: must be a number" collide --v0 1 --vt ""
+expect 2 "--out: must not be empty" run "$empty" $q --out ""
+expect 2 "--write-state: must not be empty" run "$empty" $q --write-state ""
+expect 2 "--shard: must not be empty" sweep "$empty" --f 15 $q --shard ""
+# --df without --resonance was ignored; a trailing comma dropped a value; a line break or '#' in a value
+# split a CSV row or swallowed the rest as a TOML comment.
+expect 2 "--df belongs to a resonance sweep" sweep "$empty" --f 15 --df 0.5 $q
+expect 2 "a value is empty" sweep "$empty" --f 15 --grid grains.seed=1, $q
+expect 2 'without a line break' sweep "$empty" --f 15 --grid $'grains.seed=1\n,2' $q
+expect 2 "'#' comment" run "$empty" $q --set 'drive.amplitude=0.001 # c'
+expect 2 "'#' comment" sweep "$empty" --f 15 --grid 'grains.seed=1 # x,2' $q
+# Messages that named the problem wrongly.
+expect 2 "got the floating-point number 250.0" run "$empty" $q --set grains.count=250.0
+expect 2 "three numbers (got '12:18')" sweep "$empty" --f 12:18
+expect 2 "(got '15:16:1')" sweep "$empty" --resonance --f 15:16:1 $q
+expect 2 "must be a whole number from 0 (got '-1')" check missing.json --points -1
+expect 2 "--shard expects K/N" sweep "$empty" --f 15 $q --shard -1/2
+# merge over one of its shards destroyed it; check reran repeated points.
+"$pdem" sweep "$empty" --f 15,16 --shard 1/2 $q --out merge_s1 >/dev/null 2>&1
+"$pdem" sweep "$empty" --f 15,16 --shard 2/2 $q --out merge_s2 >/dev/null 2>&1
+expect 2 "is one of the shards" merge merge_s1 merge_s2 --out merge_s1
+expect 2 "is one of the shards" merge merge_s1 merge_s2 --out ./merge_s2/
+checks=$((checks + 1))
+[ "$(python3 -c 'import json; print(len(json.load(open("merge_s1/sweep.json"))["points"]))')" = 1 ] ||
+  fail "a refused merge changed the shard it was pointed at"
+"$pdem" merge merge_s1 merge_s2 --out merged_12 >/dev/null 2>&1
+expect 2 "point 0 is named more than once" check merged_12/sweep.json --points 0 0
+python3 -c 'import json; j = json.load(open("merged_12/sweep.json")); j["points"] += j["points"][:1]; json.dump(j, open("repeated.json", "w"))'
+expect 2 "holds point 0 more than once" check repeated.json
+# --help and --version whose text cannot be written are failures, not successes.
+checks=$((checks + 1))
+"$pdem" --version >/dev/full 2>/dev/null && fail "--version into a full device exited 0"
+checks=$((checks + 1))
+"$pdem" run --help >/dev/full 2>/dev/null && fail "run --help into a full device exited 0"
+
 echo "$((checks - failures)) passed, $failures failed"
 [ "$failures" -eq 0 ]

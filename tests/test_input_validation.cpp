@@ -50,6 +50,13 @@ TEST(InputValidation, RefusesNonPositiveOrNonFiniteMassAndRadius) {
   EXPECT_EQ(s.size(), 0u);  // nothing was added
 }
 
+// A quantity with no bound but finiteness is said to be so, not to lie in "[-inf, inf)".
+TEST(InputValidation, NamesAnUnboundedQuantityAsFinite) {
+  SystemConfig c;
+  c.gravity = nan;
+  expect_refused([&] { System s(c); }, ErrorKind::invalid_argument, "gravity must be a finite number (got nan)");
+}
+
 TEST(InputValidation, RefusesNonFiniteStateAndGrainsOutsideTheBox) {
   System s{SystemConfig{}};
   ParticleState p = grain_at(nan, 0.01, 0.01);

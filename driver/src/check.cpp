@@ -143,6 +143,13 @@ int check_command(const CheckOptions& options) {
   try {
     const Scene base = scene_of_result(meta);
     for (const auto& j : document.at("points")) references.push_back(point_from_json(j));
+    // A reference is one run's points, each once; repeated ones would only be rerun again.
+    std::vector<std::size_t> indices;
+    for (const SweepPoint& p : references) indices.push_back(p.index);
+    std::sort(indices.begin(), indices.end());
+    if (const auto twice = std::adjacent_find(indices.begin(), indices.end()); twice != indices.end())
+      throw SceneError("pdem check: " + options.reference + " holds point " + std::to_string(*twice) +
+                       " more than once: not one run's result");
     // A point that failed in the reference has no result to compare with.
     if (options.points.empty()) {
       for (const SweepPoint& p : references)
@@ -150,7 +157,10 @@ int check_command(const CheckOptions& options) {
         else std::fprintf(stderr, "pdem check: point %zu failed in the reference and is not rerun\n", p.index);
       if (chosen.empty()) throw SceneError("pdem check: every point of " + options.reference + " failed: nothing to compare");
     } else {
-      for (const std::size_t k : options.points) {
+      for (std::size_t i = 0; i < options.points.size(); ++i) {
+        const std::size_t k = options.points[i];
+        if (std::find(options.points.begin(), options.points.begin() + i, k) != options.points.begin() + i)
+          throw SceneError("--points: point " + std::to_string(k) + " is named more than once");
         const SweepPoint* found = nullptr;
         for (const SweepPoint& p : references) found = p.index == k ? &p : found;
         if (found == nullptr) throw SceneError("--points: the reference has no point " + std::to_string(k));

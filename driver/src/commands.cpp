@@ -231,11 +231,17 @@ ResonanceOptions resonance_options(const ResonanceCommandOptions& c) {
   else if (c.model == "zero-restitution") o.model = ResponseModel::zero_restitution;
   else throw SceneError("--model must be \"dem\" or \"zero-restitution\" (got \"" + c.model + "\")");
   if (!c.range.empty()) {
+    // Two numbers and one colon; the message echoes what was typed.
     const auto colon = c.range.find(':');
-    const std::vector<double> ends =
-        colon == std::string::npos ? std::vector<double>{} : parse_list(c.range.substr(0, colon) + "," + c.range.substr(colon + 1), "--f");
+    std::vector<double> ends;
+    try {
+      if (colon != std::string::npos && c.range.find(':', colon + 1) == std::string::npos)
+        ends = parse_list(c.range.substr(0, colon) + "," + c.range.substr(colon + 1), "--f");
+    } catch (const SceneError&) {
+      ends.clear();
+    }
     if (ends.size() != 2 || !(ends[0] > 0.0 && ends[1] > ends[0] && ends[1] <= 10000.0))
-      throw SceneError("--f must be a range a:b with 0 < a < b <= 10000 Hz (got '" + c.range + "')");
+      throw SceneError("--f must be a range a:b with 0 < a < b <= 10000 Hz (got '" + c.range.substr(0, 64) + "')");
     o.f_low = ends[0], o.f_high = ends[1];
   }
   o.tolerance = c.tolerance;
@@ -376,6 +382,11 @@ int sweep_command(const CommonOptions& o, const SweepOptions& options) {
 }
 
 int merge_command(const std::vector<std::string>& folders, const std::string& out) {
+  // Writing the merge over a shard would replace that shard's points with the merge.
+  std::error_code error;
+  for (const std::string& shard : folders)
+    if (std::filesystem::exists(out) && std::filesystem::equivalent(shard, out, error))
+      throw SceneError("pdem merge: --out " + out + " is one of the shards; merge into another folder");
   // A resonance sweep's shards hold resonance.json, a sweep's sweep.json.
   if (!folders.empty() && std::filesystem::exists(folders.front() + "/resonance.json")) {
     OutputFolder folder(out, {"resonance.csv", "resonance.json"});

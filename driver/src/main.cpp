@@ -42,12 +42,25 @@ CLI::Validator finite_in(double low, double high, bool low_open = false, bool hi
         } catch (const std::exception&) {
           used = 0;
         }
-        const bool ok = used == input.size() && std::isfinite(v) && (low_open ? v > low : v >= low) &&
-                        (high_open ? v < high : v <= high);
-        return ok ? std::string() : "must be a number in " + text + " (got " + input.substr(0, 64) + ")";
+        // An empty string converts nothing, so used == size() alone would pass it as 0.
+        const bool ok = !input.empty() && used == input.size() && std::isfinite(v) &&
+                        (low_open ? v > low : v >= low) && (high_open ? v < high : v <= high);
+        return ok ? std::string() : "must be a number in " + text + " (got '" + input.substr(0, 64) + "')";
       },
       "NUMBER in " + range.str());
 }
+
+// A path or K/N option given as "" would otherwise mean "not given".
+const CLI::Validator not_empty(
+    [](std::string& input) { return input.empty() ? std::string("must not be empty") : std::string(); }, "NOT EMPTY");
+
+// CLI11 reads "-1" into an unsigned index as 2^64 - 1.
+const CLI::Validator whole_number(
+    [](std::string& input) {
+      const bool ok = !input.empty() && input.size() <= 18 && input.find_first_not_of("0123456789") == std::string::npos;
+      return ok ? std::string() : "must be a whole number from 0 (got '" + input.substr(0, 64) + "')";
+    },
+    "INDEX");
 
 Scene scene_with_overrides(const std::string& path, const std::vector<std::string>& overrides) {
   Scene scene = path.empty() ? Scene{} : pdem::damper::load_scene(path);
@@ -135,7 +148,7 @@ int main(int argc, char** argv) {
     if (scene_positional) command->add_option("SCENE", o.scene_path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
     else command->add_option("--scene", o.scene_path, "scene file (TOML); default: the paper's optimum")->check(CLI::ExistingFile);
     command->add_option("--set", o.overrides, "override a scene key, section.key=value");
-    command->add_option("--out", o.out, "output folder (created); nothing is written on error");
+    command->add_option("--out", o.out, "output folder (created); nothing is written on error")->check(not_empty);
     command->add_flag("--json", o.json, "print the result as one JSON document on stdout");
   };
   CommonOptions run_options, sweep_options, trace_options, model_options;
@@ -155,7 +168,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   run->add_option("--write-state", run_state.end,
                   "write the grains at the end (positions, velocities, spins, radii, masses) to this extended XYZ "
-                  "file, which OVITO and ASE read");
+                  "file, which OVITO and ASE read")
+      ->check(not_empty);
 
   auto* sweep =
       app.add_subcommand("sweep", "A frequency list times cases of scene keys (--grid, --zip), points in parallel");
@@ -178,7 +192,8 @@ int main(int argc, char** argv) {
                     "counts), one of each per case");
   sweep->add_option("--shard", sweep_request.shard,
                     "K/N (1 <= K <= N): only the points whose index % N is K - 1, for job arrays; pdem merge joins "
-                    "the N shards");
+                    "the N shards")
+      ->check(not_empty);
   sweep->add_option("--threads", sweep_request.threads, "threads (0: all cores)")->check(CLI::Range(0, 4096));
   sweep->add_flag("--continue", sweep_request.continued,
                   "each case's frequencies in the order given, each starting where the one before ended (an up- or "
@@ -196,7 +211,9 @@ int main(int argc, char** argv) {
   merge->add_option("DIR", merge_folders, "the shards' output folders (DIR/sweep.json), all N of them")
       ->required()
       ->check(CLI::ExistingDirectory);
-  merge->add_option("--out", merge_out, "output folder (created) for sweep.json and sweep.csv")->required();
+  merge->add_option("--out", merge_out, "output folder (created) for sweep.json and sweep.csv")
+      ->required()
+      ->check(not_empty);
   merge->footer(
       "The shards must be one sweep's: the same meta apart from meta.shard, every shard 1..N once, every point index "
       "once (otherwise exit 2, nothing written). The output equals the unsharded sweep's but for the points' wall_s.");
@@ -247,7 +264,8 @@ int main(int argc, char** argv) {
                "tolerances from its uncertainties (exit 0: all agree, 1: some differ)");
   pdem::damper::CheckOptions check_options;
   check->add_option("REF", check_options.reference, "a pdem result: run.json or sweep.json")->required();
-  check->add_option("--points", check_options.points, "the points to rerun, by index (default: all)");
+  check->add_option("--points", check_options.points, "the points to rerun, by index, each once (default: all)")
+      ->check(whole_number);
   check->add_option("--threads", check_options.threads, "points in parallel (0: all cores)")->check(CLI::Range(0, 4096));
   check->add_flag("--json", check_options.json, "print the comparison as one JSON document");
 
@@ -260,7 +278,8 @@ int main(int argc, char** argv) {
   int bench_repetitions = 5;
   bench->add_option("SCENE", bench_options.scene_path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
   bench->add_option("--set", bench_options.overrides, "override a scene key, section.key=value");
-  bench->add_option("--out", bench_options.out, "output folder (created) for bench.json; nothing is written on error");
+  bench->add_option("--out", bench_options.out, "output folder (created) for bench.json; nothing is written on error")
+      ->check(not_empty);
   bench->add_option("--f", bench_frequency, "drive frequency, Hz (default: the scene's drive.frequency)")
       ->check(finite_in(0.0, 10000.0, true));
   bench->add_option("--steps", bench_steps,
@@ -270,14 +289,21 @@ int main(int argc, char** argv) {
 
   auto* demo = app.add_subcommand("demo", "The README's main job: the paper's optimum damper around resonance");
   std::string demo_out;
-  demo->add_option("--out", demo_out, "output folder (default: pdem-demo-DATE-TIME)");
+  demo->add_option("--out", demo_out, "output folder (default: pdem-demo-DATE-TIME)")->check(not_empty);
   demo->add_option("--threads", threads, "threads (0: all cores)")->check(CLI::Range(0, 4096));
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : exit_bad_input;
+    if (code != 0) return exit_bad_input;
+    // --help or --version: their text is the result, and one that cannot be written is a failure.
+    std::cout.flush();
+    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      std::cerr << "pdem: error: cannot write to standard output\n";
+      return exit_run_failed;
+    }
+    return 0;
   }
 
   int code = 0;
@@ -298,6 +324,8 @@ int main(int argc, char** argv) {
       code = pdem::damper::run_command(run_options, run_frequency, run_state);
     } else if (sweep->parsed()) {
       if (!std::isnan(sweep_clearance)) sweep_request.search.clearance = sweep_clearance;
+      if (sweep->count("--df") > 0 && !sweep_request.resonance)
+        throw pdem::damper::SceneError("--df belongs to a resonance sweep: add --resonance");
       code = pdem::damper::sweep_command(sweep_options, sweep_request);
     } else if (merge->parsed()) {
       code = pdem::damper::merge_command(merge_folders, merge_out);

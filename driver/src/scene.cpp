@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "scene.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -119,6 +121,21 @@ const std::vector<KeyDefinition>& definitions() {
 // what was wrong, not megabytes of it.
 std::string excerpt(const std::string& text) { return text.size() <= 64 ? text : text.substr(0, 61) + "..."; }
 
+// Control characters shown as \xNN, so that a message stays on one line.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (static_cast<unsigned char>(c) >= 0x20) {
+      out += c;
+      continue;
+    }
+    char escaped[8];
+    std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned char>(c));
+    out += escaped;
+  }
+  return out;
+}
+
 const KeyDefinition& find_key(const std::string& name) {
   for (const auto& k : definitions())
     if (k.name == name) return k;
@@ -126,6 +143,19 @@ const KeyDefinition& find_key(const std::string& name) {
   s << "unknown scene key '" << excerpt(name) << "'; known keys:";
   for (const auto& k : definitions()) s << ' ' << k.name;
   throw SceneError(s.str());
+}
+
+// The shortest text that reads back as v.
+std::string shortest(double v) {
+  char buffer[32];
+  return {buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr};
+}
+
+// As shortest, but always reads as a float: 250.0, not 250.
+std::string shortest_float(double v) {
+  std::string text = shortest(v);
+  if (std::isfinite(v) && text.find_first_of(".e") == std::string::npos) text += ".0";
+  return text;
 }
 
 [[noreturn]] void wrong_value(const KeyDefinition& key, const std::string& got) {
@@ -163,6 +193,11 @@ void apply_node(Scene& scene, const KeyDefinition& key, const toml::node& node) 
       key.set_number(scene, *node.value<double>());
       return;
     case ValueType::integer:
+      // 250.0 is a TOML float: say so, since describe() prints it as 250.
+      if (node.is_floating_point())
+        throw SceneError("scene key " + key.name + " must be " + key.range() +
+                         ", written without a decimal point or exponent (got the floating-point number " +
+                         shortest_float(*node.value<double>()) + ")");
       if (!node.is_integer()) wrong_value(key, text);
       check_number(key, static_cast<double>(*node.value<std::int64_t>()), text);
       key.set_number(scene, static_cast<double>(*node.value<std::int64_t>()));
@@ -189,11 +224,6 @@ bool shares_total_mass(const Scene& s) { return s.grains.total_mass > 0.0 && s.g
 
 double sphere_volume(double diameter) { return std::numbers::pi / 6.0 * diameter * diameter * diameter; }
 
-// The shortest text that reads back as v.
-std::string shortest(double v) {
-  char buffer[32];
-  return {buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr};
-}
 
 // Mutually exclusive keys and derived constraints, checked once all keys are read.
 void check_consistency(const Scene& s, bool mass_set, bool density_set, bool kn_set, bool young_set) {
@@ -313,6 +343,13 @@ void apply_override(Scene& scene, const std::string& assignment) {
   const std::string name = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
   const KeyDefinition& definition = find_key(name);
+  // The value is read as TOML: a newline would start another key, and a '#' outside a string a comment that
+  // swallows the rest; either would run with something other than what was typed.
+  const bool control = std::any_of(value.begin(), value.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+  const bool quoted = !value.empty() && (value.front() == '"' || value.front() == '\'');
+  if (control || (!quoted && value.find('#') != std::string::npos))
+    throw SceneError("scene key " + name + ": the value must be one TOML value, without a line break, control character "
+                     "or '#' comment (got '" + printable(excerpt(value)) + "')");
   toml::table parsed;
   try {
     parsed = toml::parse("value = " + value);

@@ -36,7 +36,9 @@ std::vector<double> parse_list(const std::string& text, const std::string& what)
     std::vector<double> parts;
     std::stringstream s(text);
     for (std::string item; std::getline(s, item, ':');) parts.push_back(number(item));
-    if (parts.size() != 3 || !(parts[2] > 0) || parts[1] < parts[0])
+    if (parts.size() != 3)
+      throw SceneError(what + " range is a:b:step, three numbers (got '" + text.substr(0, 64) + "')");
+    if (!(parts[2] > 0) || parts[1] < parts[0])
       throw SceneError(what + " range a:b:step needs a <= b and step > 0 (got '" + text.substr(0, 64) + "')");
     // Counted in floating point first: a tiny step gives more values than a long holds.
     const double steps = std::floor((parts[1] - parts[0]) / parts[2] * (1 + 1e-12));
@@ -55,6 +57,8 @@ GridAxis parse_grid(const std::string& text, const std::string& option) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     throw SceneError(option + " expects section.key=v1,v2,... (got '" + text.substr(0, 64) + "')");
+  if (text.back() == ',')
+    throw SceneError(option + " " + text.substr(0, eq) + ": a value is empty (got '" + text.substr(0, 64) + "')");
   GridAxis axis{text.substr(0, eq), {}};
   std::stringstream s(text.substr(eq + 1));
   for (std::string item; std::getline(s, item, ',');) axis.values.push_back(item);

@@ -39,7 +39,10 @@ void require_in_range(std::string_view name, double value, double low, double hi
   if (ok) return;
   std::ostringstream s;
   s.precision(10);
-  s << name << " must be finite and in " << format_range(low, high, low_open, high_open) << " (got " << value << ")";
+  if (std::isinf(low) && std::isinf(high))
+    s << name << " must be a finite number (got " << value << ")";
+  else
+    s << name << " must be finite and in " << format_range(low, high, low_open, high_open) << " (got " << value << ")";
   throw Error(ErrorKind::invalid_argument, s.str());
 }
 
