@@ -204,6 +204,26 @@ checks=$((checks + 1))
 expect 2 "point 0 is named more than once" check merged_12/sweep.json --points 0 0
 python3 -c 'import json; j = json.load(open("merged_12/sweep.json")); j["points"] += j["points"][:1]; json.dump(j, open("repeated.json", "w"))'
 expect 2 "holds point 0 more than once" check repeated.json
+# A FIFO as --write-state became a regular file; a state over one of --out's files replaced the result;
+# a rewritten output lost its permissions; a failed state write left new results beside the old state.
+mkfifo state_fifo
+expect 2 "not a regular file" run "$empty" $q --write-state state_fifo
+checks=$((checks + 1))
+[ -p state_fifo ] || fail "--write-state replaced a FIFO by a regular file"
+expect 2 "is one of the run's outputs" run "$empty" $q --out state_out --write-state state_out/run.csv
+expect 2 "is one of the run's outputs" run "$empty" $q --out state_out --write-state ./state_out/../state_out/cycles.csv
+"$pdem" run "$empty" $q --out kept_mode >/dev/null 2>&1
+chmod 600 kept_mode/run.json
+"$pdem" run "$empty" $q --out kept_mode >/dev/null 2>&1
+checks=$((checks + 1))
+[ "$(stat -c %a kept_mode/run.json)" = 600 ] || fail "a rewritten run.json lost its mode 600"
+"$pdem" run "$optimum" $q --set grains.count=100 --out state_first >/dev/null 2>&1
+before=$(md5sum <state_first/run.json)
+checks=$((checks + 1))
+(ulimit -f 4; "$pdem" run "$optimum" $q --set grains.count=100 --set grains.seed=2 --out state_first \
+  --write-state state_first/grains.xyz >/dev/null 2>&1) && fail "a state write past the file-size limit exited 0"
+checks=$((checks + 1))
+[ "$(md5sum <state_first/run.json)" = "$before" ] || fail "a failed state write left a new run.json"
 # --help and --version whose text cannot be written are failures, not successes.
 checks=$((checks + 1))
 "$pdem" --version >/dev/full 2>/dev/null && fail "--version into a full device exited 0"

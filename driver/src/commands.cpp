@@ -265,6 +265,12 @@ int run_command(const CommonOptions& o, double frequency, const StateFiles& stat
   OutputFolder end_folder(state.end.empty() ? std::string() : end_path.parent_path().empty() ? std::string(".")
                                                                                               : end_path.parent_path().string(),
                           {end_path.filename().string()}, "--write-state");
+  std::error_code same_error;
+  if (!out.empty() && !state.end.empty() &&
+      std::filesystem::equivalent(out.path(), end_folder.path(), same_error) &&
+      std::find(files.begin(), files.end(), end_path.filename().string()) != files.end())
+    throw SceneError("--write-state " + state.end + " is one of the run's outputs in --out " + o.out +
+                     ": write the state elsewhere");
   std::optional<GrainsState> start;
   if (!state.start.empty()) start = read_extended_xyz(state.start);
   const double f = std::isfinite(frequency) ? frequency : scene.drive.frequency;
@@ -285,10 +291,16 @@ int run_command(const CommonOptions& o, double frequency, const StateFiles& stat
   nlohmann::json document = points_document(o, scene, points);
   // A run from a state file is not the scene's own: pdem check refuses it.
   if (!state.start.empty()) document["meta"]["state"] = state.start;
-  out.write({{"run.csv", points_csv(points)},
-             {"run.json", document.dump(2) + "\n"},
-             {"cycles.csv", cycles_csv(r)}});
+  // The state first (docs/output.md): where it cannot be written, nothing is.
   end_folder.write({{end_path.filename().string(), extended_xyz(end)}});
+  try {
+    out.write({{"run.csv", points_csv(points)},
+               {"run.json", document.dump(2) + "\n"},
+               {"cycles.csv", cycles_csv(r)}});
+  } catch (const std::runtime_error& e) {
+    if (state.end.empty()) throw;
+    throw std::runtime_error(std::string(e.what()) + " in " + o.out + " (the state " + state.end + " was written)");
+  }
   if (o.json) std::cout << document.dump(2) << "\n";
   else print_points(points);
   return 0;

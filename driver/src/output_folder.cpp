@@ -62,8 +62,14 @@ OutputFolder::OutputFolder(std::string path, const std::vector<std::string>& nam
     refuse("exists and is not a folder");
   created_ = std::filesystem::create_directories(folder, error);
   if (error) refuse("cannot create the folder: " + error.message());
-  for (const std::string& name : names)
+  for (const std::string& name : names) {
     if (std::filesystem::is_directory(folder + "/" + name, error)) refuse(name + " there is a folder, not a file");
+    // A FIFO, device or socket would be replaced by a regular file (a planted link is replaced, never followed).
+    const auto status = std::filesystem::symlink_status(folder + "/" + name, error);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status) &&
+        !std::filesystem::is_symlink(status))
+      refuse(name + " there is not a regular file (a FIFO, device or socket): pdem would replace it");
+  }
   std::string probe;
   const int fd = create_temporary(folder, "probe", probe);
   if (fd < 0) refuse(std::string("cannot create files in it: ") + std::strerror(errno));
@@ -95,6 +101,12 @@ void OutputFolder::write(const std::vector<OutputFile>& files) {
     if (::close(fd) != 0 || !written)
       fail("cannot write " + folder + "/" + file.name + ": " + std::strerror(written ? errno : write_errno) +
            "; nothing was written");
+  }
+  // A file rewritten keeps its permissions (a result made private stays private).
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    struct stat old {};
+    if (::lstat((folder + "/" + files[k].name).c_str(), &old) == 0 && S_ISREG(old.st_mode))
+      ::chmod(temporaries[k].c_str(), old.st_mode & 07777);
   }
   for (std::size_t k = 0; k < files.size(); ++k)
     if (std::rename(temporaries[k].c_str(), (folder + "/" + files[k].name).c_str()) != 0) {
