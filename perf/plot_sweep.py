@@ -25,7 +25,8 @@ def sdof_ratio(mass, spring, dashpot, f):
 
 
 def case_label(keys):
-    return ", ".join(f"{k.split('.')[1]} = {v}" for k, v in keys) if keys else "DEM"
+    """The case's keys, or "the scene" for a sweep without --grid or --zip."""
+    return ", ".join(f"{k.split('.')[1]} = {v}" for k, v in keys) if keys else "the scene"
 
 
 def model_curve(pdem, meta, keys, points, f_min, f_max):
@@ -83,7 +84,7 @@ def main(path, prefix, pdem=None):
     for n, (keys, group) in enumerate(cases.items()):
         colour = palette[n % len(palette)]
         ax.errorbar([p["f"] for p in group], [p["z_amp"] for p in group], yerr=[p["z_amp_std"] for p in group],
-                    fmt="o", color=colour, ms=4, capsize=2, label=f"DEM, {case_label(keys)}")
+                    fmt="o", color=colour, ms=4, capsize=2, label=f"DEM, {case_label(keys)}" if keys else "DEM")
         model = models.get(keys)
         if model:
             ax.plot([q["f"] for q in model["points"]], [q["z_amp"] for q in model["points"]], "-", color=colour, lw=1,

@@ -111,6 +111,13 @@ py::dict columns_of(const nlohmann::json& points) {
   return columns;
 }
 
+// As the CLI's --threads: 0 (all cores) to 4096; more, or a negative count, would reach OpenMP unchecked.
+void check_threads(int threads) {
+  if (threads < 0 || threads > 4096)
+    throw py::value_error("threads must be an integer in [0, 4096], 0 for all cores (got " + std::to_string(threads) +
+                          ")");
+}
+
 Scene scene_of(const std::optional<std::string>& path, const std::vector<std::string>& overrides) {
   Scene scene = path ? pdem::damper::load_scene(*path) : Scene{};
   for (const std::string& assignment : overrides) pdem::damper::apply_override(scene, assignment);
@@ -460,6 +467,7 @@ PYBIND11_MODULE(pdem, m) {
       [](const std::optional<std::string>& scene_path, const std::vector<double>& frequencies,
          const std::vector<std::string>& grid, const std::vector<std::string>& zip,
          const std::vector<std::string>& overrides, int threads, bool continued) {
+        check_threads(threads);
         const Scene scene = scene_of(scene_path, overrides);
         std::vector<pdem::damper::GridAxis> grid_axes, zip_axes;
         for (const auto& g : grid) grid_axes.push_back(pdem::damper::parse_grid(g, "grid"));
@@ -496,6 +504,7 @@ PYBIND11_MODULE(pdem, m) {
       [](const std::optional<std::string>& scene_path, const std::vector<std::string>& overrides,
          const std::string& model, std::optional<std::pair<double, double>> range, double tolerance, int grid_points,
          std::optional<double> clearance, int threads) {
+        check_threads(threads);
         const Scene scene = scene_of(scene_path, overrides);
         pdem::damper::ResonanceOptions options;
         if (model == "dem") options.model = pdem::damper::ResponseModel::dem;

@@ -224,6 +224,13 @@ checks=$((checks + 1))
   --write-state state_first/grains.xyz >/dev/null 2>&1) && fail "a state write past the file-size limit exited 0"
 checks=$((checks + 1))
 [ "$(md5sum <state_first/run.json)" = "$before" ] || fail "a failed state write left a new run.json"
+# OMP_NUM_THREADS=100000 crashed the commands whose points run in parallel (exit 139): the team is capped
+# by the processors.
+export OMP_NUM_THREADS=100000
+expect 0 "" model zero-restitution --f 10,12
+expect 0 "" resonance "$empty" --model zero-restitution --grid-points 5 --df 0.5
+expect 0 "" check merged_12/sweep.json
+unset OMP_NUM_THREADS
 # --help and --version whose text cannot be written are failures, not successes.
 checks=$((checks + 1))
 "$pdem" --version >/dev/full 2>/dev/null && fail "--version into a full device exited 0"

@@ -155,6 +155,12 @@ class DriverFunctions(unittest.TestCase):
             pdem.model("sdf", [15.0])
         with self.assertRaises(ValueError):
             pdem.run(scene=self.empty, overrides=["drive.amplitude=-1"])
+        # threads=100000 reached OpenMP unchecked and crashed the interpreter.
+        for threads in (100000, -1):
+            with self.assertRaisesRegex(ValueError, r"threads must be an integer in \[0, 4096\]"):
+                pdem.sweep(scene=self.empty, frequencies=[15.0], threads=threads)
+            with self.assertRaisesRegex(ValueError, r"threads must be an integer in \[0, 4096\]"):
+                pdem.resonance(scene=self.empty, threads=threads)
 
 
 if __name__ == "__main__":

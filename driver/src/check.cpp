@@ -182,7 +182,7 @@ int check_command(const CheckOptions& options) {
   std::fprintf(stderr, "pdem check: rerunning %zu point%s of %s\n", chosen.size(), chosen.size() == 1 ? "" : "s",
                options.reference.c_str());
   std::vector<PointResult> reruns(chosen.size());
-  if (options.threads > 0) omp_set_num_threads(options.threads);
+  omp_set_num_threads(worker_threads(options.threads));
   parallel_for(chosen.size(), [&](std::size_t k) { reruns[k] = run_point(scenes[k], chosen[k]->result.f); });
 
   std::vector<FieldCheck> checks;

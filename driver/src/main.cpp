@@ -88,8 +88,10 @@ nlohmann::json collision_json(const pdem::damper::CollisionResult& r) {
 }
 
 void print_collision(const pdem::damper::CollisionSetup& s, const pdem::damper::CollisionResult& r) {
-  std::printf("%s collision, v_n = %g m/s, v_t = %g m/s, w1 = %g rad/s%s\n", s.wall ? "sphere-wall" : "sphere-sphere",
-              s.normal_speed, s.tangential_speed, s.spin_1, s.wall ? "" : (", w2 = " + std::to_string(s.spin_2) + " rad/s").c_str());
+  std::printf("%s collision, v_n = %g m/s, v_t = %g m/s, w1 = %g rad/s", s.wall ? "sphere-wall" : "sphere-sphere",
+              s.normal_speed, s.tangential_speed, s.spin_1);
+  if (!s.wall) std::printf(", w2 = %g rad/s", s.spin_2);  // %g as w1: not std::to_string's 0.000000
+  std::printf("\n");
   std::printf("  normal restitution e_n      %.8f\n", r.e_n);
   if (std::isfinite(r.e_t))
     std::printf("  tangential restitution e_t  %.8f   (contact point v_t: %.6g -> %.6g m/s)\n", r.e_t, r.vt_in, r.vt_out);

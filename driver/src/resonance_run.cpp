@@ -39,7 +39,7 @@ void check_resonance_options(const ResonanceOptions& o) {
 SceneResonance scene_resonance(const Scene& scene, const ResonanceOptions& o, const ResonanceProgress& progress) {
   check_resonance_options(o);
   const ResonanceSettings settings = settings_for(scene, o);
-  if (o.threads > 0) omp_set_num_threads(o.threads);
+  omp_set_num_threads(worker_threads(o.threads));
   SceneResonance r;
   auto report = [&](const ResonanceSample& s) {
     if (progress) progress(s);

@@ -13,6 +13,7 @@
 
 #include "damper.hpp"
 #include "measurement.hpp"
+#include "parallel_for.hpp"
 #include "pdem/error.hpp"
 #include "wall_clock.hpp"
 
@@ -189,7 +190,7 @@ std::vector<SweepPoint> run_sweep(const std::vector<SweepCase>& cases, const std
       if (needed.empty() || needed.back() != k / frequencies.size()) needed.push_back(k / frequencies.size());
     }
 
-  if (threads > 0) omp_set_num_threads(threads);
+  omp_set_num_threads(worker_threads(threads));
   std::vector<Damper> settled;
   settled.reserve(needed.size());
   for (const std::size_t c : needed) settled.emplace_back(cases[c].scene);
