@@ -224,6 +224,28 @@ checks=$((checks + 1))
   --write-state state_first/grains.xyz >/dev/null 2>&1) && fail "a state write past the file-size limit exited 0"
 checks=$((checks + 1))
 [ "$(md5sum <state_first/run.json)" = "$before" ] || fail "a failed state write left a new run.json"
+# pdem check accepted references it cannot compare with: another schema, impossible indices, a missing
+# scene section (rerun at the defaults), and a ledger residual of 1e300 that let any residual pass.
+python3 - merged_12/sweep.json <<'PY'
+import json, sys
+good = json.load(open(sys.argv[1]))
+def variant(name, change):
+    j = json.loads(json.dumps(good))
+    change(j)
+    json.dump(j, open(name, "w"))
+variant("schema_999.json", lambda j: j["meta"].update(schema_version=999))
+variant("schema_text.json", lambda j: j["meta"].update(schema_version="one"))
+variant("index_negative.json", lambda j: j["points"][0].update(index=-1))
+variant("index_fraction.json", lambda j: j["points"][0].update(index=1.5))
+variant("no_grains.json", lambda j: j["meta"]["scene_resolved"].pop("grains"))
+variant("ledger_1e300.json", lambda j: j["points"][0].update(ledger_residual_ratio=1e300))
+PY
+expect 2 "schema_version must be 2" check schema_999.json
+expect 2 "schema_version must be 2" check schema_text.json
+expect 2 "index must be a whole number" check index_negative.json
+expect 2 "index must be a whole number" check index_fraction.json
+expect 2 "no \[grains\] section" check no_grains.json
+expect 1 "" check ledger_1e300.json
 # OMP_NUM_THREADS=100000 crashed the commands whose points run in parallel (exit 139): the team is capped
 # by the processors.
 export OMP_NUM_THREADS=100000

@@ -40,6 +40,14 @@ nlohmann::json read_reference(const std::string& path) {
   nlohmann::json document = nlohmann::json::parse(in, nullptr, false);
   if (document.is_discarded() || !document.is_object() || !document.contains("meta") || !document.contains("points"))
     throw SceneError("pdem check: " + path + " is not a pdem run or sweep result (JSON with meta and points)");
+  // Fields change meaning between schema versions: a reference of another one is compared with nothing.
+  const nlohmann::json& version = document.at("meta").contains("schema_version")
+                                      ? document.at("meta").at("schema_version")
+                                      : nlohmann::json();
+  if (!version.is_number_integer() || version.get<std::int64_t>() != output_schema_version)
+    throw SceneError("pdem check: " + path + ": meta.schema_version must be " +
+                     std::to_string(output_schema_version) + ", this pdem's outputs' (got " +
+                     version.dump().substr(0, 64) + ")");
   return document;
 }
 
@@ -73,7 +81,10 @@ Scene scene_of_result(const nlohmann::json& meta) {
   const nlohmann::json& resolved = meta.at("scene_resolved");
   Scene scene;
   for (const char* section : section_order) {
-    if (!resolved.contains(section)) continue;
+    // A missing section would be rerun at the defaults (250 grains for a result of 20) and reported as a failure.
+    if (!resolved.contains(section) || !resolved.at(section).is_object())
+      throw SceneError(std::string("pdem check: the result's meta.scene_resolved has no [") + section +
+                       "] section: not a complete pdem result");
     // An override of grains.mass (contact.kn) clears grains.density
     // (contact.young): the first of each pair goes first.
     std::vector<std::pair<std::string, nlohmann::json>> keys;
@@ -122,11 +133,12 @@ std::vector<FieldCheck> compare_points(std::size_t index, const PointResult& ref
   energy("E_dashpot", &PointResult::E_dashpot, &PointResult::E_dashpot_sem);
   energy("W_base", &PointResult::W_base, &PointResult::W_base_sem);
   energy("W_grains", &PointResult::W_grains, &PointResult::W_grains_sem);
-  // The ledger must close as well as it did: a residual that grows is a regression.
-  const double closure = std::max(2.0 * std::abs(reference.ledger_residual_ratio), 1e-9);
-  checks.push_back({index, "|ledger_residual_ratio|", std::abs(reference.ledger_residual_ratio),
-                    std::abs(rerun.ledger_residual_ratio), closure,
-                    std::abs(rerun.ledger_residual_ratio) <= closure});
+  // The ledger must close as well as it did, and as the reference says it did: the two residuals within a
+  // factor of 2 of each other (below 1e-9 of the base's work, both count as closed). One-sided, a
+  // reference claiming 1e300 would let any residual pass.
+  const double a = std::abs(reference.ledger_residual_ratio), b = std::abs(rerun.ledger_residual_ratio);
+  const double closure = std::max(2.0 * std::min(a, b), 1e-9);
+  checks.push_back({index, "|ledger_residual_ratio|", a, b, closure, std::isfinite(a) && std::max(a, b) <= closure});
   add("f", reference.f, rerun.f, 0.0);
   add("dt", reference.dt, rerun.dt, 1e-12 * reference.dt);
   add("converged", reference.converged, rerun.converged, 0.0);
@@ -142,7 +154,13 @@ int check_command(const CheckOptions& options) {
   // Whatever of the reference is missing or mistyped is bad input (exit 2).
   try {
     const Scene base = scene_of_result(meta);
-    for (const auto& j : document.at("points")) references.push_back(point_from_json(j));
+    for (const auto& j : document.at("points")) {
+      try {
+        references.push_back(point_from_json(j));
+      } catch (const SceneError& e) {
+        throw SceneError("pdem check: " + options.reference + ": " + e.what());
+      }
+    }
     // A reference is one run's points, each once; repeated ones would only be rerun again.
     std::vector<std::size_t> indices;
     for (const SweepPoint& p : references) indices.push_back(p.index);

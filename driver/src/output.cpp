@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "csv_header.hpp"
+#include "scene.hpp"
 
 namespace pdem::damper {
 namespace {
@@ -138,6 +139,9 @@ nlohmann::json grains_json(const Scene& scene) {
 
 SweepPoint point_from_json(const nlohmann::json& j) {
   SweepPoint point;
+  // get<std::size_t>() would read -1 as 2^64 - 1 and 1.5 as 1.
+  if (!j.at("index").is_number_unsigned())
+    throw SceneError("a point's index must be a whole number from 0 (got " + j.at("index").dump().substr(0, 64) + ")");
   point.index = j.at("index").get<std::size_t>();
   // A failed point holds only its frequency. (Results written before the
   // field existed have no "error": measured points.)
