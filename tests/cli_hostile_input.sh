@@ -246,6 +246,17 @@ expect 2 "index must be a whole number" check index_negative.json
 expect 2 "index must be a whole number" check index_fraction.json
 expect 2 "no \[grains\] section" check no_grains.json
 expect 1 "" check ledger_1e300.json
+# A state file's pdem_floor was read by std::stod: trailing text and hexadecimal passed; a key ending in
+# pdem_floor= before the real one hid it.
+"$pdem" run "$optimum" $q --set grains.count=20 --write-state state_ok.xyz >/dev/null 2>&1
+sed '2s/pdem_floor=[^ ]*/pdem_floor=-0.00108abc/' state_ok.xyz >state_trailing.xyz
+sed '2s/pdem_floor=[^ ]*/pdem_floor=0x1/' state_ok.xyz >state_hex.xyz
+sed '2s/ pdem_floor=/ xpdem_floor=1 pdem_floor=/' state_ok.xyz >state_prefixed_key.xyz
+expect 2 "state_trailing.xyz, line 2: pdem_floor must be a finite decimal number" run "$optimum" $q \
+  --set grains.count=20 --state state_trailing.xyz
+expect 2 "state_hex.xyz, line 2: pdem_floor must be a finite decimal number" run "$optimum" $q \
+  --set grains.count=20 --state state_hex.xyz
+expect 0 "" run "$optimum" $q --set grains.count=20 --state state_prefixed_key.xyz
 # OMP_NUM_THREADS=100000 crashed the commands whose points run in parallel (exit 139): the team is capped
 # by the processors.
 export OMP_NUM_THREADS=100000

@@ -2,6 +2,7 @@
 #include "state_file.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,8 +25,10 @@ std::string number(double v) {
 
 // The value of key=VALUE or key="VALUE" in an extended XYZ comment line.
 bool comment_value(const std::string& line, const std::string& key, std::string& value) {
-  const std::size_t at = line.find(key + "=");
-  if (at == std::string::npos || (at > 0 && line[at - 1] != ' ')) return false;
+  // The key at the line's start or after a space: xpdem_floor= is another key, and pdem_floor= may follow it.
+  std::size_t at = line.find(key + "=");
+  while (at != std::string::npos && at > 0 && line[at - 1] != ' ') at = line.find(key + "=", at + 1);
+  if (at == std::string::npos) return false;
   std::size_t begin = at + key.size() + 1, end;
   if (begin < line.size() && line[begin] == '"') {
     end = line.find('"', ++begin);
@@ -36,6 +39,14 @@ bool comment_value(const std::string& line, const std::string& key, std::string&
   }
   value = line.substr(begin, end - begin);
   return true;
+}
+
+// A decimal number that is the whole of `text` and finite: std::stod took
+// "-0.00108abc" as -0.00108 and "0x1" as 1.
+bool finite_number(const std::string& text, double& v) {
+  const char* end = text.data() + text.size();
+  const auto [stop, error] = std::from_chars(text.data(), end, v);
+  return !text.empty() && error == std::errc{} && stop == end && std::isfinite(v);
 }
 
 }  // namespace
@@ -78,12 +89,9 @@ GrainsState read_extended_xyz(const std::string& path) {
     refuse(2, std::string("must name Properties=") + properties + " (pdem's state files)");
   GrainsState s;
   if (!comment_value(line, "pdem_floor", value)) refuse(2, "has no pdem_floor=");
-  try {
-    s.floor = std::stod(value);
-    if (comment_value(line, "Time", value)) s.time = std::stod(value);
-  } catch (const std::exception&) {
-    refuse(2, "pdem_floor or Time is not a number");
-  }
+  if (!finite_number(value, s.floor)) refuse(2, "pdem_floor must be a finite decimal number (got '" + value.substr(0, 64) + "')");
+  if (comment_value(line, "Time", value) && !finite_number(value, s.time))
+    refuse(2, "Time must be a finite decimal number (got '" + value.substr(0, 64) + "')");
   // Room for what the file can hold (a grain's line is at least 24 bytes), not what its first line claims.
   s.grains.reserve(std::min<std::uintmax_t>(count, std::filesystem::file_size(path, error) / 24));
   for (std::size_t k = 0; k < count; ++k) {
