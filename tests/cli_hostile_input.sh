@@ -257,6 +257,8 @@ expect 2 "state_trailing.xyz, line 2: pdem_floor must be a finite decimal number
 expect 2 "state_hex.xyz, line 2: pdem_floor must be a finite decimal number" run "$optimum" $q \
   --set grains.count=20 --state state_hex.xyz
 expect 0 "" run "$optimum" $q --set grains.count=20 --state state_prefixed_key.xyz
+# bench read run.max_wall_time only between repetitions: one of 1e9 steps ran for hours.
+expect 1 "run.max_wall_time = 2 s" bench "$empty" --steps 1000000000 --repetitions 1 --set run.max_wall_time=2
 # OMP_NUM_THREADS=100000 crashed the commands whose points run in parallel (exit 139): the team is capped
 # by the processors.
 export OMP_NUM_THREADS=100000

@@ -79,7 +79,15 @@ SceneBench bench_scene(const Scene& scene, double frequency, std::int64_t steps,
       << ": lower --steps or --repetitions";
     throw SceneError(s.str());
   }
-  for (std::int64_t k = 0; k < b.warmup_steps; ++k) damper.step();
+  // run.max_wall_time holds within a repetition too (--steps 1e9 runs for hours): the clock is read every
+  // 4096 steps, some 10 ms of steps, a cost of one part in 1e5.
+  auto run_steps = [&](std::int64_t count) {
+    for (std::int64_t k = 0; k < count; ++k) {
+      damper.step();
+      if ((k & 4095) == 4095) check_wall_time(scene.run.max_wall_time);
+    }
+  };
+  run_steps(b.warmup_steps);
   System& grains = damper.grains();
   const InstructionSet set = grains.instruction_set();
   b.instruction_set = instruction_set_name(set);
@@ -92,7 +100,7 @@ SceneBench bench_scene(const Scene& scene, double frequency, std::int64_t steps,
     const double build_s = grains.neighbor_list_build_seconds();
     const double cpu = cpu_seconds();
     const auto start = std::chrono::steady_clock::now();
-    for (std::int64_t k = 0; k < steps; ++k) damper.step();
+    run_steps(steps);
     rep.wall_s = seconds_since(start);
     rep.cpu_s = cpu_seconds() - cpu;
     rep.list_builds = static_cast<std::int64_t>(grains.neighbor_list_builds() - builds);
