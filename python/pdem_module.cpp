@@ -18,6 +18,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -139,6 +140,26 @@ py::dict with_columns(const nlohmann::json& document, const char* points_key = "
   return d;
 }
 
+// A setting's value as T, or a TypeError that names the setting and the type it got: pybind11's own
+// cast_error reaches Python as a bare RuntimeError ("Unable to cast ..."). A flag must be a bool (ledger=2
+// is refused, as by the C interface), a number anything float() takes but a string.
+template <class T>
+T setting(const py::handle& value, const std::string& name, const char* expected) {
+  const auto got = [&] { return py::str(py::type::of(value).attr("__name__")).cast<std::string>(); };
+  if constexpr (std::is_same_v<T, bool>) {
+    const bool numpy_bool = py::hasattr(value, "dtype") && py::str(value.attr("dtype").attr("kind")).cast<std::string>() == "b";
+    if (!py::isinstance<py::bool_>(value) && !numpy_bool)
+      throw py::type_error(name + " must be " + expected + " (got " + got() + ")");
+  }
+  if (py::isinstance<py::str>(value) && !std::is_same_v<T, std::string>)
+    throw py::type_error(name + " must be " + expected + " (got str)");
+  try {
+    return value.cast<T>();
+  } catch (const py::cast_error&) {
+    throw py::type_error(name + " must be " + expected + " (got " + got() + ")");
+  }
+}
+
 pdem::SystemConfig system_config(const py::object& walls, const py::object& periodic, const py::dict& contact,
                                  const py::kwargs& settings) {
   pdem::SystemConfig c;
@@ -151,10 +172,10 @@ pdem::SystemConfig system_config(const py::object& walls, const py::object& peri
         throw py::value_error("a wall needs its normal and a point of its plane (and may have velocity and name)");
       for (const auto& item : d) {
         const std::string key = item.first.cast<std::string>();
-        if (key == "normal") plane.normal = vec3(item.second.cast<std::vector<double>>(), "a wall's normal");
-        else if (key == "point") plane.point = vec3(item.second.cast<std::vector<double>>(), "a wall's point");
-        else if (key == "velocity") plane.velocity = vec3(item.second.cast<std::vector<double>>(), "a wall's velocity");
-        else if (key == "name") plane.name = item.second.cast<std::string>();
+        if (key == "normal") plane.normal = vec3(setting<std::vector<double>>(item.second, "a wall's normal", "3 numbers"), "a wall's normal");
+        else if (key == "point") plane.point = vec3(setting<std::vector<double>>(item.second, "a wall's point", "3 numbers"), "a wall's point");
+        else if (key == "velocity") plane.velocity = vec3(setting<std::vector<double>>(item.second, "a wall's velocity", "3 numbers"), "a wall's velocity");
+        else if (key == "name") plane.name = setting<std::string>(item.second, "a wall's name", "a string");
         else throw py::value_error("a wall's keys are normal, point, velocity and name (got '" + key + "')");
       }
       c.walls.push_back(plane);
@@ -165,20 +186,20 @@ pdem::SystemConfig system_config(const py::object& walls, const py::object& peri
       const std::string axis = item.first.cast<std::string>();
       const int k = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
       if (k < 0) throw py::value_error("periodic's keys are 'x', 'y' and 'z' (got '" + axis + "')");
-      const auto range = item.second.cast<std::pair<double, double>>();
+      const auto range = setting<std::pair<double, double>>(item.second, "periodic['" + axis + "']", "a pair (lo, hi) of numbers");
       c.periodic[k] = {range.first, range.second};
     }
   }
   for (const auto& item : contact) {
     const std::string key = item.first.cast<std::string>();
-    if (key == "kn") c.contact.kn = item.second.cast<double>();
-    else if (key == "gamma_n") c.contact.gamma_n = item.second.cast<double>();
-    else if (key == "gamma_t") c.contact.gamma_t = item.second.cast<double>();
-    else if (key == "mu") c.contact.mu = item.second.cast<double>();
-    else if (key == "clamp") c.contact.clamp = item.second.cast<bool>();
-    else if (key == "onset_correction") c.contact.onset_correction = item.second.cast<bool>();
+    if (key == "kn") c.contact.kn = setting<double>(item.second, "contact kn", "a number");
+    else if (key == "gamma_n") c.contact.gamma_n = setting<double>(item.second, "contact gamma_n", "a number");
+    else if (key == "gamma_t") c.contact.gamma_t = setting<double>(item.second, "contact gamma_t", "a number");
+    else if (key == "mu") c.contact.mu = setting<double>(item.second, "contact mu", "a number");
+    else if (key == "clamp") c.contact.clamp = setting<bool>(item.second, "contact clamp", "True or False");
+    else if (key == "onset_correction") c.contact.onset_correction = setting<bool>(item.second, "contact onset_correction", "True or False");
     else if (key == "torque_arm") {
-      const std::string arm = item.second.cast<std::string>();
+      const std::string arm = setting<std::string>(item.second, "contact torque_arm", "a string");
       if (arm == "radius") c.contact.torque_arm = pdem::TorqueArm::radius;
       else if (arm == "contact_point") c.contact.torque_arm = pdem::TorqueArm::contact_point;
       else throw py::value_error("contact torque_arm must be 'radius' or 'contact_point' (got '" + arm + "')");
@@ -189,15 +210,15 @@ pdem::SystemConfig system_config(const py::object& walls, const py::object& peri
   }
   for (const auto& item : settings) {
     const std::string key = item.first.cast<std::string>();
-    if (key == "gravity") c.gravity = item.second.cast<double>();
-    else if (key == "skin_fraction") c.skin_fraction = item.second.cast<double>();
-    else if (key == "max_overlap_fraction") c.max_overlap_fraction = item.second.cast<double>();
-    else if (key == "max_impact_speed") c.max_impact_speed = item.second.cast<double>();
-    else if (key == "ledger") c.ledger = item.second.cast<bool>();
-    else if (key == "specialize") c.specialize = item.second.cast<bool>();
-    else if (key == "threads") c.threads = item.second.cast<int>();
+    if (key == "gravity") c.gravity = setting<double>(item.second, "gravity", "a number");
+    else if (key == "skin_fraction") c.skin_fraction = setting<double>(item.second, "skin_fraction", "a number");
+    else if (key == "max_overlap_fraction") c.max_overlap_fraction = setting<double>(item.second, "max_overlap_fraction", "a number");
+    else if (key == "max_impact_speed") c.max_impact_speed = setting<double>(item.second, "max_impact_speed", "a number");
+    else if (key == "ledger") c.ledger = setting<bool>(item.second, "ledger", "True or False");
+    else if (key == "specialize") c.specialize = setting<bool>(item.second, "specialize", "True or False");
+    else if (key == "threads") c.threads = setting<int>(item.second, "threads", "an integer");
     else if (key == "instruction_set") {
-      const std::string set = item.second.cast<std::string>();
+      const std::string set = setting<std::string>(item.second, "instruction_set", "a string");
       if (set == "automatic") c.instruction_set = pdem::InstructionSet::automatic;
       else if (set == "scalar") c.instruction_set = pdem::InstructionSet::scalar;
       else if (set == "avx2") c.instruction_set = pdem::InstructionSet::avx2;

@@ -109,6 +109,18 @@ class SystemRefusals(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, r"contact.mu must be finite and in \[0, inf\)"):
             pdem.System(contact={"mu": -1.0})
 
+    def test_a_setting_of_the_wrong_type_raises_type_error_naming_it(self):
+        # They raised a bare RuntimeError ("Unable to cast ..."), and ledger=2 passed as True.
+        cases = [(dict(gravity="9.81"), "gravity must be a number"),
+                 (dict(ledger=2), "ledger must be True or False"),
+                 (dict(threads=2.5), "threads must be an integer"),
+                 (dict(walls=[{"normal": "abc", "point": [0, 0, 0]}]), "a wall's normal must be 3 numbers"),
+                 (dict(periodic={"x": (0,)}), r"periodic\['x'\] must be a pair")]
+        for settings, words in cases:
+            with self.assertRaisesRegex(TypeError, words):
+                pdem.System(**settings)
+        pdem.System(ledger=np.bool_(True), gravity=np.float64(9.81))  # NumPy's scalars are numbers and flags
+
     def test_an_unstable_step_raises_and_the_system_stays_stopped(self):
         s = pdem.System(walls=pdem.box_walls(0.05, 0.05, 0.05), gravity=0.0)
         s.add_particles(np.array([[0.02, 0.025, 0.025], [0.0262, 0.025, 0.025]]), np.full(2, 0.003),
