@@ -259,6 +259,15 @@ expect 2 "state_hex.xyz, line 2: pdem_floor must be a finite decimal number" run
 expect 0 "" run "$optimum" $q --set grains.count=20 --state state_prefixed_key.xyz
 # bench read run.max_wall_time only between repetitions: one of 1e9 steps ran for hours.
 expect 1 "run.max_wall_time = 2 s" bench "$empty" --steps 1000000000 --repetitions 1 --set run.max_wall_time=2
+# --out at a dangling link said "cannot create the folder: File exists"; a run ended by SIGINT or SIGTERM
+# left the --out folder it had created behind, empty.
+ln -s "$work/no_such_folder" dangling_out
+expect 2 "symbolic link to a folder that does not exist" run "$empty" $q --out dangling_out
+for signal in INT TERM; do
+  checks=$((checks + 1))
+  timeout -s $signal 3 "$pdem" run "$optimum" --out "interrupted_$signal" >/dev/null 2>&1
+  [ -e "interrupted_$signal" ] && fail "a run ended by SIG$signal left its new --out folder behind"
+done
 # OMP_NUM_THREADS=100000 crashed the commands whose points run in parallel (exit 139): the team is capped
 # by the processors.
 export OMP_NUM_THREADS=100000

@@ -16,6 +16,7 @@
 #include "check.hpp"
 #include "collision.hpp"
 #include "commands.hpp"
+#include "output_folder.hpp"
 #include "pdem/error.hpp"
 #include "pdem_commit.hpp"  // PDEM_COMMIT, generated at build time
 #include "pdem/instruction_set.hpp"
@@ -113,6 +114,7 @@ int main(int argc, char** argv) {
   // fails with EFBIG or EPIPE and the command reports it (exit 1).
   std::signal(SIGXFSZ, SIG_IGN);
   std::signal(SIGPIPE, SIG_IGN);
+  pdem::damper::remove_created_folders_on_signals();
   CLI::App app{"pdem: discrete element simulation of particle dampers"};
   app.set_version_flag("--version", std::string("pdem " PDEM_VERSION " (commit " PDEM_COMMIT "); force kernel: ") +
                                         pdem::instruction_set_name(pdem::detect_instruction_set()) +

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "output_folder.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -33,6 +36,35 @@ int create_temporary(const std::string& folder, const std::string& name, std::st
   return fd;
 }
 
+// The folders this process created and has not written yet, for the signal
+// handler: a run ended by SIGINT, SIGTERM or SIGHUP (a Ctrl-C, a timeout, a
+// closed terminal) removes them where still empty, as a failed run does.
+// Fixed storage and an atomic count: the handler may only call rmdir.
+constexpr int max_pending = 8;
+char pending[max_pending][4096];
+std::atomic<int> pending_count{0};
+
+extern "C" void remove_pending_and_reraise(int signal) {
+  for (int k = 0; k < std::min(pending_count.load(), max_pending); ++k)
+    if (pending[k][0] != '\0') ::rmdir(pending[k]);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+void register_pending(const std::string& folder) {
+  const std::string absolute = std::filesystem::absolute(folder).string();
+  const int k = pending_count.load();
+  if (k >= max_pending || absolute.size() >= sizeof pending[0]) return;
+  std::memcpy(pending[k], absolute.c_str(), absolute.size() + 1);
+  pending_count.store(k + 1);
+}
+
+void unregister_pending(const std::string& folder) {
+  const std::string absolute = std::filesystem::absolute(folder).string();
+  for (int k = 0; k < std::min(pending_count.load(), max_pending); ++k)
+    if (absolute == pending[k]) pending[k][0] = '\0';
+}
+
 bool write_all(int fd, const std::string& content) {
   const char* data = content.data();
   std::size_t left = content.size();
@@ -49,6 +81,10 @@ bool write_all(int fd, const std::string& content) {
 
 }  // namespace
 
+void remove_created_folders_on_signals() {
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, remove_pending_and_reraise);
+}
+
 OutputFolder::OutputFolder(std::string path, const std::vector<std::string>& names, std::string option)
     : folder_(std::move(path)), option_(std::move(option)) {
   if (folder_.empty()) return;
@@ -60,8 +96,12 @@ OutputFolder::OutputFolder(std::string path, const std::vector<std::string>& nam
   };
   if (std::filesystem::exists(folder, error) && !std::filesystem::is_directory(folder, error))
     refuse("exists and is not a folder");
+  if (std::filesystem::is_symlink(std::filesystem::symlink_status(folder, error)) &&
+      !std::filesystem::exists(folder, error))
+    refuse("is a symbolic link to a folder that does not exist");
   created_ = std::filesystem::create_directories(folder, error);
   if (error) refuse("cannot create the folder: " + error.message());
+  if (created_) register_pending(folder);
   for (const std::string& name : names) {
     if (std::filesystem::is_directory(folder + "/" + name, error)) refuse(name + " there is a folder, not a file");
     // A FIFO, device or socket would be replaced by a regular file (a planted link is replaced, never followed).
@@ -80,6 +120,7 @@ OutputFolder::OutputFolder(std::string path, const std::vector<std::string>& nam
 OutputFolder::~OutputFolder() {
   std::error_code error;
   if (created_ && !written_) std::filesystem::remove(folder_, error);  // only if still empty
+  if (created_) unregister_pending(folder_);
 }
 
 void OutputFolder::write(const std::vector<OutputFile>& files) {
@@ -115,6 +156,7 @@ void OutputFolder::write(const std::vector<OutputFile>& files) {
       fail("cannot rename " + failed + " to " + folder + "/" + files[k].name + ": " + cause);
     }
   written_ = true;
+  if (created_) unregister_pending(folder);
 }
 
 }  // namespace pdem::damper

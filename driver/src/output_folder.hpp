@@ -46,4 +46,10 @@ class OutputFolder {
   bool created_ = false, written_ = false;
 };
 
+// Has SIGINT, SIGTERM and SIGHUP remove the folders OutputFolders created
+// and have not written to (where still empty), then end the process by the
+// signal. For the pdem executable's main; a program that links the driver
+// keeps its own handlers.
+void remove_created_folders_on_signals();
+
 }  // namespace pdem::damper
