@@ -268,6 +268,19 @@ for signal in INT TERM; do
   timeout -s $signal 3 "$pdem" run "$optimum" --out "interrupted_$signal" >/dev/null 2>&1
   [ -e "interrupted_$signal" ] && fail "a run ended by SIG$signal left its new --out folder behind"
 done
+# Two commands writing into one --out at once left model.csv of one beside model.json of the other
+# (7 of 60 trials before the folder was locked for the renames).
+checks=$((checks + 1))
+mixed=0
+for trial in $(seq 60); do
+  "$pdem" model sdof --f 10 --out concurrent >/dev/null 2>&1 &
+  "$pdem" model sdof --f 20 --out concurrent >/dev/null 2>&1
+  wait
+  csv_f=$(sed -n 3p concurrent/model.csv | cut -d, -f1)
+  json_f=$(python3 -c 'import json; print(json.load(open("concurrent/model.json"))["points"][0]["f"])')
+  [ "${csv_f%%.*}" = "${json_f%%.*}" ] || mixed=$((mixed + 1))
+done
+[ "$mixed" -eq 0 ] || fail "two concurrent writers mixed their files in $mixed of 60 trials"
 # OMP_NUM_THREADS=100000 crashed the commands whose points run in parallel (exit 139): the team is capped
 # by the processors.
 export OMP_NUM_THREADS=100000

@@ -11,6 +11,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <stdexcept>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <utility>
@@ -143,6 +144,19 @@ void OutputFolder::write(const std::vector<OutputFile>& files) {
       fail("cannot write " + folder + "/" + file.name + ": " + std::strerror(written ? errno : write_errno) +
            "; nothing was written");
   }
+  // Two commands writing into one folder at once would interleave their renames (model.csv of one beside
+  // model.json of the other): the renames are made under an exclusive lock on the folder, so that the
+  // folder holds one command's files or the other's. (Released when the descriptor closes.)
+  const int lock = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (lock >= 0)
+    while (::flock(lock, LOCK_EX) != 0 && errno == EINTR) {
+    }
+  struct LockRelease {
+    int fd;
+    ~LockRelease() {
+      if (fd >= 0) ::close(fd);
+    }
+  } release{lock};
   // A file rewritten keeps its permissions (a result made private stays private).
   for (std::size_t k = 0; k < files.size(); ++k) {
     struct stat old {};
