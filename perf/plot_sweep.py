@@ -18,6 +18,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from plot_output import save_figure, save_json  # noqa: E402
+
 
 def sdof_ratio(mass, spring, dashpot, f):
     w = 2 * math.pi * f
@@ -68,8 +70,7 @@ def main(path, prefix, pdem=None):
     if with_model:
         for keys, group in cases.items():
             models[keys] = model_curve(pdem, meta, list(keys), group, f_min, f_max)
-        with open(prefix + "-model.json", "w") as handle:
-            json.dump([m for m in models.values() if m], handle, indent=1)
+        save_json([m for m in models.values() if m], prefix + "-model.json")
 
     fine = [f_min + (f_max - f_min) * k / 1000 for k in range(1001)]
     fig, ax = plt.subplots(figsize=(7.5, 4.5))
@@ -95,7 +96,7 @@ def main(path, prefix, pdem=None):
     ax.set_title(f"Frequency response, N = {meta['grains']}, L_z = {enclosure['height']} m")
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0)
     ax.grid(True, which="both", alpha=0.3)
-    fig.savefig(prefix + "-frf.png", dpi=120, bbox_inches="tight")
+    save_figure(fig, prefix + "-frf.png", dpi=120, bbox_inches="tight")
     plt.close(fig)
 
     columns = min(3, len(cases))
@@ -124,7 +125,7 @@ def main(path, prefix, pdem=None):
     fig.legend(handles, labels, fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 0.95))
     fig.suptitle("Energy dissipated per cycle by channel")
     fig.tight_layout()
-    fig.savefig(prefix + "-energy.png", dpi=120, bbox_inches="tight")
+    save_figure(fig, prefix + "-energy.png", dpi=120, bbox_inches="tight")
     plt.close(fig)
 
 

@@ -12,6 +12,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from plot_output import save_figure  # noqa: E402
+
 
 def main(path, prefix):
     with open(path) as handle:
@@ -30,7 +32,7 @@ def main(path, prefix):
     ax.set_ylabel("height z (m)")
     ax.legend(fontsize=8, loc="center right")
     fig.tight_layout()
-    fig.savefig(prefix + ".png", dpi=120)
+    save_figure(fig, prefix + ".png", dpi=120)
 
 
 if __name__ == "__main__":

@@ -281,6 +281,17 @@ for trial in $(seq 60); do
   [ "${csv_f%%.*}" = "${json_f%%.*}" ] || mixed=$((mixed + 1))
 done
 [ "$mixed" -eq 0 ] || fail "two concurrent writers mixed their files in $mixed of 60 trials"
+# --plot's script wrote its PNGs and sweep-model.json through planted links, overwriting their targets.
+checks=$((checks + 1))
+mkdir -p planted_plot
+for name in sweep-frf.png sweep-energy.png sweep-model.json; do
+  echo original >"victim_$name"
+  ln -s "$work/victim_$name" "planted_plot/$name"
+done
+"$pdem" sweep "$optimum" --f 15 --set grains.count=20 $q --out planted_plot --plot >/dev/null 2>&1
+for name in sweep-frf.png sweep-energy.png sweep-model.json; do
+  [ "$(cat "victim_$name")" = original ] || fail "--plot wrote $name through a planted link"
+done
 # OMP_NUM_THREADS=100000 crashed the commands whose points run in parallel (exit 139): the team is capped
 # by the processors.
 export OMP_NUM_THREADS=100000
