@@ -28,6 +28,7 @@ add_library(pdem_damper
   src/wall_clock.cpp
   src/csv_header.cpp
   src/scene_bench.cpp
+  src/parallel_for.cpp
 )
 add_library(pdem::damper ALIAS pdem_damper)
 set_target_properties(pdem_damper PROPERTIES EXPORT_NAME damper)

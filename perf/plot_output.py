@@ -14,9 +14,15 @@ def replace_with(path, write):
     handle, temporary = tempfile.mkstemp(prefix=f".{name}.", dir=folder)
     os.close(handle)
     try:
-        mask = os.umask(0)
-        os.umask(mask)
-        os.chmod(temporary, 0o666 & ~mask)
+        # A file's mode as pdem gives it: that of the file replaced, else what the user's umask allows.
+        mode = None
+        if os.path.isfile(path) and not os.path.islink(path):
+            mode = os.stat(path).st_mode & 0o7777
+        if mode is None:
+            mask = os.umask(0)
+            os.umask(mask)
+            mode = 0o666 & ~mask
+        os.chmod(temporary, mode)
         write(temporary)
         os.replace(temporary, path)
     except BaseException:

@@ -146,16 +146,23 @@ py::dict with_columns(const nlohmann::json& document, const char* points_key = "
 template <class T>
 T setting(const py::handle& value, const std::string& name, const char* expected) {
   const auto got = [&] { return py::str(py::type::of(value).attr("__name__")).cast<std::string>(); };
+  const bool is_bool = py::isinstance<py::bool_>(value) || got() == "bool_";  // NumPy's bool_ too
   if constexpr (std::is_same_v<T, bool>) {
-    const bool numpy_bool = py::hasattr(value, "dtype") && py::str(value.attr("dtype").attr("kind")).cast<std::string>() == "b";
-    if (!py::isinstance<py::bool_>(value) && !numpy_bool)
+    if (!is_bool) throw py::type_error(name + " must be " + expected + " (got " + got() + ")");
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    // True is an int to Python, not a count or a number here.
+    if (is_bool || py::isinstance<py::str>(value))
       throw py::type_error(name + " must be " + expected + " (got " + got() + ")");
+  } else if constexpr (!std::is_same_v<T, std::string>) {
+    if (py::isinstance<py::str>(value)) throw py::type_error(name + " must be " + expected + " (got str)");
   }
-  if (py::isinstance<py::str>(value) && !std::is_same_v<T, std::string>)
-    throw py::type_error(name + " must be " + expected + " (got str)");
   try {
     return value.cast<T>();
   } catch (const py::cast_error&) {
+    // An int that C++ cannot hold (threads=2**40, gravity=10**400) is a value out of range.
+    if constexpr (std::is_arithmetic_v<T>)
+      if (py::isinstance<py::int_>(value))
+        throw py::value_error(name + " is out of range (got " + py::str(value).cast<std::string>().substr(0, 40) + ")");
     throw py::type_error(name + " must be " + expected + " (got " + got() + ")");
   }
 }

@@ -183,9 +183,13 @@ expect 2 "--shard: must not be empty" sweep "$empty" --f 15 $q --shard ""
 # split a CSV row or swallowed the rest as a TOML comment.
 expect 2 "--df belongs to a resonance sweep" sweep "$empty" --f 15 --df 0.5 $q
 expect 2 "a value is empty" sweep "$empty" --f 15 --grid grains.seed=1, $q
+expect 2 "a value is empty" sweep "$empty" --f 15 --grid grains.seed=1,,2 $q
 expect 2 'without a line break' sweep "$empty" --f 15 --grid $'grains.seed=1\n,2' $q
 expect 2 "'#' comment" run "$empty" $q --set 'drive.amplitude=0.001 # c'
 expect 2 "'#' comment" sweep "$empty" --f 15 --grid 'grains.seed=1 # x,2' $q
+expect 2 "'#' comment" run "$empty" $q --set 'drive.mode="prescribed" # c'
+expect 0 "" run "$empty" $q --set $'drive.mode=\t"prescribed"'
+expect 2 "must be a whole number from 0 (got '010')" check missing.json --points 010
 # Messages that named the problem wrongly.
 expect 2 "got the floating-point number 250.0" run "$empty" $q --set grains.count=250.0
 expect 2 "three numbers (got '12:18')" sweep "$empty" --f 12:18
@@ -217,10 +221,14 @@ chmod 600 kept_mode/run.json
 "$pdem" run "$empty" $q --out kept_mode >/dev/null 2>&1
 checks=$((checks + 1))
 [ "$(stat -c %a kept_mode/run.json)" = 600 ] || fail "a rewritten run.json lost its mode 600"
-"$pdem" run "$optimum" $q --set grains.count=100 --out state_first >/dev/null 2>&1
+# (16 KiB: more than run.json, about 7 kB, less than the state of 100 grains, about 30 kB.)
+"$pdem" run "$optimum" $q --set grains.count=100 --out state_first --write-state state_size.xyz >/dev/null 2>&1
+checks=$((checks + 1))
+[ "$(stat -c %s state_first/run.json)" -lt 16000 ] && [ "$(stat -c %s state_size.xyz)" -gt 17000 ] ||
+  fail "the state-first case's sizes no longer straddle its 16 KiB limit"
 before=$(md5sum <state_first/run.json)
 checks=$((checks + 1))
-(ulimit -f 4; "$pdem" run "$optimum" $q --set grains.count=100 --set grains.seed=2 --out state_first \
+(ulimit -f 16; "$pdem" run "$optimum" $q --set grains.count=100 --set grains.seed=2 --out state_first \
   --write-state state_first/grains.xyz >/dev/null 2>&1) && fail "a state write past the file-size limit exited 0"
 checks=$((checks + 1))
 [ "$(md5sum <state_first/run.json)" = "$before" ] || fail "a failed state write left a new run.json"
@@ -245,7 +253,9 @@ expect 2 "schema_version must be 2" check schema_text.json
 expect 2 "index must be a whole number" check index_negative.json
 expect 2 "index must be a whole number" check index_fraction.json
 expect 2 "no \[grains\] section" check no_grains.json
-expect 1 "" check ledger_1e300.json
+checks=$((checks + 1))
+"$pdem" check ledger_1e300.json 2>/dev/null | grep -q "|ledger_residual_ratio|.*FAIL" ||
+  fail "a reference's ledger residual of 1e300 was not a failed field"
 # A state file's pdem_floor was read by std::stod: trailing text and hexadecimal passed; a key ending in
 # pdem_floor= before the real one hid it.
 "$pdem" run "$optimum" $q --set grains.count=20 --write-state state_ok.xyz >/dev/null 2>&1
@@ -266,8 +276,19 @@ expect 2 "symbolic link to a folder that does not exist" run "$empty" $q --out d
 for signal in INT TERM; do
   checks=$((checks + 1))
   timeout -s $signal 3 "$pdem" run "$optimum" --out "interrupted_$signal" >/dev/null 2>&1
+  [ $? -eq 124 ] || fail "the run to be ended by SIG$signal ended otherwise"
   [ -e "interrupted_$signal" ] && fail "a run ended by SIG$signal left its new --out folder behind"
 done
+# ... but a signal its caller ignores stays ignored (nohup, a shell script's background job).
+checks=$((checks + 1))
+(
+  trap '' HUP
+  "$pdem" run "$optimum" --set grains.count=100 $q --out ignored_hup >/dev/null 2>&1 &
+  sleep 1
+  kill -HUP $! 2>/dev/null
+  wait $!
+)
+[ -s ignored_hup/run.json ] || fail "a run whose SIGHUP was ignored did not finish"
 # Two commands writing into one --out at once left model.csv of one beside model.json of the other
 # (7 of 60 trials before the folder was locked for the renames).
 checks=$((checks + 1))
@@ -291,6 +312,7 @@ done
 "$pdem" sweep "$optimum" --f 15 --set grains.count=20 $q --out planted_plot --plot >/dev/null 2>&1
 for name in sweep-frf.png sweep-energy.png sweep-model.json; do
   [ "$(cat "victim_$name")" = original ] || fail "--plot wrote $name through a planted link"
+  [ -f "planted_plot/$name" ] && [ ! -L "planted_plot/$name" ] || fail "--plot did not write $name in place of the link"
 done
 # OMP_NUM_THREADS=100000 crashed the commands whose points run in parallel (exit 139): the team is capped
 # by the processors.

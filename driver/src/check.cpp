@@ -77,7 +77,7 @@ Scene scene_of_result(const nlohmann::json& meta) {
     throw SceneError("pdem check: the result started from the state file " + meta.at("state").dump() +
                      ", which the result does not hold: only runs from the scene's own grains can be rerun");
   if (!meta.contains("scene_resolved") || !meta.at("scene_resolved").is_object())
-    throw SceneError("pdem check: the result has no meta.scene_resolved (written by pdem from schema 1 on)");
+    throw SceneError("pdem check: the result has no meta.scene_resolved");
   const nlohmann::json& resolved = meta.at("scene_resolved");
   Scene scene;
   for (const char* section : section_order) {
@@ -133,12 +133,15 @@ std::vector<FieldCheck> compare_points(std::size_t index, const PointResult& ref
   energy("E_dashpot", &PointResult::E_dashpot, &PointResult::E_dashpot_sem);
   energy("W_base", &PointResult::W_base, &PointResult::W_base_sem);
   energy("W_grains", &PointResult::W_grains, &PointResult::W_grains_sem);
-  // The ledger must close as well as it did, and as the reference says it did: the two residuals within a
-  // factor of 2 of each other (below 1e-9 of the base's work, both count as closed). One-sided, a
-  // reference claiming 1e300 would let any residual pass.
+  // The ledger must close no worse than it did (the rerun's residual at most twice the reference's, or
+  // 1e-9 of the base's work), and the reference's residual must be one a rerun can bear out (at most 100
+  // times the rerun's, or 1e-6): a reference claiming 1e300 would otherwise let any residual pass, while a
+  // rerun that closes better, on another processor, still does.
   const double a = std::abs(reference.ledger_residual_ratio), b = std::abs(rerun.ledger_residual_ratio);
-  const double closure = std::max(2.0 * std::min(a, b), 1e-9);
-  checks.push_back({index, "|ledger_residual_ratio|", a, b, closure, std::isfinite(a) && std::max(a, b) <= closure});
+  const double closure = std::max(2.0 * a, 1e-9);
+  const bool plausible = a <= std::max(100.0 * b, 1e-6);
+  checks.push_back({index, "|ledger_residual_ratio|", a, b, closure,
+                    std::isfinite(a) && std::isfinite(b) && b <= closure && plausible});
   add("f", reference.f, rerun.f, 0.0);
   add("dt", reference.dt, rerun.dt, 1e-12 * reference.dt);
   add("converged", reference.converged, rerun.converged, 0.0);

@@ -26,8 +26,8 @@ struct FieldCheck {
 };
 
 // The scene a pdem result ran: the defaults, then every key of
-// meta.scene_resolved. Throws SceneError if the document has none (a result
-// of pdem before schema 1) or a value is refused.
+// meta.scene_resolved. Throws SceneError if the document has none, lacks
+// one of its sections, or a value is refused.
 Scene scene_of_result(const nlohmann::json& meta);
 
 // The comparison of one point's fields: z_amp within three combined

@@ -397,7 +397,7 @@ int merge_command(const std::vector<std::string>& folders, const std::string& ou
   // Writing the merge over a shard would replace that shard's points with the merge.
   std::error_code error;
   for (const std::string& shard : folders)
-    if (std::filesystem::exists(out) && std::filesystem::equivalent(shard, out, error))
+    if (std::filesystem::exists(out, error) && std::filesystem::equivalent(shard, out, error))
       throw SceneError("pdem merge: --out " + out + " is one of the shards; merge into another folder");
   // A resonance sweep's shards hold resonance.json, a sweep's sweep.json.
   if (!folders.empty() && std::filesystem::exists(folders.front() + "/resonance.json")) {

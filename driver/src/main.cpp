@@ -58,7 +58,9 @@ const CLI::Validator not_empty(
 // CLI11 reads "-1" into an unsigned index as 2^64 - 1.
 const CLI::Validator whole_number(
     [](std::string& input) {
-      const bool ok = !input.empty() && input.size() <= 18 && input.find_first_not_of("0123456789") == std::string::npos;
+      // No leading zero: CLI11 reads 010 as octal (8).
+      const bool ok = !input.empty() && input.size() <= 18 &&
+                      input.find_first_not_of("0123456789") == std::string::npos && (input[0] != '0' || input == "0");
       return ok ? std::string() : "must be a whole number from 0 (got '" + input.substr(0, 64) + "')";
     },
     "INDEX");

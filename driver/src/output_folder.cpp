@@ -52,16 +52,14 @@ extern "C" void remove_pending_and_reraise(int signal) {
   std::raise(signal);
 }
 
-void register_pending(const std::string& folder) {
-  const std::string absolute = std::filesystem::absolute(folder).string();
+void register_pending(const std::string& absolute) {
   const int k = pending_count.load();
   if (k >= max_pending || absolute.size() >= sizeof pending[0]) return;
   std::memcpy(pending[k], absolute.c_str(), absolute.size() + 1);
   pending_count.store(k + 1);
 }
 
-void unregister_pending(const std::string& folder) {
-  const std::string absolute = std::filesystem::absolute(folder).string();
+void unregister_pending(const std::string& absolute) {
   for (int k = 0; k < std::min(pending_count.load(), max_pending); ++k)
     if (absolute == pending[k]) pending[k][0] = '\0';
 }
@@ -83,7 +81,13 @@ bool write_all(int fd, const std::string& content) {
 }  // namespace
 
 void remove_created_folders_on_signals() {
-  for (const int s : {SIGINT, SIGTERM, SIGHUP}) std::signal(s, remove_pending_and_reraise);
+  // A signal the caller ignores stays ignored: under nohup (SIGHUP) or in a background job of a shell
+  // script (SIGINT), pdem must go on running.
+  for (const int s : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction old {};
+    if (::sigaction(s, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+    std::signal(s, remove_pending_and_reraise);
+  }
 }
 
 OutputFolder::OutputFolder(std::string path, const std::vector<std::string>& names, std::string option)
@@ -102,7 +106,11 @@ OutputFolder::OutputFolder(std::string path, const std::vector<std::string>& nam
     refuse("is a symbolic link to a folder that does not exist");
   created_ = std::filesystem::create_directories(folder, error);
   if (error) refuse("cannot create the folder: " + error.message());
-  if (created_) register_pending(folder);
+  if (created_) {
+    // Made absolute once here: the destructor must not throw (absolute() does where the working folder is gone).
+    absolute_ = std::filesystem::absolute(folder, error).string();
+    if (!error) register_pending(absolute_);
+  }
   for (const std::string& name : names) {
     if (std::filesystem::is_directory(folder + "/" + name, error)) refuse(name + " there is a folder, not a file");
     // A FIFO, device or socket would be replaced by a regular file (a planted link is replaced, never followed).
@@ -121,7 +129,7 @@ OutputFolder::OutputFolder(std::string path, const std::vector<std::string>& nam
 OutputFolder::~OutputFolder() {
   std::error_code error;
   if (created_ && !written_) std::filesystem::remove(folder_, error);  // only if still empty
-  if (created_) unregister_pending(folder_);
+  if (!absolute_.empty()) unregister_pending(absolute_);
 }
 
 void OutputFolder::write(const std::vector<OutputFile>& files) {
@@ -137,6 +145,11 @@ void OutputFolder::write(const std::vector<OutputFile>& files) {
     const int fd = create_temporary(folder, file.name, path);
     if (fd < 0) fail("cannot create a file in " + folder + ": " + std::strerror(errno));
     temporaries.push_back(path);
+    // A file rewritten keeps its permissions (a result made private stays private), from before its new
+    // content is written.
+    struct stat old {};
+    if (::lstat((folder + "/" + file.name).c_str(), &old) == 0 && S_ISREG(old.st_mode))
+      ::fchmod(fd, old.st_mode & 07777);
     const bool written = write_all(fd, file.content);
     const int write_errno = errno;
     // close() reports errors of delayed writes (NFS, quotas) that write() did not.
@@ -157,12 +170,6 @@ void OutputFolder::write(const std::vector<OutputFile>& files) {
       if (fd >= 0) ::close(fd);
     }
   } release{lock};
-  // A file rewritten keeps its permissions (a result made private stays private).
-  for (std::size_t k = 0; k < files.size(); ++k) {
-    struct stat old {};
-    if (::lstat((folder + "/" + files[k].name).c_str(), &old) == 0 && S_ISREG(old.st_mode))
-      ::chmod(temporaries[k].c_str(), old.st_mode & 07777);
-  }
   for (std::size_t k = 0; k < files.size(); ++k)
     if (std::rename(temporaries[k].c_str(), (folder + "/" + files[k].name).c_str()) != 0) {
       const std::string cause = std::strerror(errno), failed = temporaries[k];
@@ -170,7 +177,7 @@ void OutputFolder::write(const std::vector<OutputFile>& files) {
       fail("cannot rename " + failed + " to " + folder + "/" + files[k].name + ": " + cause);
     }
   written_ = true;
-  if (created_) unregister_pending(folder);
+  if (!absolute_.empty()) unregister_pending(absolute_);
 }
 
 }  // namespace pdem::damper

@@ -43,6 +43,7 @@ class OutputFolder {
 
  private:
   std::string folder_, option_;
+  std::string absolute_;  // the folder's absolute path where this created it, for the signal handlers
   bool created_ = false, written_ = false;
 };
 

@@ -4,10 +4,8 @@
 // rethrown on the calling thread once all have ended: an exception must not
 // leave an OpenMP region.
 
-#include <algorithm>
 #include <cstddef>
 #include <exception>
-#include <omp.h>
 
 namespace pdem::damper {
 
@@ -16,10 +14,7 @@ namespace pdem::damper {
 // processors: OMP_NUM_THREADS=100000 or threads=100000 would otherwise start
 // threads until their creation failed, and libgomp then ends the process.
 // The items are independent, so the results do not depend on the team.
-inline int worker_threads(int requested) {
-  const int processors = std::max(1, omp_get_num_procs());
-  return std::clamp(requested > 0 ? requested : omp_get_max_threads(), 1, processors);
-}
+int worker_threads(int requested);
 
 template <class Body>
 void parallel_for(std::size_t count, const Body& body) {

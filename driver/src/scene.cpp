@@ -336,6 +336,19 @@ Scene load_scene(const std::string& path) {
   return parse_scene(text.str(), path);
 }
 
+// Whether TOML text holds a '#' outside its strings ("..." with \ escapes, '...' literal).
+bool has_comment(const std::string& text) {
+  char quote = 0;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (quote == '"' && c == '\\') ++k;
+    else if (quote != 0 && c == quote) quote = 0;
+    else if (quote == 0 && (c == '"' || c == '\'')) quote = c;
+    else if (quote == 0 && c == '#') return true;
+  }
+  return false;
+}
+
 void apply_override(Scene& scene, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
@@ -345,9 +358,10 @@ void apply_override(Scene& scene, const std::string& assignment) {
   const KeyDefinition& definition = find_key(name);
   // The value is read as TOML: a newline would start another key, and a '#' outside a string a comment that
   // swallows the rest; either would run with something other than what was typed.
-  const bool control = std::any_of(value.begin(), value.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
-  const bool quoted = !value.empty() && (value.front() == '"' || value.front() == '\'');
-  if (control || (!quoted && value.find('#') != std::string::npos))
+  const bool control = std::any_of(value.begin(), value.end(), [](char c) {
+    return static_cast<unsigned char>(c) < 0x20 && c != '\t';  // a tab is TOML whitespace
+  });
+  if (control || has_comment(value))
     throw SceneError("scene key " + name + ": the value must be one TOML value, without a line break, control character "
                      "or '#' comment (got '" + printable(excerpt(value)) + "')");
   toml::table parsed;

@@ -84,7 +84,7 @@ SceneBench bench_scene(const Scene& scene, double frequency, std::int64_t steps,
   auto run_steps = [&](std::int64_t count) {
     for (std::int64_t k = 0; k < count; ++k) {
       damper.step();
-      if ((k & 4095) == 4095) check_wall_time(scene.run.max_wall_time);
+      if ((k & 4095) == 4095) check_wall_time(scene.run.max_wall_time, "lower --steps or --repetitions");
     }
   };
   run_steps(b.warmup_steps);

@@ -58,11 +58,14 @@ GridAxis parse_grid(const std::string& text, const std::string& option) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     throw SceneError(option + " expects section.key=v1,v2,... (got '" + text.substr(0, 64) + "')");
-  if (text.back() == ',')
-    throw SceneError(option + " " + text.substr(0, eq) + ": a value is empty (got '" + text.substr(0, 64) + "')");
   GridAxis axis{text.substr(0, eq), {}};
   std::stringstream s(text.substr(eq + 1));
   for (std::string item; std::getline(s, item, ',');) axis.values.push_back(item);
+  // getline drops a trailing empty item: "1," would be one value.
+  const bool empty_item = text.back() == ',' ||
+                          std::any_of(axis.values.begin(), axis.values.end(), [](const std::string& v) { return v.empty(); });
+  if (empty_item)
+    throw SceneError(option + " " + axis.key + ": a value is empty (got '" + text.substr(0, 64) + "')");
   return axis;
 }
 

@@ -18,8 +18,10 @@ class WallTimeExceeded : public std::runtime_error {
 // Seconds since the program started.
 double wall_clock_seconds();
 
-// Throws WallTimeExceeded, naming the key, once more than limit seconds have
-// passed since the program started; limit 0 means no limit.
-void check_wall_time(double limit);
+// Throws WallTimeExceeded, naming the key and `remedy` (what to lower),
+// once more than limit seconds have passed since the program started;
+// limit 0 means no limit.
+void check_wall_time(double limit,
+                     const char* remedy = "lower run.max_cycles, run.settle_max_time or the grains' count");
 
 }  // namespace pdem::damper
