@@ -224,7 +224,6 @@ bool shares_total_mass(const Scene& s) { return s.grains.total_mass > 0.0 && s.g
 
 double sphere_volume(double diameter) { return std::numbers::pi / 6.0 * diameter * diameter * diameter; }
 
-
 // Mutually exclusive keys and derived constraints, checked once all keys are read.
 void check_consistency(const Scene& s, bool mass_set, bool density_set, bool kn_set, bool young_set) {
   if (mass_set && density_set) throw SceneError("scene keys grains.mass and grains.density are exclusive: set one");
