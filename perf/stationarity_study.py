@@ -21,6 +21,8 @@ import platform
 import subprocess
 from pathlib import Path
 
+import check_full_run
+
 ROOT = Path(__file__).resolve().parent.parent
 OPTIMUM, TALL = str(ROOT / "scenes/paper-optimum.toml"), str(ROOT / "scenes/paper-tall.toml")
 ELASTIC = ["--set", "contact.gamma_n=0", "--set", "contact.gamma_t=0"]
@@ -57,18 +59,8 @@ def point(folder):
 
 
 def reference(folder):
-    """Means of cycles REFERENCE_FROM+1 .. end and their batch-means errors."""
-    rows = list(csv.reader(open(folder / "cycles.csv")))[2:]
-    z = [float(r[1]) for r in rows][REFERENCE_FROM:]
-    e = [float(r[2]) + float(r[3]) for r in rows][REFERENCE_FROM:]
-
-    def batch(x, batches=10):
-        size = len(x) // batches
-        means = [sum(x[i * size:(i + 1) * size]) / size for i in range(batches)]
-        m = sum(means) / batches
-        return m, math.sqrt(sum((v - m) ** 2 for v in means) / (batches - 1) / batches)
-
-    return batch(z), batch(e)
+    """Means of cycles REFERENCE_FROM+1 .. end and their batch-means errors (10 batches)."""
+    return check_full_run.reference(folder, REFERENCE_FROM)
 
 
 def main():
