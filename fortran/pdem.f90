@@ -8,12 +8,12 @@
 ! row-major arrays do. Optional arrays of pdem.h (those that may be NULL)
 ! are type(c_ptr), value: pass c_null_ptr, or c_loc of a target array.
 ! pdem_config_set_f, pdem_config_get_f, pdem_config_add_wall_f and
-! pdem_last_error_f take and give Fortran strings (pass those, not a Fortran
+! pdem_last_error_f and pdem_version_f take and give Fortran strings (pass those, not a Fortran
 ! string to the C names, which need a terminating c_null_char).
 module pdem
   use, intrinsic :: iso_c_binding
   implicit none
-  private :: c_string
+  private :: c_string, fortran_string
 
   integer(c_int), parameter :: PDEM_OK = 0, PDEM_ERROR_INVALID_ARGUMENT = 1, PDEM_ERROR_UNSTABLE = 2, &
                                PDEM_ERROR_OUT_OF_MEMORY = 3, PDEM_ERROR_INTERNAL = 4
@@ -90,7 +90,7 @@ module pdem
       type(c_ptr), value :: velocities, angular_velocities
       real(c_double), intent(in) :: radii(*), masses(*)
       type(c_ptr), value :: inertias
-      integer(c_int32_t), intent(out) :: first_id
+      integer(c_int32_t), intent(out), optional :: first_id  ! absent: NULL, as pdem.h allows
     end function
     integer(c_int) function pdem_particle_count(system, count) bind(c, name="pdem_particle_count")
       import :: c_int, c_ptr, c_int64_t
@@ -299,6 +299,19 @@ contains
   ! The latest failure's text in this thread, as a Fortran string.
   function pdem_last_error_f() result(text)
     character(len=:), allocatable :: text
+    text = fortran_string(pdem_last_error())
+  end function
+
+  ! pdem_version() as a Fortran string ("0.1.0").
+  function pdem_version_f() result(text)
+    character(len=:), allocatable :: text
+    text = fortran_string(pdem_version())
+  end function
+
+  ! A NUL-terminated C string as a Fortran string.
+  function fortran_string(c_text) result(text)
+    type(c_ptr), intent(in) :: c_text
+    character(len=:), allocatable :: text
     character(kind=c_char), pointer :: chars(:)
     interface
       function strlen(s) bind(c, name="strlen")
@@ -307,11 +320,9 @@ contains
         integer(c_size_t) :: strlen
       end function
     end interface
-    type(c_ptr) :: message
     integer :: k, n
-    message = pdem_last_error()
-    n = int(strlen(message))
-    call c_f_pointer(message, chars, [n])
+    n = int(strlen(c_text))
+    call c_f_pointer(c_text, chars, [n])
     allocate(character(len=n) :: text)
     do k = 1, n
       text(k:k) = chars(k)

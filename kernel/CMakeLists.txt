@@ -6,6 +6,7 @@ add_library(pdem_kernel
   src/validation.cpp
   src/particles.cpp
   src/state_arrays.cpp
+  src/threads.cpp
   src/dispatch.cpp
   src/simd_kernels_avx2.cpp
   src/simd_kernels_avx512.cpp

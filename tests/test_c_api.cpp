@@ -119,6 +119,12 @@ TEST(CInterface, RefusesWithAStatusAndTextAndChangesNothing) {
   double ledger = -1.0;
   ASSERT_EQ(pdem_config_get(config, "ledger", &ledger), PDEM_OK);
   EXPECT_EQ(ledger, 1.0);
+  // threads: 0 (one per processor, as run.threads in a scene) to 256.
+  EXPECT_EQ(pdem_config_set(config, "threads", 0.0), PDEM_OK);
+  EXPECT_EQ(pdem_config_set(config, "threads", -1.0), PDEM_ERROR_INVALID_ARGUMENT);
+  EXPECT_NE(std::string(pdem_last_error()).find("threads must be an integer in [0, 256]"), std::string::npos)
+      << pdem_last_error();
+  EXPECT_EQ(pdem_config_set(config, "threads", 257.0), PDEM_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(pdem_config_set_periodic(config, 3, 0.0, 1.0), PDEM_ERROR_INVALID_ARGUMENT);
   EXPECT_EQ(pdem_config_set(config, "contact.mu", -1.0), PDEM_OK);  // checked where the system is made
   pdem_system* refused = nullptr;

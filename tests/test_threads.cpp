@@ -9,11 +9,24 @@
 // row of cells (a pair across y links cells n_x (n_y - 1) apart), which
 // lengthens the lookahead that each thread drifts ahead by.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <numbers>
+#include <string>
 
 #include "random_grains.hpp"
+
+// Whether this build has AddressSanitizer (GCC's macro, clang's feature test).
+#if defined(__SANITIZE_ADDRESS__)
+#define PDEM_TEST_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PDEM_TEST_ADDRESS_SANITIZER 1
+#endif
+#endif
 
 namespace {
 
@@ -72,5 +85,50 @@ void expect_threads_reproduce_one_thread(bool periodic) {
 
 TEST(Threads, TwoAndThreeThreadsReproduceOneThreadExactly) { expect_threads_reproduce_one_thread(false); }
 TEST(Threads, TwoAndThreeThreadsReproduceOneThreadExactlyAcrossPeriods) { expect_threads_reproduce_one_thread(true); }
+
+TEST(Threads, ZeroThreadsIsOnePerProcessor) {
+  pdem::SystemConfig config;
+  config.threads = 0;
+  EXPECT_EQ(pdem::System(config).threads(), std::min(pdem::processors(), pdem::max_kernel_threads));
+  config.threads = 3;
+  EXPECT_EQ(pdem::System(config).threads(), 3);  // as asked, beyond the processors too
+}
+
+// The process's virtual memory now, bytes (VmSize of /proc/self/status).
+std::size_t virtual_memory_bytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmSize:", 0) == 0) return std::stoull(line.substr(7)) * 1024;
+  return 0;
+}
+
+// The death test's body: exits 0 where the team shrank and the steps ran.
+[[noreturn]] void step_256_threads_under_a_memory_limit() {
+  pdem::SystemConfig config;
+  config.walls = pdem::box_wall_list({0.1, 0.1, 0.12});
+  config.threads = 256;
+  pdem::System system(config);
+  pdem::testing::add_random_grains(system, 8000, 0.0025, 6e-4, 1.0, 0.3, 30.0, 4, 0.0, 0.1);
+  // Room for the grains' steps and some 20 thread stacks of 8 MB, not for 255.
+  const rlimit limit{virtual_memory_bytes() + (200u << 20), RLIM_INFINITY};
+  if (setrlimit(RLIMIT_AS, &limit) != 0) std::exit(3);
+  pdem::testing::shake(system, 20, 2e-7, 0.001, 50);
+  std::exit(system.threads() > 1 && system.threads() < 256 ? 0 : 4);
+}
+
+// A host that asks for 256 threads under a memory limit that leaves room for
+// a few stacks: libgomp, asked for the team, would print "Thread creation
+// failed" and end the process; the System runs with the team the system
+// allows. Run in a fresh process (a death test, re-executed), whose limit
+// and OpenMP threads are its own.
+TEST(Threads, ATeamTheSystemCannotStartShrinksInsteadOfEndingTheHost) {
+#if PDEM_TEST_ADDRESS_SANITIZER
+  GTEST_SKIP() << "AddressSanitizer's shadow memory leaves no room under an address-space limit";
+#endif
+  if (pdem::detect_instruction_set() == pdem::InstructionSet::scalar)
+    GTEST_SKIP() << "the scalar kernel is serial";
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(step_256_threads_under_a_memory_limit(), ::testing::ExitedWithCode(0), "");
+}
 
 }  // namespace

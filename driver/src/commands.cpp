@@ -29,6 +29,7 @@
 #include "resonance_run.hpp"
 #include "resonance_sweep.hpp"
 #include "pdem/instruction_set.hpp"
+#include "pdem/threads.hpp"
 #include "scene.hpp"
 #include "scene_bench.hpp"
 #include "sdof.hpp"
@@ -143,11 +144,10 @@ void print_time_step_advice(const Scene& scene) {
                a.dt, a.contact_time / a.dt, a.e_n, a.e_n_error, a.residual_fraction, advice_phases);
 }
 
-// One point's kernel threads from run.threads (0: all cores).
+// One point's kernel threads from run.threads (0: all cores), at most the
+// kernel's 256 (a System still takes fewer where the system cannot start them).
 int kernel_threads(std::int64_t threads) {
-  // The kernel takes at most 256.
-  const auto cores = static_cast<std::int64_t>(std::thread::hardware_concurrency());
-  return static_cast<int>(std::clamp<std::int64_t>(threads > 0 ? threads : cores, 1, 256));
+  return static_cast<int>(std::clamp<std::int64_t>(threads > 0 ? threads : pdem::processors(), 1, pdem::max_kernel_threads));
 }
 
 void print_points(const std::vector<SweepPoint>& points) {

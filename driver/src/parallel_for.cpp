@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include "parallel_for.hpp"
 
-#include <algorithm>
 #include <omp.h>
+
+#include "pdem/threads.hpp"
 
 namespace pdem::damper {
 
 int worker_threads(int requested) {
-  const int processors = std::max(1, omp_get_num_procs());
-  return std::clamp(requested > 0 ? requested : omp_get_max_threads(), 1, processors);
+  return startable_threads(requested > 0 ? requested : omp_get_max_threads(), processors());
 }
 
 }  // namespace pdem::damper

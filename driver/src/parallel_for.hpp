@@ -11,9 +11,10 @@ namespace pdem::damper {
 
 // The team for independent work items: `requested` threads, or with 0
 // OpenMP's default (OMP_NUM_THREADS or the processors), never more than the
-// processors: OMP_NUM_THREADS=100000 or threads=100000 would otherwise start
-// threads until their creation failed, and libgomp then ends the process.
-// The items are independent, so the results do not depend on the team.
+// processors, nor more than the system can start (pdem/threads.hpp):
+// OMP_NUM_THREADS=100000 or a memory limit would otherwise start threads
+// until their creation failed, and libgomp then ends the process. The items
+// are independent, so the results do not depend on the team.
 int worker_threads(int requested);
 
 template <class Body>

@@ -9,7 +9,9 @@
 
 #include "pdem/error.hpp"
 #include "pdem/hertz.hpp"
+#include "pdem/threads.hpp"
 #include "step_kernels.hpp"
+#include "threading.hpp"
 #include "validation.hpp"
 
 namespace pdem {
@@ -55,6 +57,7 @@ System::System(const SystemConfig& config) : config_(config) {
   instruction_set_ = config_.instruction_set == InstructionSet::automatic ? detect_instruction_set()
                                                                           : config_.instruction_set;
   pass_ = select_step_pass(config_.contact, config_.ledger, config_.specialize, instruction_set_);
+  threads_ = config_.threads > 0 ? config_.threads : std::min(processors(), max_kernel_threads);
 }
 
 std::int32_t System::add_particle(const ParticleState& state) {
@@ -259,9 +262,15 @@ void System::refresh_forces() {
 }
 
 void System::run_pass(double dt, bool drift, bool kick, PassReport& report) {
+  // The team is tried when the grains first need it, after the host's own
+  // allocations, so that a team the runtime could not start never runs.
+  if (!team_checked_ && threads_ > 1 && particles_.size() >= 2 * static_cast<std::size_t>(grains_per_thread_minimum)) {
+    threads_ = startable_threads(threads_);
+    team_checked_ = true;
+  }
   const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, walls_now_.data(),
                           static_cast<int>(config_.walls.size()), periods_, config_.gravity, dt, drift, kick,
-                          drift_shift_, config_.threads};
+                          drift_shift_, threads_};
   pass_(input, neighbors_, particles_, latest_, report);
   law_counts_.evaluations += latest_.law.evaluations;
   law_counts_.contacts += latest_.law.contacts;

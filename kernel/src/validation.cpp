@@ -7,6 +7,7 @@
 #include <string>
 
 #include "pdem/error.hpp"
+#include "pdem/threads.hpp"
 
 namespace pdem {
 namespace {
@@ -55,7 +56,7 @@ void validate_config(const SystemConfig& c) {
   require_in_range("skin_fraction", c.skin_fraction, 0.0, 1.0, true);
   require_in_range("max_overlap_fraction", c.max_overlap_fraction, 0.0, 1.0, true);
   require_in_range("max_impact_speed", c.max_impact_speed, 0.0, infinity, true);
-  require_in_range("threads", c.threads, 1, 256);
+  require_in_range("threads", c.threads, 0, max_kernel_threads);
   // Enumerations a host may have cast from any integer.
   if (c.contact.torque_arm != TorqueArm::radius && c.contact.torque_arm != TorqueArm::contact_point)
     throw Error(ErrorKind::invalid_argument, "contact.torque_arm must be TorqueArm::radius or TorqueArm::contact_point (got " +

@@ -2,7 +2,8 @@
 ! An outside Fortran program against the installed libpdem, through the
 ! installed module source (share/pdem/fortran/pdem.f90): two elastic grains
 ! collide head-on and must come apart at their approach speed, with the
-! ledger closed; a wrong count must be refused. Stops with code 1 on failure.
+! ledger closed; a wrong count must be refused. The grains are added without
+! the optional first_id, and the version is read as a Fortran string. Stops with code 1 on failure.
 program collision
   use, intrinsic :: iso_c_binding
   use pdem
@@ -11,13 +12,14 @@ program collision
   real(c_double) :: positions(3, 2), radii(2), masses(2), v(3, 2), rebound
   real(c_double), target :: velocities(3, 2)
   type(pdem_ledger) :: ledger
-  integer(c_int32_t) :: first
   real(c_double) :: mu
 
   positions = reshape([0.05d0, 0.05d0, 0.0531d0, 0.05d0, 0.05d0, 0.0469d0], [3, 2])
   velocities = reshape([0d0, 0d0, -0.5d0, 0d0, 0d0, 0.5d0], [3, 2])
   radii = 0.003d0
   masses = 9.08d-4
+  print '(2a)', 'Fortran: pdem ', pdem_version_f()
+  if (len(pdem_version_f()) < 5) stop 1
   call check(pdem_config_create(config))
   call check(pdem_config_clear_walls(config))
   call check(pdem_config_add_wall_f(config, [0d0, 0d0, 1d0], [0d0, 0d0, 0d0], name="floor"))
@@ -29,7 +31,7 @@ program collision
   call check(pdem_system_create(config, system))
   call pdem_config_destroy(config)
   call check(pdem_add_particles(system, 2_c_int64_t, positions, c_loc(velocities), c_null_ptr, radii, masses, &
-                                c_null_ptr, first))
+                                c_null_ptr))  ! first_id left out
   call check(pdem_run(system, 1d-7, 10000_c_int64_t))
   call check(pdem_get_velocities(system, 2_c_int64_t, v))
   call check(pdem_get_ledger(system, ledger))

@@ -66,7 +66,8 @@ PDEM_API void pdem_config_destroy(pdem_config* config); /* NULL is allowed */
  * "contact.gamma_n", "contact.gamma_t", "contact.mu", "contact.clamp" (0 or 1),
  * "contact.torque_arm" (0 radius, 1 contact point), "contact.onset_correction"
  * (0 or 1), "gravity", "skin_fraction", "max_overlap_fraction",
- * "max_impact_speed", "ledger" (0 or 1), "specialize" (0 or 1), "threads",
+ * "max_impact_speed", "ledger" (0 or 1), "specialize" (0 or 1), "threads"
+ * (0 to 256; 0: one per processor; fewer where the system cannot start them),
  * "instruction_set" (0 automatic, 1 scalar, 2 AVX2, 3 AVX-512). A value
  * is checked when the system is created. */
 PDEM_API int pdem_config_set(pdem_config* config, const char* key, double value);

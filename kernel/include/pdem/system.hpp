@@ -25,6 +25,7 @@
 #include "pdem/ledger.hpp"
 #include "pdem/neighbor_list.hpp"
 #include "pdem/particles.hpp"
+#include "pdem/threads.hpp"
 #include "pdem/vec3.hpp"
 #include "pdem/walls_now.hpp"
 
@@ -71,8 +72,10 @@ struct SystemConfig {
   // processor has (cpuid). The scalar kernel is the reference.
   InstructionSet instruction_set = InstructionSet::automatic;
   // OpenMP threads over grains for large systems (used from 4096 grains on,
-  // by the vector kernels; the scalar kernel is serial).
-  // Results depend on the thread count, never on scheduling.
+  // by the vector kernels; the scalar kernel is serial), 0 to 256; 0: one per
+  // processor. Results depend on the thread count, never on scheduling. Where
+  // the system cannot start that many (a memory or thread limit), the team is
+  // as large as it allows (threads.hpp; System::threads() tells).
   int threads = 1;
 };
 
@@ -229,6 +232,9 @@ class System {
   const SystemConfig& config() const { return config_; }
   // The instruction set the force kernel runs with (never automatic).
   InstructionSet instruction_set() const { return instruction_set_; }
+  // The kernel's threads: config().threads (0: one per processor), fewer
+  // once a step found the system could not start that many.
+  int threads() const { return threads_; }
 
  private:
   std::int32_t slot_of(std::int32_t id) const;
@@ -275,6 +281,8 @@ class System {
 
   SystemConfig config_;
   InstructionSet instruction_set_;
+  int threads_ = 1;
+  bool team_checked_ = false;  // threads_ known to start (startable_threads), once the grains need them
   StepPass pass_;
   ParticleArrays particles_;
   NeighborList neighbors_;
