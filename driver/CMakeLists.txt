@@ -7,6 +7,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 
 add_library(pdem_damper
   src/scene.cpp
+  src/scene_files.cpp
   src/collision.cpp
   src/damper.cpp
   src/measurement.cpp
@@ -49,6 +50,7 @@ add_custom_target(pdem_commit_header
 add_dependencies(pdem_damper pdem_commit_header)
 target_include_directories(pdem_damper PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(pdem_damper PRIVATE PDEM_PLOT_SCRIPTS="${PROJECT_SOURCE_DIR}/perf"
+  PDEM_SOURCE_SCENES="${PROJECT_SOURCE_DIR}/scenes"
   PDEM_VERSION="${PROJECT_VERSION}")
 
 add_executable(pdem src/main.cpp)

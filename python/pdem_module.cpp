@@ -15,14 +15,20 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <filesystem>
+#include <numbers>
 #include <optional>
 #include <span>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "check.hpp"
+#include "commands.hpp"
+#include "collision.hpp"
 #include "measurement.hpp"
 #include "model_device.hpp"
 #include "model_output.hpp"
@@ -30,7 +36,9 @@
 #include "pdem/system.hpp"
 #include "resonance_run.hpp"
 #include "scene.hpp"
+#include "scene_files.hpp"
 #include "sweep.hpp"
+#include "trace.hpp"
 #include "zero_restitution.hpp"
 
 namespace py = pybind11;
@@ -119,19 +127,23 @@ void check_threads(int threads) {
                           ")");
 }
 
+// Where scenes named without a path are found: the folders pdem/__init__.py
+// sets (the package's, the install prefix's), then the source tree's.
+std::vector<std::filesystem::path> scene_folders{PDEM_SOURCE_SCENES};
+
+std::string scene_file(const std::string& name) { return pdem::damper::find_scene(name, scene_folders); }
+
 Scene scene_of(const std::optional<std::string>& path, const std::vector<std::string>& overrides) {
-  Scene scene = path ? pdem::damper::load_scene(*path) : Scene{};
+  Scene scene = path ? pdem::damper::load_scene(scene_file(*path)) : Scene{};
   for (const std::string& assignment : overrides) pdem::damper::apply_override(scene, assignment);
   return scene;
 }
 
-// What every result names: the scene as resolved, as the CLI's meta does.
+// What every result names, as the CLI's meta (commands.hpp): a result saved as
+// JSON is then one pdem check and pdem merge take.
 nlohmann::json meta_of(const std::optional<std::string>& path, const std::vector<std::string>& overrides,
                        const Scene& scene) {
-  return {{"scene", path ? *path : std::string("built-in defaults (paper optimum)")},
-          {"overrides", overrides},
-          {"scene_resolved", pdem::damper::resolved_scene_json(scene)},
-          {"grains_resolved", pdem::damper::grains_json(scene)}};
+  return pdem::damper::result_meta(path ? scene_file(*path) : std::string(), overrides, scene);
 }
 
 py::dict with_columns(const nlohmann::json& document, const char* points_key = "points") {
@@ -282,9 +294,18 @@ py::dict ledger_dict(const pdem::EnergyLedger& e) {
 
 }  // namespace
 
-PYBIND11_MODULE(pdem, m) {
+PYBIND11_MODULE(_pdem, m) {
   m.doc() = "pdem: a discrete element kernel for granular dampers, and the paper's damper (docs/library.md)";
   m.attr("__version__") = PDEM_VERSION;
+
+    m.def(
+      "_set_scene_folders",
+      [](const std::vector<std::string>& folders) {
+        scene_folders.assign(folders.begin(), folders.end());
+        scene_folders.emplace_back(PDEM_SOURCE_SCENES);
+      },
+      "Where scenes named without a path are found (pdem/__init__.py sets it).");
+  m.def("_scene_names", [] { return pdem::damper::scene_names(scene_folders); });
 
   // pdem::Error by kind, and the driver's SceneError, as Python exceptions.
   static py::exception<pdem::Error> unstable(m, "UnstableError", PyExc_RuntimeError);
@@ -599,4 +620,97 @@ PYBIND11_MODULE(pdem, m) {
       py::arg("transient") = 0,
       "A reference model (pdem model): 'sdof' (the empty and the mass-corrected enclosure, exact) or "
       "'zero-restitution' (one plastic mass in the clearance): {'meta', 'points', 'columns'}.");
+  m.def(
+      "collide",
+      [](const std::optional<std::string>& scene_path, const std::vector<std::string>& overrides, double v0,
+         std::optional<double> vt, std::optional<double> angle, double w1, double w2, bool wall,
+         double steps_per_contact, double start_phase) {
+        const Scene scene = scene_of(scene_path, overrides);
+        // The ranges of pdem collide's options.
+        auto require = [](const char* name, double v, double low, double high, bool low_open, bool high_open) {
+          const bool ok = std::isfinite(v) && (low_open ? v > low : v >= low) && (high_open ? v < high : v <= high);
+          if (!ok) {
+            std::ostringstream text;
+            text << name << " must be finite and in " << (low_open ? "(" : "[") << low << ", " << high
+                 << (high_open ? ")" : "]") << " (got " << v << ")";
+            throw py::value_error(text.str());
+          }
+        };
+        require("v0", v0, 0.0, 1000.0, true, false);
+        if (vt && angle) throw py::value_error("give vt or angle, not both");
+        if (vt) require("vt", *vt, -1000.0, 1000.0, false, false);
+        if (angle) require("angle", *angle, 0.0, 90.0, false, true);
+        require("w1", w1, -1e6, 1e6, false, false);
+        require("w2", w2, -1e6, 1e6, false, false);
+        require("steps_per_contact", steps_per_contact, 10.0, 1e5, false, false);
+        require("start_phase", start_phase, 0.0, 1.0, false, true);
+        pdem::damper::CollisionSetup setup;
+        setup.wall = wall, setup.spin_1 = w1, setup.spin_2 = w2;
+        setup.steps_per_contact = steps_per_contact, setup.start_phase = start_phase;
+        setup.normal_speed = angle ? v0 * std::cos(*angle * std::numbers::pi / 180.0) : v0;
+        setup.tangential_speed = angle ? v0 * std::sin(*angle * std::numbers::pi / 180.0) : vt.value_or(0.0);
+        nlohmann::json document;
+        {
+          py::gil_scoped_release release;
+          document = pdem::damper::collision_json(pdem::damper::run_collision(scene, setup));
+        }
+        return to_python(document);
+      },
+      py::arg("scene") = py::none(), py::arg("overrides") = std::vector<std::string>{}, py::arg("v0") = 1.0,
+      py::arg("vt") = py::none(), py::arg("angle") = py::none(), py::arg("w1") = 0.0, py::arg("w2") = 0.0,
+      py::arg("wall") = false, py::arg("steps_per_contact") = 10000.0, py::arg("start_phase") = 0.0,
+      "One two-body collision without gravity (pdem collide): two of the scene's grains, or one on the fixed "
+      "floor (wall=True), meeting at v0 (with angle, degrees from the normal, v0 is the impact speed): "
+      "{'e_n', 'e_t', 'E_coll', 'E_fric', ...}.");
+
+  m.def(
+      "trace",
+      [](const std::optional<std::string>& scene_path, double frequency, const std::vector<std::string>& overrides,
+         int cycles) {
+        const Scene scene = scene_of(scene_path, overrides);
+        if (!(frequency > 0.0 && frequency <= 10000.0))
+          throw py::value_error("frequency must be in (0, 10000] Hz (got " + std::to_string(frequency) + ")");
+        if (cycles < 1 || cycles > 1000) throw py::value_error("cycles must be in [1, 1000] (got " + std::to_string(cycles) + ")");
+        pdem::damper::check_point_budget(scene, frequency);
+        nlohmann::json document;
+        {
+          py::gil_scoped_release release;
+          document = pdem::damper::trace_json(pdem::damper::record_trace(scene, frequency, cycles));
+          document["meta"] = meta_of(scene_path, overrides, scene);
+        }
+        py::dict d = to_python(document).cast<py::dict>();
+        py::dict samples;  // the columns as float64 arrays
+        for (auto it = document.at("samples").begin(); it != document.at("samples").end(); ++it)
+          samples[py::str(it.key())] = py::array_t<double>(py::cast(it.value().get<std::vector<double>>()));
+        d["samples"] = samples;
+        return d;
+      },
+      py::arg("scene") = py::none(), py::arg("frequency"), py::arg("overrides") = std::vector<std::string>{},
+      py::arg("cycles") = 3,
+      "The damper's stationary motion at one frequency (pdem trace): {'meta', 'f', 'converged', "
+      "'transient_cycles', 'samples'}, the samples (t, base, floor, ceiling, grain_top, grain_bottom, "
+      "grain_centre_of_mass) as NumPy arrays.");
+
+  m.def(
+      "check",
+      [](const std::string& reference, const std::vector<std::int64_t>& points, int threads) {
+        check_threads(threads);
+        pdem::damper::CheckOptions options;
+        options.reference = reference, options.threads = threads;
+        for (const std::int64_t k : points) {
+          if (k < 0) throw py::value_error("points are indices from 0 (got " + std::to_string(k) + ")");
+          options.points.push_back(static_cast<std::size_t>(k));
+        }
+        nlohmann::json document;
+        {
+          py::gil_scoped_release release;
+          document = pdem::damper::check_json(pdem::damper::check_reference(options));
+        }
+        py::dict d = to_python(document).cast<py::dict>();
+        d["passed"] = document.at("failed").get<std::size_t>() == 0;
+        return d;
+      },
+      py::arg("reference"), py::arg("points") = std::vector<std::int64_t>{}, py::arg("threads") = 0,
+      "The energy-balance regression check (pdem check): reruns a run.json or sweep.json's points (all, or "
+      "those named) and compares every field: {'reference', 'checks', 'failed', 'passed'}.");
 }

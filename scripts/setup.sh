@@ -19,6 +19,8 @@ packages=(
   python3-matplotlib
   # the Python module (python)
   pybind11-dev python3-dev python3-numpy
+  # `pip install .` into a virtual environment (pyproject.toml, setup.py; tests/check_pip_install.sh)
+  python3-venv python3-pip python3-setuptools python3-wheel
   python3-scipy
   # scripts/test's sanitizer and fuzz stages: clang++, its sanitizer and
   # libFuzzer runtimes, and llvm-symbolizer for the reports' stacks.

@@ -84,4 +84,7 @@ if(PDEM_PYTHON_BUILT)
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py
     ${PROJECT_SOURCE_DIR}/scenes)
   set_tests_properties(python_module PROPERTIES ENVIRONMENT "PYTHONPATH=${PDEM_PYTHON_MODULE_DIR}")
+  # pip install . into a virtual environment, for the Python the module is built for.
+  add_test(NAME python_pip_install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_pip_install.sh ${PROJECT_SOURCE_DIR}
+    ${PROJECT_BINARY_DIR})
 endif()

@@ -321,6 +321,10 @@ expect 0 "" model zero-restitution --f 10,12
 expect 0 "" resonance "$empty" --model zero-restitution --grid-points 5 --df 0.5
 expect 0 "" check merged_12/sweep.json
 unset OMP_NUM_THREADS
+# A scene by name: an installed one is found from any folder; an unknown name is refused with the scenes there.
+expect 0 "" model sdof paper-empty --f 10
+expect 2 "nor an installed scene of that name.*paper-optimum" run paper-nonesuch --f 10
+expect 2 "not a regular file" run .. --f 10
 # --help and --version whose text cannot be written are failures, not successes.
 checks=$((checks + 1))
 "$pdem" --version >/dev/full 2>/dev/null && fail "--version into a full device exited 0"

@@ -4,8 +4,11 @@ refusals, and the driver's functions against the exact models.
 
 Run by ctest with the built module on PYTHONPATH; argument: the scenes folder.
 """
+import json
 import math
+import os
 import sys
+import tempfile
 import unittest
 
 import numpy as np
@@ -173,6 +176,70 @@ class DriverFunctions(unittest.TestCase):
                 pdem.sweep(scene=self.empty, frequencies=[15.0], threads=threads)
             with self.assertRaisesRegex(ValueError, r"threads must be an integer in \[0, 4096\]"):
                 pdem.resonance(scene=self.empty, threads=threads)
+
+    def test_a_collision_dissipates_what_its_restitution_says(self):
+        elastic = pdem.collide(v0=1.0, overrides=["contact.gamma_n=0", "contact.gamma_t=0"])
+        self.assertAlmostEqual(elastic["e_n"], 1.0, delta=1e-6)
+        # Head-on, two equal grains: what the relative motion loses, m_eff v^2 (1 - e_n^2) / 2, is E_coll.
+        damped = pdem.collide(v0=1.0)
+        self.assertGreater(damped["E_coll"], 0.0)
+        self.assertLess(damped["e_n"], 1.0)
+        expected = damped["E_in"] * (1.0 - damped["e_n"] ** 2)
+        self.assertAlmostEqual(damped["E_coll"], expected, delta=1e-6 * damped["E_in"])
+        self.assertLess(abs(damped["E_fric"]), 1e-12 * damped["E_in"])
+        self.assertIsNone(damped["e_t"])
+        oblique = pdem.collide(v0=1.0, angle=30.0, wall=True)
+        self.assertIsNone(oblique["w2_out"])
+        self.assertGreater(oblique["E_fric"], 0.0)
+        with self.assertRaisesRegex(ValueError, r"v0 must be finite and in \(0, 1000\]"):
+            pdem.collide(v0=0.0)
+        with self.assertRaisesRegex(ValueError, "vt or angle, not both"):
+            pdem.collide(vt=0.1, angle=10.0)
+
+    def test_a_trace_follows_the_floor_of_the_empty_enclosure(self):
+        t = pdem.trace(scene=self.empty, frequency=15.0, cycles=2)
+        samples = t["samples"]
+        self.assertEqual(samples["t"].shape, samples["floor"].shape)
+        self.assertEqual(len(samples["t"]), 2 * 200 + 1)
+        exact = pdem.model("sdof", [15.0], scene=self.empty)["columns"]["z_amp_empty"][0]
+        swing = 0.5 * (samples["floor"].max() - samples["floor"].min())
+        self.assertAlmostEqual(swing, exact, delta=2e-3 * exact)
+        with self.assertRaisesRegex(ValueError, r"cycles must be in \[1, 1000\]"):
+            pdem.trace(scene=self.empty, frequency=15.0, cycles=0)
+
+    def test_check_passes_a_rerun_and_fails_a_tampered_reference(self):
+        with tempfile.TemporaryDirectory() as folder:
+            reference = os.path.join(folder, "run.json")
+            # A sweep's document less its NumPy columns is what pdem sweep writes as sweep.json.
+            result = pdem.sweep(scene=self.empty, frequencies=[15.0])
+            del result["columns"]
+            with open(reference, "w") as out:
+                json.dump(result, out)
+            report = pdem.check(reference)
+            self.assertTrue(report["passed"], report)
+            self.assertEqual(report["failed"], 0)
+            self.assertGreater(len(report["checks"]), 5)
+            result["points"][0]["z_amp"] *= 1.05
+            with open(reference, "w") as out:
+                json.dump(result, out)
+            report = pdem.check(reference)
+            self.assertFalse(report["passed"])
+            self.assertEqual([c["field"] for c in report["checks"] if not c["passed"]], ["z_amp"])
+            with self.assertRaisesRegex(ValueError, "the reference has no point 7"):
+                pdem.check(reference, points=[7])
+
+    def test_installed_scenes_are_found_by_name(self):
+        self.assertIn("paper-optimum", pdem.scenes())
+        here = os.getcwd()
+        with tempfile.TemporaryDirectory() as elsewhere:
+            os.chdir(elsewhere)
+            try:
+                r = pdem.model("sdof", [15.0], scene="paper-empty")
+                self.assertTrue(r["meta"]["scene"].endswith("paper-empty.toml"))
+                with self.assertRaisesRegex(ValueError, "nor an installed scene of that name.*paper-optimum"):
+                    pdem.model("sdof", [15.0], scene="paper-nonesuch")
+            finally:
+                os.chdir(here)
 
 
 if __name__ == "__main__":

@@ -148,7 +148,7 @@ std::vector<FieldCheck> compare_points(std::size_t index, const PointResult& ref
   return checks;
 }
 
-int check_command(const CheckOptions& options) {
+CheckReport check_reference(const CheckOptions& options) {
   const nlohmann::json document = read_reference(options.reference);
   const nlohmann::json& meta = document.at("meta");
   std::vector<SweepPoint> references;
@@ -213,23 +213,32 @@ int check_command(const CheckOptions& options) {
   }
   std::size_t failed = 0;
   for (const FieldCheck& c : checks) failed += c.passed ? 0 : 1;
+  return {options.reference, chosen.size(), checks, failed};
+}
+
+nlohmann::json check_json(const CheckReport& report) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const FieldCheck& c : report.checks)
+    rows.push_back({{"point", c.point}, {"field", c.field}, {"reference", c.reference}, {"rerun", c.rerun},
+                    {"tolerance", c.tolerance}, {"passed", c.passed}});
+  return {{"reference", report.reference}, {"checks", rows}, {"failed", report.failed}};
+}
+
+int check_command(const CheckOptions& options) {
+  const CheckReport report = check_reference(options);
   if (options.json) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (const FieldCheck& c : checks)
-      rows.push_back({{"point", c.point}, {"field", c.field}, {"reference", c.reference}, {"rerun", c.rerun},
-                      {"tolerance", c.tolerance}, {"passed", c.passed}});
-    std::cout << nlohmann::json{{"reference", options.reference}, {"checks", rows}, {"failed", failed}}.dump(2)
-              << "\n";
+    std::cout << check_json(report).dump(2) << "\n";
   } else {
     std::printf("%6s %-24s %16s %16s %12s %12s  %s\n", "point", "field", "reference", "rerun", "|difference|",
                 "tolerance", "verdict");
-    for (const FieldCheck& c : checks)
+    for (const FieldCheck& c : report.checks)
       std::printf("%6zu %-24s %16.9g %16.9g %12.3g %12.3g  %s\n", c.point, c.field.c_str(), c.reference, c.rerun,
                   std::abs(c.rerun - c.reference), c.tolerance, c.passed ? "ok" : "FAIL");
-    std::printf("%zu of %zu fields agree over %zu point%s; %s\n", checks.size() - failed, checks.size(), chosen.size(),
-                chosen.size() == 1 ? "" : "s", failed == 0 ? "the check passes" : "the check FAILS");
+    std::printf("%zu of %zu fields agree over %zu point%s; %s\n", report.checks.size() - report.failed,
+                report.checks.size(), report.points, report.points == 1 ? "" : "s",
+                report.failed == 0 ? "the check passes" : "the check FAILS");
   }
-  return failed == 0 ? 0 : 1;
+  return report.failed == 0 ? 0 : 1;
 }
 
 }  // namespace pdem::damper

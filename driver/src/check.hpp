@@ -47,6 +47,20 @@ struct CheckOptions {
   bool json = false;
 };
 
+struct CheckReport {
+  std::string reference;    // the result's path
+  std::size_t points = 0;   // the points rerun
+  std::vector<FieldCheck> checks;
+  std::size_t failed = 0;   // the checks that did not pass
+};
+
+// Reruns the chosen points of the reference and compares them (progress on
+// stderr); a reference that is not a pdem result is a SceneError.
+CheckReport check_reference(const CheckOptions& options);
+
+// The report as `pdem check --json` prints it: reference, checks, failed.
+nlohmann::json check_json(const CheckReport& report);
+
 // Prints the table (or with json a document) and returns 0 when every field
 // of every point agrees, 1 otherwise; a reference that is not a pdem result
 // is a SceneError (exit 2).

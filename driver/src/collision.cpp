@@ -25,6 +25,8 @@ double parabolic_peak(double before, double at, double after) {
   return at - 0.25 * (before - after) * offset;
 }
 
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 }  // namespace
 
 CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup) {
@@ -260,6 +262,23 @@ TimeStepAdvice time_step_advice(const Scene& scene) {
   const double reference_e_n = run_collision(collision_scene(scene, dt / 16.0), head_on()).e_n;
   const PhaseErrors e = phase_errors(scene, dt, reference_e_n);
   return {dt, e.at_phase_zero.t_contact, e.at_phase_zero.e_n, e.e_n_error, e.residual_fraction};
+}
+
+nlohmann::json collision_json(const CollisionResult& r) {
+  return {{"e_n", r.e_n},
+          {"e_t", number_or_null(r.e_t)},
+          {"vt_in", r.vt_in},
+          {"vt_out", r.vt_out},
+          {"w_out", r.w_out},
+          {"w2_out", number_or_null(r.w2_out)},
+          {"t_contact", r.t_contact},
+          {"a_max", r.a_max},
+          {"E_coll", r.E_coll},
+          {"E_fric", r.E_fric},
+          {"E_in", r.E_in},
+          {"ledger_residual", r.ledger_residual},
+          {"steps", r.steps},
+          {"dt", r.dt}};
 }
 
 }  // namespace pdem::damper

@@ -7,6 +7,8 @@
 
 #include <cstdint>
 
+#include <nlohmann/json.hpp>
+
 #include "scene.hpp"
 
 namespace pdem::damper {
@@ -43,6 +45,9 @@ struct CollisionResult {
 };
 
 CollisionResult run_collision(const Scene& scene, const CollisionSetup& setup);
+
+// The result as `pdem collide --json` prints it (e_t and w2_out null where undefined).
+nlohmann::json collision_json(const CollisionResult& result);
 
 struct TimeStepAdvice {
   double dt;                 // s, the scene's step for the grains

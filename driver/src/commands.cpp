@@ -46,19 +46,8 @@
 #include "pdem_commit.hpp"  // PDEM_COMMIT, generated at build time
 
 namespace pdem::damper {
-namespace {
 
-Scene scene_from(const CommonOptions& o) {
-  // Checked first, as every option is, so that nothing runs for figures that could not be written.
-  if (o.plot && o.out.empty()) throw SceneError("--plot needs --out DIR: the figures are written there");
-  Scene scene = o.scene_path.empty() ? Scene{} : load_scene(o.scene_path);
-  for (const auto& assignment : o.overrides) apply_override(scene, assignment);
-  return scene;
-}
-
-// Every JSON document's meta (docs/output.md): what a program reading it needs
-// to know what it holds and to rerun it (pdem check does).
-nlohmann::json meta(const CommonOptions& o, const Scene& s) {
+nlohmann::json result_meta(const std::string& scene_path, const std::vector<std::string>& overrides, const Scene& s) {
   // The kernel's instruction set rounds differently: shards of one sweep run with different ones are not one sweep.
   const InstructionSet set = s.system_config().instruction_set;
   return {{"schema_version", output_schema_version},
@@ -66,8 +55,8 @@ nlohmann::json meta(const CommonOptions& o, const Scene& s) {
           {"commit", PDEM_COMMIT},
           {"instruction_set", instruction_set_name(set == InstructionSet::automatic ? detect_instruction_set() : set)},
           {"threads", {{"kernel", s.run.kernel_threads}}},
-          {"scene", o.scene_path.empty() ? "built-in defaults (paper optimum)" : o.scene_path},
-          {"overrides", o.overrides},
+          {"scene", scene_path.empty() ? "built-in defaults (paper optimum)" : scene_path},
+          {"overrides", overrides},
           {"scene_resolved", resolved_scene_json(s)},
           {"seed", s.grains.seed},
           {"drive_mode", s.drive.mode},
@@ -78,6 +67,18 @@ nlohmann::json meta(const CommonOptions& o, const Scene& s) {
                          {"height", s.enclosure.height}, {"side", s.enclosure.side}}},
           {"amplitude", s.drive.amplitude}};
 }
+
+namespace {
+
+Scene scene_from(const CommonOptions& o) {
+  // Checked first, as every option is, so that nothing runs for figures that could not be written.
+  if (o.plot && o.out.empty()) throw SceneError("--plot needs --out DIR: the figures are written there");
+  Scene scene = o.scene_path.empty() ? Scene{} : load_scene(o.scene_path);
+  for (const auto& assignment : o.overrides) apply_override(scene, assignment);
+  return scene;
+}
+
+nlohmann::json meta(const CommonOptions& o, const Scene& s) { return result_meta(o.scene_path, o.overrides, s); }
 
 // This executable's path, for plot scripts that run pdem themselves and to find them.
 std::string own_executable() {
@@ -493,17 +494,9 @@ int trace_command(const CommonOptions& o, double frequency, int cycles) {
     if (o.plot) plot("plot_trace.py", {o.out + "/trace.csv", o.out + "/trace"});
   }
   if (o.json) {
-    nlohmann::json columns;
-    for (const auto& s : trace.samples) {
-      columns["t"].push_back(s.t), columns["base"].push_back(s.base), columns["floor"].push_back(s.floor);
-      columns["ceiling"].push_back(s.ceiling), columns["grain_top"].push_back(s.grain_top);
-      columns["grain_bottom"].push_back(s.grain_bottom);
-      columns["grain_centre_of_mass"].push_back(s.grain_centre_of_mass);
-    }
-    std::cout << nlohmann::json{{"meta", meta(o, scene)}, {"f", trace.f}, {"converged", trace.converged},
-                                {"transient_cycles", trace.transient_cycles}, {"samples", columns}}
-                     .dump(2)
-              << "\n";
+    nlohmann::json document = trace_json(trace);
+    document["meta"] = meta(o, scene);
+    std::cout << document.dump(2) << "\n";
   } else if (o.out.empty()) {
     std::cout << trace_csv(trace);
   } else {

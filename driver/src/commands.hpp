@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "scene.hpp"
+
 namespace pdem::damper {
 
 struct CommonOptions {
@@ -23,6 +27,11 @@ struct CommonOptions {
 struct StateFiles {
   std::string start, end;
 };
+// Every JSON document's meta (docs/output.md): what a program reading it needs
+// to know what it holds and to rerun it (pdem check does). scene_path empty:
+// the built-in defaults.
+nlohmann::json result_meta(const std::string& scene_path, const std::vector<std::string>& overrides, const Scene& s);
+
 int run_command(const CommonOptions& options, double frequency, const StateFiles& state = {});
 // `pdem resonance`: f_r and z_r of the DEM or of the zero-restitution model.
 struct ResonanceCommandOptions {

@@ -15,6 +15,7 @@
 
 #include "check.hpp"
 #include "collision.hpp"
+#include "scene_files.hpp"
 #include "commands.hpp"
 #include "output_folder.hpp"
 #include "pdem/error.hpp"
@@ -55,6 +56,18 @@ CLI::Validator finite_in(double low, double high, bool low_open = false, bool hi
 const CLI::Validator not_empty(
     [](std::string& input) { return input.empty() ? std::string("must not be empty") : std::string(); }, "NOT EMPTY");
 
+// A scene: a file, or the name of an installed one (scene_files.hpp), replaced by its path.
+const CLI::Validator scene_file(
+    [](std::string& input) {
+      try {
+        input = pdem::damper::find_scene(input, pdem::damper::executable_scene_folders());
+        return std::string();
+      } catch (const pdem::damper::SceneError& e) {
+        return std::string(e.what());
+      }
+    },
+    "SCENE");
+
 // CLI11 reads "-1" into an unsigned index as 2^64 - 1.
 const CLI::Validator whole_number(
     [](std::string& input) {
@@ -69,25 +82,6 @@ Scene scene_with_overrides(const std::string& path, const std::vector<std::strin
   Scene scene = path.empty() ? Scene{} : pdem::damper::load_scene(path);
   for (const auto& o : overrides) pdem::damper::apply_override(scene, o);
   return scene;
-}
-
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-nlohmann::json collision_json(const pdem::damper::CollisionResult& r) {
-  return {{"e_n", r.e_n},
-          {"e_t", number_or_null(r.e_t)},
-          {"vt_in", r.vt_in},
-          {"vt_out", r.vt_out},
-          {"w_out", r.w_out},
-          {"w2_out", number_or_null(r.w2_out)},
-          {"t_contact", r.t_contact},
-          {"a_max", r.a_max},
-          {"E_coll", r.E_coll},
-          {"E_fric", r.E_fric},
-          {"E_in", r.E_in},
-          {"ledger_residual", r.ledger_residual},
-          {"steps", r.steps},
-          {"dt", r.dt}};
 }
 
 void print_collision(const pdem::damper::CollisionSetup& s, const pdem::damper::CollisionResult& r) {
@@ -144,15 +138,16 @@ int main(int argc, char** argv) {
   collide->add_option("--steps-per-contact", setup.steps_per_contact,
                       "time steps per elastic contact time when run.dt is auto")
       ->check(finite_in(10.0, 1e5));
-  collide->add_option("--scene", collide_scene, "scene file for the contact parameters (default: the paper's)");
+  collide->add_option("--scene", collide_scene, "scene file or name for the contact parameters (default: the paper's)")
+      ->transform(scene_file);
   collide->add_option("--set", collide_sets, "override a scene key, section.key=value");
   collide->add_flag("--json", collide_json, "print the result as one JSON document");
 
   // pdem run / sweep / trace / model
   using pdem::damper::CommonOptions;
   auto add_common = [](CLI::App* command, CommonOptions& o, bool scene_positional) {
-    if (scene_positional) command->add_option("SCENE", o.scene_path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
-    else command->add_option("--scene", o.scene_path, "scene file (TOML); default: the paper's optimum")->check(CLI::ExistingFile);
+    if (scene_positional) command->add_option("SCENE", o.scene_path, "scene file (TOML), or an installed scene's name")->required()->transform(scene_file);
+    else command->add_option("--scene", o.scene_path, "scene file (TOML) or name; default: the paper's optimum")->transform(scene_file);
     command->add_option("--set", o.overrides, "override a scene key, section.key=value");
     command->add_option("--out", o.out, "output folder (created); nothing is written on error")->check(not_empty);
     command->add_flag("--json", o.json, "print the result as one JSON document on stdout");
@@ -238,8 +233,8 @@ int main(int argc, char** argv) {
   std::string model_scene;
   double clearance = std::nan("");
   model->add_option("MODEL", model_name, "sdof or zero-restitution")->required();
-  model->add_option("SCENE", model_scene, "scene file (TOML); or --scene; default: the paper's optimum")
-      ->check(CLI::ExistingFile);
+  model->add_option("SCENE", model_scene, "scene file (TOML) or name; or --scene; default: the paper's optimum")
+      ->transform(scene_file);
   model->add_option("--f", model_frequencies, "frequencies, a:b:step or v1,v2,... (Hz)")->required();
   model->add_option("--clearance", clearance,
                     "zero-restitution: the mass's travel G, m (default: L_z minus pdem's settled bed)")
@@ -282,7 +277,7 @@ int main(int argc, char** argv) {
   double bench_frequency = std::nan("");
   std::int64_t bench_steps = 0;
   int bench_repetitions = 5;
-  bench->add_option("SCENE", bench_options.scene_path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
+  bench->add_option("SCENE", bench_options.scene_path, "scene file (TOML), or an installed scene's name")->required()->transform(scene_file);
   bench->add_option("--set", bench_options.overrides, "override a scene key, section.key=value");
   bench->add_option("--out", bench_options.out, "output folder (created) for bench.json; nothing is written on error")
       ->check(not_empty);
@@ -323,7 +318,7 @@ int main(int argc, char** argv) {
       }
       const auto result = pdem::damper::run_collision(scene, setup);
       if (collide_json)
-        std::cout << collision_json(result).dump(2) << "\n";
+        std::cout << pdem::damper::collision_json(result).dump(2) << "\n";
       else
         print_collision(setup, result);
     } else if (run->parsed()) {

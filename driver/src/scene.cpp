@@ -325,7 +325,10 @@ Scene load_scene(const std::string& path) {
   std::error_code error;
   const auto status = std::filesystem::status(path, error);
   if (error || !std::filesystem::is_regular_file(status))
-    throw SceneError("scene file " + excerpt(path) + ": " + (error ? error.message() : "not a regular file"));
+    throw SceneError("scene file " + excerpt(path) + ": " +
+                     (error                                    ? error.message()
+                      : std::filesystem::is_directory(status) ? std::string("a directory, not a regular file")
+                                                              : std::string("not a regular file")));
   if (std::filesystem::file_size(path, error) > max_scene_bytes || error)
     throw SceneError("scene file " + excerpt(path) + ": larger than 1 MiB, or unreadable");
   std::ifstream in(path, std::ios::binary);

@@ -61,4 +61,18 @@ std::string trace_csv(const Trace& trace) {
   return s.str();
 }
 
+nlohmann::json trace_json(const Trace& trace) {
+  nlohmann::json columns;
+  for (const char* name : {"t", "base", "floor", "ceiling", "grain_top", "grain_bottom", "grain_centre_of_mass"})
+    columns[name] = nlohmann::json::array();
+  for (const TraceSample& s : trace.samples) {
+    columns["t"].push_back(s.t), columns["base"].push_back(s.base), columns["floor"].push_back(s.floor);
+    columns["ceiling"].push_back(s.ceiling), columns["grain_top"].push_back(s.grain_top);
+    columns["grain_bottom"].push_back(s.grain_bottom);
+    columns["grain_centre_of_mass"].push_back(s.grain_centre_of_mass);
+  }
+  return {{"f", trace.f}, {"converged", trace.converged}, {"transient_cycles", trace.transient_cycles},
+          {"samples", columns}};
+}
+
 }  // namespace pdem::damper

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "scene.hpp"
 
 namespace pdem::damper {
@@ -27,5 +29,9 @@ struct Trace {
 Trace record_trace(const Scene& scene, double frequency, int cycles, int samples_per_cycle = 200);
 
 std::string trace_csv(const Trace& trace);
+
+// The trace as `pdem trace --json` prints it, less its meta: f, converged,
+// transient_cycles and the samples as columns (t, base, floor, ...).
+nlohmann::json trace_json(const Trace& trace);
 
 }  // namespace pdem::damper
