@@ -6,10 +6,14 @@
 ! quantity is a real(c_double) array of shape (3, count): Fortran's column
 ! order then puts grain k's x, y, z side by side, as pdem.h's count x 3
 ! row-major arrays do. Optional arrays of pdem.h (those that may be NULL)
-! are type(c_ptr), value: pass c_null_ptr, or c_loc of a target array.
-! pdem_config_set_f, pdem_config_get_f, pdem_config_add_wall_f and
-! pdem_last_error_f and pdem_version_f take and give Fortran strings (pass those, not a Fortran
-! string to the C names, which need a terminating c_null_char).
+! are type(c_ptr), value: pass c_null_ptr, or c_loc of a target array;
+! pdem_add_particles' first_id is an optional argument (leave it out).
+! pdem_config_set_f, pdem_config_get_f, pdem_config_add_wall_f,
+! pdem_last_error_f and pdem_version_f take and give Fortran strings (pass
+! those, not a Fortran string to the C names, which need a terminating
+! c_null_char).
+! Fortran 2018 (an OPTIONAL argument of a BIND(C) interface, first_id);
+! gfortran 9 and later, -std=f2018.
 module pdem
   use, intrinsic :: iso_c_binding
   implicit none

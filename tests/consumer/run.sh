@@ -49,14 +49,15 @@ LD_LIBRARY_PATH=$libdir "$work/c_collision"
 awk '/^```c$/{on=1; next} /^```$/{on=0} on' "$source_dir/../../docs/library.md" >"$work/guide.c"
 cc -std=c99 -Wall -Werror "$work/guide.c" $(pkg-config --cflags --libs pdem) -o "$work/guide"
 LD_LIBRARY_PATH=$libdir "$work/guide" | grep '^rebound 0\.85' >/dev/null || { echo "docs/library.md's C example failed"; exit 1; }
-python_dir=$(find "$prefix" -name 'pdem.cpython-*.so' -printf '%h' -quit)
+# Run outside the source tree: the example's scene, given by name, is the prefix's.
+python_dir=$(find "$prefix" -name '_pdem.cpython-*.so' -printf '%h' -quit)
 if [ -n "$python_dir" ]; then
   awk '/^```python$/{on=1; next} /^```$/{on=0} on' "$source_dir/../../README.md" >"$work/example.py"
-  (cd "$source_dir/../.." && PYTHONPATH=$python_dir /usr/bin/python3 "$work/example.py") | grep '^restitution 0\.85' >/dev/null ||
+  (cd "$work" && PYTHONPATH=$(dirname "$python_dir") /usr/bin/python3 "$work/example.py") | grep '^restitution 0\.85' >/dev/null ||
     { echo "the README's Python example failed against the installed module"; exit 1; }
 fi
 
-(cd "$work" && gfortran -std=f2008 -Wall -Werror "$prefix/share/pdem/fortran/pdem.f90" "$source_dir/collision.f90" \
+(cd "$work" && gfortran -std=f2018 -Wall -Werror "$prefix/share/pdem/fortran/pdem.f90" "$source_dir/collision.f90" \
   $(pkg-config --libs pdem) -o "$work/fortran_collision")
 LD_LIBRARY_PATH=$libdir "$work/fortran_collision"
 
