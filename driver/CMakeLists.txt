@@ -68,7 +68,7 @@ file(GLOB PDEM_DAMPER_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.hpp)
 install(FILES ${PDEM_DAMPER_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pdem/damper)
 # What `pdem --plot` runs and the scenes the guide names, beside the executable.
 install(FILES ${PROJECT_SOURCE_DIR}/perf/plot_sweep.py ${PROJECT_SOURCE_DIR}/perf/plot_trace.py
-  ${PROJECT_SOURCE_DIR}/perf/plot_output.py
+  ${PROJECT_SOURCE_DIR}/perf/plot_output.py ${PROJECT_SOURCE_DIR}/perf/pdem_csv.py
   DESTINATION ${CMAKE_INSTALL_DATADIR}/pdem/plot)
 file(GLOB PDEM_SCENES ${PROJECT_SOURCE_DIR}/scenes/*.toml)
 install(FILES ${PDEM_SCENES} DESTINATION ${CMAKE_INSTALL_DATADIR}/pdem/scenes)

@@ -50,6 +50,9 @@ matplotlib.use("Agg")
 import matplotlib.lines  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "perf"))
+import pdem_csv  # noqa: E402
+
 ROOT = Path(__file__).resolve().parent.parent
 # Scenes by their path in the repository, and every pdem run started in
 # ROOT: a run's folder name (a hash of its command line) is then the same in
@@ -466,10 +469,7 @@ def by_case(points, key):
 def load_trace(folder):
     """A trace's samples (trace.csv) and how it ended (its --json document:
     whether the point was stationary before the recording, the commit)."""
-    with open(folder / "trace.csv") as handle:
-        reader = csv.DictReader(handle)
-        next(reader)  # the units line
-        rows = [{k: float(v) for k, v in row.items()} for row in reader]
+    rows = [{k: float(v) for k, v in row.items()} for row in pdem_csv.read_rows(folder / "trace.csv")]
     document = load(folder / "trace.json")
     return {"rows": rows, "f": document["f"], "converged": document["converged"], "commit": document["meta"]["commit"]}
 

@@ -22,7 +22,6 @@ points' order, so a check stopped early has checked a prefix of them
 (--no-run reports it)."""
 import argparse
 import concurrent.futures
-import csv
 import hashlib
 import json
 import math
@@ -31,6 +30,8 @@ import platform
 import random
 import subprocess
 from pathlib import Path
+
+import pdem_csv
 
 ROOT = Path(__file__).resolve().parent.parent
 REGULAR_Z, REGULAR_E = 0.01, 0.03  # what a `stationary` default point must meet (issue 25's standard)
@@ -101,7 +102,7 @@ def in_errors(difference, error):
 
 def reference(folder, first):
     """Means of the cycles after `first`, and their batch-means standard errors."""
-    rows = list(csv.DictReader(open(folder / "cycles.csv")))[1:]  # the second line gives the units
+    rows = pdem_csv.read_rows(folder / "cycles.csv")
     rows = rows[first:]
     return (batch_mean([float(r["z_amp"]) for r in rows]),
             batch_mean([float(r["E_coll"]) + float(r["E_fric"]) for r in rows]))

@@ -4,7 +4,6 @@
 and ceiling of the enclosure, the band between the lowermost and uppermost
 grain centres, and the grains' centre of mass. Usage: plot_trace.py TRACE.csv
 OUTPUT_PREFIX; writes OUTPUT_PREFIX.png. Run with /usr/bin/python3."""
-import csv
 import sys
 
 import matplotlib
@@ -12,14 +11,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from pdem_csv import read_rows  # noqa: E402
 from plot_output import save_figure  # noqa: E402
 
 
 def main(path, prefix):
-    with open(path) as handle:
-        reader = csv.DictReader(handle)
-        next(reader)  # the units line
-        rows = [{k: float(v) for k, v in row.items()} for row in reader]
+    rows = [{k: float(v) for k, v in row.items()} for row in read_rows(path)]
     t = [r["t"] for r in rows]
     fig, ax = plt.subplots(figsize=(7, 4.5))
     ax.plot(t, [r["floor"] for r in rows], "k-", lw=1.5, label="floor / ceiling")

@@ -67,11 +67,11 @@ with tempfile.TemporaryDirectory() as work:
         checked += 2
     check(without_wall_time(whole) == without_wall_time(merged), "merged resonance.json equals the whole sweep's")
     with open(f"{work}/whole/resonance.csv") as handle:
-        reader = csv.DictReader(handle)
-        units = next(reader)  # the second header line
-        rows = list(reader)
+        rows = list(csv.DictReader(handle))  # one header line: the names
+    units = whole["units"]
     check(units["f_r"] == "Hz" and units["z_r"] == "m" and units["enclosure.dashpot"] == "N s/m",
-          "resonance.csv's second header line gives the units")
+          "resonance.json's units give resonance.csv's columns' units")
+    check(set(units) == set(rows[0]), "a unit for every column of resonance.csv")
     check([row["enclosure.dashpot"] for row in rows] == ["5", "7.6", "20"], "resonance.csv keeps the keys as written")
     check(all(abs(float(row["f_r"]) - c["f_r"]) <= 1e-12 * c["f_r"] for row, c in zip(rows, whole["cases"])),
           "resonance.csv and .json agree")

@@ -75,9 +75,9 @@ with tempfile.TemporaryDirectory() as work:
     # CSV: equal text except the wall_s column.
     wall = whole_rows[0].index("wall_s")
     check(whole_rows[0][:3] == ["index", "enclosure.dashpot", "enclosure.spring"], "the CSV's first columns")
-    check(whole_rows[1][:3] == ["-", "N s/m", "N/m"], "the CSV's second line: the units")
-    check(whole_rows[5][whole_rows[0].index("enclosure.mass")] == "2.5e0", "the CSV keeps a value's text")
-    check(len(whole_rows) == len(merged_rows) == 14, "14 CSV lines: names, units, 12 points")
+    check([whole["units"][k] for k in whole_rows[0][:3]] == ["-", "N s/m", "N/m"], "the JSON's units of the columns")
+    check(whole_rows[4][whole_rows[0].index("enclosure.mass")] == "2.5e0", "the CSV keeps a value's text")
+    check(len(whole_rows) == len(merged_rows) == 13, "13 CSV lines: the names, 12 points")
     for a, b in zip(whole_rows, merged_rows):
         check(a[:wall] + a[wall + 1:] == b[:wall] + b[wall + 1:], f"CSV row {a[0]}")
         compared += len(a) - 1

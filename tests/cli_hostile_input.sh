@@ -141,7 +141,7 @@ import csv, json, sys
 points = json.load(open(sys.argv[1] + "/sweep.json"))["points"]
 assert [p["error"] is None for p in points] == [True, False], points
 assert points[0]["z_amp"] > 0 and points[1]["z_amp"] is None and "contact.kn = 1e3" in points[1]["error"], points
-rows = list(csv.DictReader(open(sys.argv[1] + "/sweep.csv")))[1:]  # after the units line
+rows = list(csv.DictReader(open(sys.argv[1] + "/sweep.csv")))
 assert [r["error"] == "" for r in rows] == [True, False] and rows[1]["z_amp"] == "" and float(rows[0]["z_amp"]) > 0
 PY
 # The same in a resonance sweep: the failed case is named and flagged, the other searched.
@@ -297,7 +297,7 @@ for trial in $(seq 60); do
   "$pdem" model sdof --f 10 --out concurrent >/dev/null 2>&1 &
   "$pdem" model sdof --f 20 --out concurrent >/dev/null 2>&1
   wait
-  csv_f=$(sed -n 3p concurrent/model.csv | cut -d, -f1)
+  csv_f=$(sed -n 2p concurrent/model.csv | cut -d, -f1)  # the first row, after the names
   json_f=$(python3 -c 'import json; print(json.load(open("concurrent/model.json"))["points"][0]["f"])')
   [ "${csv_f%%.*}" = "${json_f%%.*}" ] || mixed=$((mixed + 1))
 done

@@ -4,6 +4,8 @@
 // (docs/physics.md, The device, paper Fig. 4: N varies at constant m_p).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -250,9 +252,13 @@ TEST(PointOutput, JsonReadsBackToTheSameNumbersAndTheCsvStartsWithIndexAndKeys) 
   EXPECT_EQ(pdem::damper::point_json(point)["enclosure.dashpot"], 10.0);
   const std::string csv = pdem::damper::points_csv({point});
   EXPECT_EQ(csv.substr(0, csv.find(",f,") + 3), "index,enclosure.dashpot,f,");
-  const std::size_t units = csv.find('\n') + 1, row = csv.find('\n', units) + 1;
-  EXPECT_EQ(csv.substr(units, 20), "-,N s/m,Hz,m,m,-,-,J");  // the second header line: each column's unit
+  const std::size_t row = csv.find('\n') + 1;  // one header line; the units are the JSON's
   EXPECT_EQ(csv.substr(row, 14), "7,1e1,12.5,0.3");
+  const nlohmann::json units = pdem::damper::csv_units(csv);
+  EXPECT_EQ(units.at("enclosure.dashpot"), "N s/m");
+  EXPECT_EQ(units.at("f"), "Hz");
+  EXPECT_EQ(units.at("E_coll"), "J/cycle");
+  EXPECT_EQ(units.size(), static_cast<std::size_t>(std::count(csv.begin(), csv.begin() + row, ',') + 1));
   EXPECT_EQ(csv.back(), '\n');
   EXPECT_EQ(csv[csv.size() - 2], ',');  // the last column, error, empty for a measured point
 }

@@ -18,6 +18,7 @@
 #include <optional>
 
 #include "collision.hpp"
+#include "csv_header.hpp"
 #include "damper.hpp"
 #include "measurement.hpp"
 #include "merge.hpp"
@@ -216,13 +217,16 @@ std::vector<std::string> points_files(const std::string& name) { return {name + 
 
 void write_points(OutputFolder& folder, const std::string& name, const nlohmann::json& document,
                   const std::vector<SweepPoint>& points) {
-  folder.write({{name + ".csv", points_csv(points)}, {name + ".json", document.dump(2) + "\n"}});
+  const std::string csv = points_csv(points);
+  nlohmann::json with_units = document;
+  with_units["units"] = csv_units(csv);
+  folder.write({{name + ".csv", csv}, {name + ".json", with_units.dump(2) + "\n"}});
 }
 
 nlohmann::json points_document(const CommonOptions& o, const Scene& s, const std::vector<SweepPoint>& points) {
   nlohmann::json list = nlohmann::json::array();
   for (const SweepPoint& p : points) list.push_back(point_json(p));
-  return {{"meta", meta(o, s)}, {"points", list}};
+  return {{"meta", meta(o, s)}, {"points", list}, {"units", csv_units(points_csv(points))}};
 }
 
 // The resonance search's options from the command line's.
@@ -294,10 +298,12 @@ int run_command(const CommonOptions& o, double frequency, const StateFiles& stat
   if (!state.start.empty()) document["meta"]["state"] = state.start;
   // The state first (docs/output.md): where it cannot be written, nothing is.
   end_folder.write({{end_path.filename().string(), extended_xyz(end)}});
+  const std::string cycles = cycles_csv(r);
+  document["units"].update(csv_units(cycles));  // run.csv's columns and cycles.csv's
   try {
     out.write({{"run.csv", points_csv(points)},
                {"run.json", document.dump(2) + "\n"},
-               {"cycles.csv", cycles_csv(r)}});
+               {"cycles.csv", cycles}});
   } catch (const std::runtime_error& e) {
     if (state.end.empty()) throw;
     throw std::runtime_error(std::string(e.what()) + " in " + o.out + " (the state " + state.end + " was written)");
@@ -342,9 +348,11 @@ int resonance_sweep_command(const CommonOptions& o, const SweepOptions& options,
   if (failed > 0 && failed == document["cases"].size() && options.shard.empty())  // a shard writes them for merge
     throw std::runtime_error("every case of the sweep failed; the first: " +
                              document["cases"].front().at("error").get<std::string>());
-  out.write({{"resonance.csv", resonance_csv(document)}, {"resonance.json", document.dump(2) + "\n"}});
+  const std::string csv = resonance_csv(document);
+  document["units"] = csv_units(csv);
+  out.write({{"resonance.csv", csv}, {"resonance.json", document.dump(2) + "\n"}});
   if (o.json) std::cout << document.dump(2) << "\n";
-  else std::cout << resonance_csv(document);
+  else std::cout << csv;
   for (const nlohmann::json& c : document["cases"])
     if (!c.at("error").is_null()) std::fprintf(stderr, "pdem: error: %s\n", c.at("error").get<std::string>().c_str());
   if (failed > 0)
@@ -403,8 +411,10 @@ int merge_command(const std::vector<std::string>& folders, const std::string& ou
   // A resonance sweep's shards hold resonance.json, a sweep's sweep.json.
   if (!folders.empty() && std::filesystem::exists(folders.front() + "/resonance.json")) {
     OutputFolder folder(out, {"resonance.csv", "resonance.json"});
-    const nlohmann::json merged = merge_resonance_shards(folders);
-    folder.write({{"resonance.csv", resonance_csv(merged)}, {"resonance.json", merged.dump(2) + "\n"}});
+    nlohmann::json merged = merge_resonance_shards(folders);
+    const std::string csv = resonance_csv(merged);
+    merged["units"] = csv_units(csv);
+    folder.write({{"resonance.csv", csv}, {"resonance.json", merged.dump(2) + "\n"}});
     std::printf("merged %zu shards, %zu cases, into %s/resonance.json and resonance.csv\n", folders.size(),
                 merged.at("cases").size(), out.c_str());
     return 0;
@@ -487,18 +497,23 @@ int trace_command(const CommonOptions& o, double frequency, int cycles) {
   Scene scene = scene_from(o);
   scene.run.kernel_threads = kernel_threads(scene.run.threads);
   if (!(frequency > 0.0)) throw SceneError("--f must be > 0 Hz");
-  OutputFolder out(o.out, {"trace.csv"});
+  OutputFolder out(o.out, {"trace.csv", "trace.json"});
   const Trace trace = record_trace(scene, frequency, cycles);
+  const std::string csv = trace_csv(trace);
+  nlohmann::json document = trace_json(trace);
+  document["meta"] = meta(o, scene);
+  document["units"] = csv_units(csv);
   if (!out.empty()) {
-    out.write({{"trace.csv", trace_csv(trace)}});
+    // trace.json: how the trace ended and its units; the samples are trace.csv's.
+    nlohmann::json summary = document;
+    summary.erase("samples");
+    out.write({{"trace.csv", csv}, {"trace.json", summary.dump(2) + "\n"}});
     if (o.plot) plot("plot_trace.py", {o.out + "/trace.csv", o.out + "/trace"});
   }
   if (o.json) {
-    nlohmann::json document = trace_json(trace);
-    document["meta"] = meta(o, scene);
     std::cout << document.dump(2) << "\n";
   } else if (o.out.empty()) {
-    std::cout << trace_csv(trace);
+    std::cout << csv;
   } else {
     std::printf("trace of %zu samples over %d cycles at %g Hz written to %s/trace.csv\n", trace.samples.size(),
                 cycles, frequency, o.out.c_str());
@@ -514,6 +529,7 @@ int sdof_model(const CommonOptions& o, const Scene& s, const std::vector<double>
   nlohmann::json document = sdof_json(s, f);
   document["meta"] = meta(o, s);
   const std::string csv = sdof_csv(document);
+  document["units"] = csv_units(csv);
   out.write({{"model.csv", csv}, {"model.json", document.dump(2) + "\n"}});
   if (o.json) std::cout << document.dump(2) << "\n";
   else std::cout << csv;
@@ -543,8 +559,8 @@ int zero_restitution_model(const CommonOptions& o, const Scene& s, const std::ve
   model_meta["clearance_source"] = m.clearance_source;
   model_meta["bed_surface"] = std::isfinite(m.bed_surface) ? nlohmann::json(m.bed_surface) : nlohmann::json(nullptr);
   model_meta["particle_mass"] = m.device.particle_mass;
-  const nlohmann::json document{{"meta", model_meta}, {"points", rows}};
   const std::string csv = model_points_csv(points);
+  const nlohmann::json document{{"meta", model_meta}, {"points", rows}, {"units", csv_units(csv)}};
   out.write({{"model.csv", csv}, {"model.json", document.dump(2) + "\n"}});
   if (o.json) {
     std::cout << document.dump(2) << "\n";

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "csv_header.hpp"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -52,13 +53,27 @@ std::string csv_text(const std::string& text) {
 }
 
 std::string csv_header(const std::vector<std::string>& names) {
-  std::string header, unit_line;
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    if (k > 0) header += ',', unit_line += ',';
-    header += names[k];
-    unit_line += field_unit(names[k]);
+  std::string header;
+  for (std::size_t k = 0; k < names.size(); ++k) header += (k > 0 ? "," : "") + names[k];
+  field_units(names);  // a column without a recorded unit is a bug, caught where the file is made
+  return header + "\n";
+}
+
+nlohmann::json field_units(const std::vector<std::string>& names) {
+  nlohmann::json units = nlohmann::json::object();
+  for (const std::string& name : names) units[name] = field_unit(name);
+  return units;
+}
+
+nlohmann::json csv_units(const std::string& csv) {
+  std::vector<std::string> names;
+  const std::string header = csv.substr(0, csv.find('\n'));
+  for (std::size_t start = 0; start <= header.size();) {
+    const std::size_t comma = std::min(header.find(',', start), header.size());
+    names.push_back(header.substr(start, comma - start));
+    start = comma + 1;
   }
-  return header + "\n" + unit_line + "\n";
+  return field_units(names);
 }
 
 }  // namespace pdem::damper

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The two header lines every CSV file of pdem's starts with: the column
-// names (the JSON field names), then each column's unit, so that a program
-// reading the file needs no other document to know what it holds.
-// (pandas: read_csv(path, header=[0, 1]), or skiprows=[1] for names only.)
+// The header line every CSV file of pdem's starts with: the column names
+// (the JSON field names), one line, which numpy.genfromtxt(names=True),
+// pandas.read_csv and csv.DictReader take as names. Each column's unit is in
+// the JSON document beside the file (its "units" object) and in
+// docs/output.md. (pdem before 0.1.0's commit of this change wrote a second
+// line of units; perf/ and paper/ read both.)
 
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace pdem::damper {
 
@@ -17,8 +21,15 @@ namespace pdem::damper {
 // std::logic_error for a name no table holds (a column added without its unit).
 std::string field_unit(const std::string& name);
 
-// "name,name,...\nunit,unit,...\n".
+// "name,name,...\n"; throws std::logic_error for a name without a unit.
 std::string csv_header(const std::vector<std::string>& names);
+
+// {"name": "unit", ...} for the names.
+nlohmann::json field_units(const std::vector<std::string>& names);
+
+// The units of the columns of CSV text pdem wrote (its header line), for the
+// JSON document beside it.
+nlohmann::json csv_units(const std::string& csv);
 
 // Text as one CSV field (RFC 4180): quoted, its quotes doubled.
 std::string csv_text(const std::string& text);
