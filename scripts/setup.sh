@@ -22,6 +22,8 @@ packages=(
   # `pip install .` into a virtual environment (pyproject.toml, setup.py; tests/check_pip_install.sh)
   python3-venv python3-pip python3-setuptools python3-wheel
   python3-scipy
+  # the trajectories' and state files' reader of tests/check_trajectories.py
+  python3-ase
   # scripts/test's sanitizer and fuzz stages: clang++, its sanitizer and
   # libFuzzer runtimes, and llvm-symbolizer for the reports' stacks.
   clang libclang-rt-14-dev llvm

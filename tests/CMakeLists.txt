@@ -54,6 +54,9 @@ add_test(NAME pdem_check_passes_unchanged_and_fails_perturbed COMMAND ${CMAKE_CU
 add_test(NAME cli_hostile_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_hostile_input.sh $<TARGET_FILE:pdem>
   ${PROJECT_SOURCE_DIR}/scenes)
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
+# State files and --dump trajectories read by ASE, and pdem run --continue.
+add_test(NAME trajectories_read_by_ase COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_trajectories.py
+  $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes)
 add_test(NAME sweep_csv_json_agree COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_outputs.py
   $<TARGET_FILE:pdem> ${PROJECT_SOURCE_DIR}/scenes/paper-empty.toml)
 add_test(NAME sweep_shards_merge_to_the_whole_sweep COMMAND ${Python3_EXECUTABLE}

@@ -259,17 +259,37 @@ ResonanceOptions resonance_options(const ResonanceCommandOptions& c) {
 
 }  // namespace
 
+namespace {
+
+// The folder a file option's file goes in ("." for a bare name; empty for no file).
+std::string folder_of(const std::string& file) {
+  if (file.empty()) return {};
+  const std::filesystem::path parent = std::filesystem::path(file).parent_path();
+  return parent.empty() ? std::string(".") : parent.string();
+}
+
+// --dump's observer: each frame appended to `frames`, refused past 4 GiB.
+std::function<void(Damper&)> trajectory_recorder(std::string& frames) {
+  return [&frames](Damper& damper) {
+    frames += extended_xyz(damper.grains_state());
+    if (frames.size() > (std::size_t{1} << 32))
+      throw std::runtime_error("--dump: the trajectory passed 4 GiB; take fewer frames (a larger --every)");
+  };
+}
+
+}  // namespace
+
 int run_command(const CommonOptions& o, double frequency, const StateFiles& state) {
   Scene scene = scene_from(o);
   scene.run.kernel_threads = kernel_threads(scene.run.threads);
   std::vector<std::string> files = points_files("run");
   files.push_back("cycles.csv");
   OutputFolder out(o.out, files);
-  // --write-state's file, checked (and its folder created) before the run.
-  const std::filesystem::path end_path(state.end);
-  OutputFolder end_folder(state.end.empty() ? std::string() : end_path.parent_path().empty() ? std::string(".")
-                                                                                              : end_path.parent_path().string(),
-                          {end_path.filename().string()}, "--write-state");
+  // --write-state's and --dump's files, checked (and their folders created) before the run.
+  const std::filesystem::path end_path(state.end), dump_path(state.dump);
+  OutputFolder end_folder(folder_of(state.end), {end_path.filename().string()}, "--write-state");
+  OutputFolder dump_folder(folder_of(state.dump), {dump_path.filename().string()}, "--dump");
+  if (state.resume && state.start.empty()) throw SceneError("--continue needs --state FILE: the state to go on from");
   std::error_code same_error;
   if (!out.empty() && !state.end.empty() &&
       std::filesystem::equivalent(out.path(), end_folder.path(), same_error) &&
@@ -283,6 +303,12 @@ int run_command(const CommonOptions& o, double frequency, const StateFiles& stat
   check_point_budget(scene, f);
   print_time_step_advice(scene);
   GrainsState end;
+  PointRunExtras extras;
+  extras.start = start ? &*start : nullptr;
+  extras.resume = state.resume;
+  extras.end = &end;
+  std::string frames;
+  if (!state.dump.empty()) extras.observer = trajectory_recorder(frames), extras.observe_every = state.every;
   const PointResult r = run_point(
       scene, f,
       [](std::int64_t cycles, const StationarityVerdict& v) {
@@ -291,13 +317,15 @@ int run_command(const CommonOptions& o, double frequency, const StateFiles& stat
                      200.0 * v.response.sem / std::fabs(v.response.mean), stationarity_name(v.status),
                      v.reason.empty() ? "" : ": ", v.reason.c_str());
       },
-      start ? &*start : nullptr, &end);
+      extras);
   const std::vector<SweepPoint> points{{{}, r, 0, {}}};
   nlohmann::json document = points_document(o, scene, points);
   // A run from a state file is not the scene's own: pdem check refuses it.
   if (!state.start.empty()) document["meta"]["state"] = state.start;
-  // The state first (docs/output.md): where it cannot be written, nothing is.
+  if (state.resume) document["meta"]["continued_from_state"] = true;
+  // The state and the trajectory first (docs/output.md): where they cannot be written, nothing is.
   end_folder.write({{end_path.filename().string(), extended_xyz(end)}});
+  dump_folder.write({{dump_path.filename().string(), frames}});
   const std::string cycles = cycles_csv(r);
   document["units"].update(csv_units(cycles));  // run.csv's columns and cycles.csv's
   try {
@@ -493,12 +521,18 @@ int bench_command(const CommonOptions& o, double frequency, std::int64_t steps, 
   return 0;
 }
 
-int trace_command(const CommonOptions& o, double frequency, int cycles) {
+int trace_command(const CommonOptions& o, double frequency, int cycles, const StateFiles& files) {
   Scene scene = scene_from(o);
   scene.run.kernel_threads = kernel_threads(scene.run.threads);
   if (!(frequency > 0.0)) throw SceneError("--f must be > 0 Hz");
   OutputFolder out(o.out, {"trace.csv", "trace.json"});
-  const Trace trace = record_trace(scene, frequency, cycles);
+  const std::filesystem::path dump_path(files.dump);
+  OutputFolder dump_folder(folder_of(files.dump), {dump_path.filename().string()}, "--dump");
+  std::string frames;
+  const Trace trace = record_trace(scene, frequency, cycles, 200,
+                                   files.dump.empty() ? std::function<void(Damper&)>() : trajectory_recorder(frames),
+                                   files.every);
+  dump_folder.write({{dump_path.filename().string(), frames}});
   const std::string csv = trace_csv(trace);
   nlohmann::json document = trace_json(trace);
   document["meta"] = meta(o, scene);

@@ -24,8 +24,12 @@ struct CommonOptions {
 
 // `pdem run`'s state files (extended XYZ): the grains to start from, and
 // the file for the grains at the end; empty: none.
+// pdem run's and pdem trace's grain files (docs/output.md, "State files and trajectories").
 struct StateFiles {
-  std::string start, end;
+  std::string start, end;  // --state, --write-state
+  bool resume = false;     // --continue: go on from --state's drive without settling
+  std::string dump;        // --dump: the trajectory, multi-frame extended XYZ
+  std::int64_t every = 0;  // --every: drive steps between frames (0: 20 frames a cycle)
 };
 // Every JSON document's meta (docs/output.md): what a program reading it needs
 // to know what it holds and to rerun it (pdem check does). scene_path empty:
@@ -58,7 +62,7 @@ struct SweepOptions {
 int sweep_command(const CommonOptions& options, const SweepOptions& sweep);
 // Writes the merged sweep.json and sweep.csv of a sweep's shards (their folders) into out.
 int merge_command(const std::vector<std::string>& folders, const std::string& out);
-int trace_command(const CommonOptions& options, double frequency, int cycles);
+int trace_command(const CommonOptions& options, double frequency, int cycles, const StateFiles& files = {});
 // The zero-restitution model's settings (`pdem model zero-restitution`).
 struct ModelOptions {
   std::optional<double> clearance;    // m; none: L_z minus pdem's settled bed

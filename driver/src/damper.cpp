@@ -156,10 +156,31 @@ void Damper::place_from(const GrainsState& start) {
   }
 }
 
+void Damper::resume_from(const GrainsState& state) {
+  if (!std::isfinite(state.frequency))
+    throw SceneError("--continue: the state was not taken while driven (it has no pdem_frequency); give --state "
+                     "alone to settle its grains first");
+  // The grains at the state's heights above its floor, the floor where it was.
+  std::vector<double> xyz(3 * system_.size());
+  system_.get_positions(xyz);
+  for (std::size_t k = 2; k < xyz.size(); k += 3) xyz[k] += state.floor - z_;
+  z_ = state.floor, v_ = state.floor_velocity;
+  system_.set_floor(z_, v_);
+  system_.set_positions(xyz);
+  set_drive_frequency(state.frequency);
+  drive_phase_ = state.drive_phase;
+  update_wall_force();
+}
+
 GrainsState Damper::grains_state() {
   GrainsState s;
   s.floor = z_;
+  s.floor_velocity = v_;
   s.time = time();
+  if (frequency_ > 0.0) {
+    s.frequency = frequency_;
+    s.drive_phase = std::remainder(omega_ * time() + drive_phase_, 2.0 * std::numbers::pi);
+  }
   s.box = {scene_.enclosure.side, scene_.enclosure.side, scene_.enclosure.height};
   s.grains.reserve(system_.size());
   for (std::int32_t id = 0; id < static_cast<std::int32_t>(system_.size()); ++id) s.grains.push_back(system_.particle(id));
@@ -330,6 +351,19 @@ void Damper::carry_bed(double velocity) {
 }
 
 void Damper::step() {
+  drive_step();
+  if (observer_) {
+    const std::int64_t every = observe_every_ > 0 ? observe_every_ : std::max<std::int64_t>(1, steps_per_cycle_ / 20);
+    if (drive_steps_ % every == 0) observer_(*this);
+  }
+}
+
+void Damper::observe_steps(std::function<void(Damper&)> observer, std::int64_t every) {
+  observer_ = std::move(observer);
+  observe_every_ = every;
+}
+
+void Damper::drive_step() {
   const double t_end = static_cast<double>(drive_steps_ + 1) * dt_;
   const double amplitude = scene_.drive.amplitude;
   if (prescribed()) {

@@ -7,6 +7,7 @@
 // with the grains in the same velocity-Verlet step and the same ledger.
 
 #include <cstdint>
+#include <functional>
 
 #include "pdem/compensated_sum.hpp"
 #include "pdem/system.hpp"
@@ -96,7 +97,17 @@ class Damper {
   // rest, where every cycle ends) moves on without a jump in position; t = 0
   // and the ledger's baseline are taken again.
   void continue_drive(double frequency);
+  // Puts the enclosure and the grains back where a driven state was taken
+  // (the floor's height and velocity, the drive's frequency and phase; the
+  // grains at their heights above that floor), so that continue_drive goes
+  // on from it without settling again (pdem run --continue). The damper
+  // must have been built from that state. Throws SceneError for a state
+  // that was not taken while driven.
+  void resume_from(const GrainsState& state);
   void step();
+  // Calls observer(*this) after every `every`-th drive step (0: 20 times a
+  // drive cycle), for trajectory frames; an empty observer stops the calls.
+  void observe_steps(std::function<void(Damper&)> observer, std::int64_t every);
 
   double time() const { return static_cast<double>(drive_steps_) * dt_; }
   double dt() const { return dt_; }
@@ -117,11 +128,13 @@ class Damper {
   const Scene& scene() const { return scene_; }
   double grain_mass_total() const;
   BedGeometry bed_geometry();
-  // The grains now, in id order, with the floor and the drive's time.
+  // The grains now, in id order, with the floor, the drive's time and, once
+  // driven, its frequency and phase.
   GrainsState grains_state();
 
  private:
   bool prescribed() const { return scene_.drive.mode == "prescribed"; }
+  void drive_step();  // step() without the observer
   double static_height() const;
   void place_from(const GrainsState& start);
   void update_wall_force();
@@ -139,6 +152,8 @@ class Damper {
   double dt_;
   double frequency_ = 0.0, omega_ = 0.0;
   double drive_phase_ = 0.0;  // phi in z_b = A cos(w t + phi) (spring mode) or z = A cos(w t + phi) (prescribed: 0)
+  std::function<void(Damper&)> observer_;  // observe_steps
+  std::int64_t observe_every_ = 0;
   std::int64_t steps_per_cycle_ = 0;
   std::int64_t drive_steps_ = 0;
   double z_ = 0.0, v_ = 0.0, a_ = 0.0;  // enclosure floor height, velocity, acceleration

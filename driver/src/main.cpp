@@ -171,6 +171,17 @@ int main(int argc, char** argv) {
                   "write the grains at the end (positions, velocities, spins, radii, masses) to this extended XYZ "
                   "file, which OVITO and ASE read")
       ->check(not_empty);
+  run->add_flag("--continue", run_state.resume,
+                "with --state: go on from the state's drive (a file --write-state wrote after a run) without settling "
+                "again");
+  auto add_dump = [](CLI::App* command, pdem::damper::StateFiles& files) {
+    command->add_option("--dump", files.dump,
+                        "write the grains every --every drive steps to this multi-frame extended XYZ file (OVITO, ASE)")
+        ->check(not_empty);
+    command->add_option("--every", files.every, "drive steps between --dump's frames (default 0: 20 frames a cycle)")
+        ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000000}));
+  };
+  add_dump(run, run_state);
 
   auto* sweep =
       app.add_subcommand("sweep", "A frequency list times cases of scene keys (--grid, --zip), points in parallel");
@@ -224,6 +235,8 @@ int main(int argc, char** argv) {
   trace->add_option("--f", trace_frequency, "drive frequency, Hz")->required()->check(finite_in(0.0, 10000.0, true));
   trace->add_option("--cycles", trace_cycles, "cycles to record")->check(CLI::Range(1, 1000));
   trace->add_flag("--plot", trace_options.plot, "write a PNG of the trace (with --out)");
+  pdem::damper::StateFiles trace_files;
+  add_dump(trace, trace_files);
 
   auto* model = app.add_subcommand(
       "model", "Reference models: sdof (the empty and the M + m_p enclosure, exact) or zero-restitution (one plastic "
@@ -331,7 +344,7 @@ int main(int argc, char** argv) {
     } else if (merge->parsed()) {
       code = pdem::damper::merge_command(merge_folders, merge_out);
     } else if (trace->parsed()) {
-      code = pdem::damper::trace_command(trace_options, trace_frequency, trace_cycles);
+      code = pdem::damper::trace_command(trace_options, trace_frequency, trace_cycles, trace_files);
     } else if (model->parsed()) {
       if (!model_scene.empty()) {
         if (!model_options.scene_path.empty())

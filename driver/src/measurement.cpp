@@ -234,17 +234,21 @@ PointResult measure_from_settled(const Damper& settled, const SettleResult& sett
   return r;
 }
 
-PointResult run_point(const Scene& scene, double frequency, const BlockReport& report, const GrainsState* start,
-                      GrainsState* end) {
+PointResult run_point(const Scene& scene, double frequency, const BlockReport& report, const PointRunExtras& extras) {
   const auto started = std::chrono::steady_clock::now();
   check_point_budget(scene, frequency);
-  Damper damper(scene, start);
-  const SettleResult settled = damper.settle();
-  PointResult r = measure_stationary(damper, frequency, report);
+  Damper damper(scene, extras.start);
+  SettleResult settled{};
+  settled.bed_height = settled.bed_surface = std::nan("");  // no settling: the bed is as the state left it
+  if (extras.resume && extras.start != nullptr) damper.resume_from(*extras.start);
+  else settled = damper.settle();
+  damper.observe_steps(extras.observer, extras.observe_every);
+  PointResult r = measure_stationary(damper, frequency, report,
+                                     extras.resume ? DriveStart::continued : DriveStart::settled);
   r.bed_height = settled.bed_height;
   r.bed_surface = settled.bed_surface;
   r.settled = settled.settled;
-  if (end != nullptr) *end = damper.grains_state();
+  if (extras.end != nullptr) *extras.end = damper.grains_state();
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return r;
 }

@@ -86,10 +86,19 @@ PointResult measure_stationary(Damper& damper, double frequency, const BlockRepo
 // searches settle a case once), with the settling's bed height and flag.
 PointResult measure_from_settled(const Damper& settled, const SettleResult& settle, double frequency);
 
+// What a single run (pdem run) may add to a point: where it starts, where its
+// state goes at the end, and an observer of its drive steps.
+struct PointRunExtras {
+  const GrainsState* start = nullptr;  // --state: these grains instead of the scene's lattice
+  bool resume = false;                 // --continue: go on from start's drive without settling (Damper::resume_from)
+  GrainsState* end = nullptr;          // --write-state: the grains at the end
+  std::function<void(Damper&)> observer;  // --dump: called after every observe_every-th drive step
+  std::int64_t observe_every = 0;
+};
+
 // Builds, settles and measures one point of a scene: from the scene's own
-// lattice, or from the grains of `start` (--state); the grains' state at the
-// end goes to `end` if given (--write-state).
+// lattice, or as `extras` says.
 PointResult run_point(const Scene& scene, double frequency, const BlockReport& report = {},
-                      const GrainsState* start = nullptr, GrainsState* end = nullptr);
+                      const PointRunExtras& extras = {});
 
 }  // namespace pdem::damper

@@ -14,7 +14,13 @@
 namespace pdem::damper {
 namespace {
 
-constexpr const char* properties = "species:S:1:pos:R:3:velo:R:3:omega:R:3:radius:R:1:mass:R:1";
+// The columns, named as OVITO's XYZ reader maps them (pos: Position, velo:
+// Velocity, radius: Radius) and as ASE's reads them (momenta: its
+// velocities are momenta / masses; masses: its masses).
+constexpr const char* properties =
+    "species:S:1:pos:R:3:velo:R:3:momenta:R:3:omega:R:3:radius:R:1:masses:R:1";
+// pdem before the layout above: positions in the world frame, Origin at the floor, no momenta.
+constexpr const char* world_frame_properties = "species:S:1:pos:R:3:velo:R:3:omega:R:3:radius:R:1:mass:R:1";
 constexpr std::size_t max_grains = 10000000;  // grains.count's range
 
 std::string number(double v) {
@@ -54,13 +60,18 @@ bool finite_number(const std::string& text, double& v) {
 std::string extended_xyz(const GrainsState& s) {
   std::string out = std::to_string(s.grains.size()) + "\n";
   out += "Lattice=\"" + number(s.box.x) + " 0 0 0 " + number(s.box.y) + " 0 0 0 " + number(s.box.z) +
-         "\" Origin=\"0 0 " + number(s.floor) + "\" Properties=" + properties + " Time=" + number(s.time) +
-         " pdem_floor=" + number(s.floor) + " pbc=\"F F F\"\n";
+         "\" Origin=\"0 0 0\" Properties=" + properties + " Time=" + number(s.time) + " pdem_floor=" + number(s.floor) +
+         " pdem_floor_velocity=" + number(s.floor_velocity);
+  if (std::isfinite(s.frequency))
+    out += " pdem_frequency=" + number(s.frequency) + " pdem_drive_phase=" + number(s.drive_phase);
+  out += " pbc=\"F F F\"\n";
   for (const ParticleState& g : s.grains) {
-    char line[512];
-    std::snprintf(line, sizeof line, "X %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
-                  g.position.x, g.position.y, g.position.z, g.velocity.x, g.velocity.y, g.velocity.z,
-                  g.angular_velocity.x, g.angular_velocity.y, g.angular_velocity.z, g.radius, g.mass);
+    char line[640];
+    std::snprintf(line, sizeof line,
+                  "X %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                  g.position.x, g.position.y, g.position.z - s.floor, g.velocity.x, g.velocity.y, g.velocity.z,
+                  g.mass * g.velocity.x, g.mass * g.velocity.y, g.mass * g.velocity.z, g.angular_velocity.x,
+                  g.angular_velocity.y, g.angular_velocity.z, g.radius, g.mass);
     out += line;
   }
   return out;
@@ -85,33 +96,56 @@ GrainsState read_extended_xyz(const std::string& path) {
   }
   if (!std::getline(in, line)) refuse(2, "no comment line");
   std::string value;
-  if (!comment_value(line, "Properties", value) || value != properties)
+  if (!comment_value(line, "Properties", value) || (value != properties && value != world_frame_properties))
     refuse(2, std::string("must name Properties=") + properties + " (pdem's state files)");
+  const bool world_frame = value == world_frame_properties;
+  const std::size_t columns = world_frame ? 11 : 14;
   GrainsState s;
-  if (!comment_value(line, "pdem_floor", value)) refuse(2, "has no pdem_floor=");
-  if (!finite_number(value, s.floor)) refuse(2, "pdem_floor must be a finite decimal number (got '" + value.substr(0, 64) + "')");
-  if (comment_value(line, "Time", value) && !finite_number(value, s.time))
-    refuse(2, "Time must be a finite decimal number (got '" + value.substr(0, 64) + "')");
+  // A number of the comment line: required, or optional (then `found` says whether it was there).
+  auto key_number = [&](const char* key, double& v, bool* found) {
+    if (!comment_value(line, key, value)) {
+      if (found == nullptr) refuse(2, std::string("has no ") + key + "=");
+      return;
+    }
+    if (!finite_number(value, v))
+      refuse(2, std::string(key) + " must be a finite decimal number (got '" + value.substr(0, 64) + "')");
+    if (found != nullptr) *found = true;
+  };
+  key_number("pdem_floor", s.floor, nullptr);
+  bool present = false;
+  key_number("Time", s.time, &present);
+  key_number("pdem_floor_velocity", s.floor_velocity, &present);
+  bool driven = false, phased = false;
+  double frequency = 0.0;
+  key_number("pdem_frequency", frequency, &driven);
+  key_number("pdem_drive_phase", s.drive_phase, &phased);
+  if (driven != phased) refuse(2, "pdem_frequency and pdem_drive_phase go together (a driven state has both)");
+  if (driven && !(frequency > 0.0 && frequency <= 10000.0))
+    refuse(2, "pdem_frequency must be in (0, 10000] Hz (got " + number(frequency) + ")");
+  if (driven) s.frequency = frequency;
   // Room for what the file can hold (a grain's line is at least 24 bytes), not what its first line claims.
   s.grains.reserve(std::min<std::uintmax_t>(count, std::filesystem::file_size(path, error) / 24));
   for (std::size_t k = 0; k < count; ++k) {
     if (!std::getline(in, line)) refuse(k + 3, "the file ends before grain " + std::to_string(k));
     std::istringstream fields(line);
     std::string species;
-    double v[11];
+    double v[14];
     fields >> species;
-    for (double& x : v) fields >> x;
+    for (std::size_t c = 0; c < columns; ++c) fields >> v[c];
     std::string rest;
-    if (!fields || (fields >> rest)) refuse(k + 3, "must be a species and 11 numbers");
-    for (const double x : v)
-      if (!std::isfinite(x)) refuse(k + 3, "a number is not finite");
-    if (!(v[9] > 0.0) || !(v[10] > 0.0)) refuse(k + 3, "radius and mass must be > 0");
+    if (!fields || (fields >> rest)) refuse(k + 3, "must be a species and " + std::to_string(columns) + " numbers");
+    for (std::size_t c = 0; c < columns; ++c)
+      if (!std::isfinite(v[c])) refuse(k + 3, "a number is not finite");
+    // The momenta (ASE's) are the velocities times the masses; pdem reads the velocities.
+    const double* spin = world_frame ? v + 6 : v + 9;
+    const double radius = spin[3], mass = spin[4];
+    if (!(radius > 0.0) || !(mass > 0.0)) refuse(k + 3, "radius and mass must be > 0");
     ParticleState g;
-    g.position = {v[0], v[1], v[2]};
+    g.position = {v[0], v[1], world_frame ? v[2] : v[2] + s.floor};
     g.velocity = {v[3], v[4], v[5]};
-    g.angular_velocity = {v[6], v[7], v[8]};
-    g.radius = v[9];
-    g.mass = v[10];
+    g.angular_velocity = {spin[0], spin[1], spin[2]};
+    g.radius = radius;
+    g.mass = mass;
     s.grains.push_back(g);
   }
   if (std::getline(in, line) && line.find_first_not_of(" \t\r") != std::string::npos)

@@ -13,7 +13,8 @@
 
 namespace pdem::damper {
 
-Trace record_trace(const Scene& scene, double frequency, int cycles, int samples_per_cycle) {
+Trace record_trace(const Scene& scene, double frequency, int cycles, int samples_per_cycle,
+                   const std::function<void(Damper&)>& observer, std::int64_t every_frame) {
   if (cycles < 1 || cycles > 1000) throw SceneError("--cycles must be in [1, 1000]");
   check_point_budget(scene, frequency);
   Damper damper(scene);
@@ -24,6 +25,10 @@ Trace record_trace(const Scene& scene, double frequency, int cycles, int samples
   const std::int64_t steps = static_cast<std::int64_t>(cycles) * damper.steps_per_cycle();
   System& grains = damper.grains();
   const double start = damper.time();
+  if (observer) {
+    observer(damper);
+    damper.observe_steps(observer, every_frame);
+  }
   for (std::int64_t k = 0; k <= steps; ++k) {
     if (k > 0) damper.step();
     if (k % damper.steps_per_cycle() == 0) check_wall_time(scene.run.max_wall_time);

@@ -4,11 +4,13 @@
 // and ceiling heights, the uppermost and lowermost grain centres, and the
 // grains' centre of mass.
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "damper.hpp"
 #include "scene.hpp"
 
 namespace pdem::damper {
@@ -25,8 +27,11 @@ struct Trace {
 };
 
 // Settles, drives until stationary, then records `cycles` cycles at
-// `samples_per_cycle` samples each.
-Trace record_trace(const Scene& scene, double frequency, int cycles, int samples_per_cycle = 200);
+// `samples_per_cycle` samples each; `observer`, if given, sees the damper at
+// the recording's start and after every `every`-th of its steps (0: 20
+// times a cycle), for trajectory frames.
+Trace record_trace(const Scene& scene, double frequency, int cycles, int samples_per_cycle = 200,
+                   const std::function<void(Damper&)>& observer = {}, std::int64_t every = 0);
 
 std::string trace_csv(const Trace& trace);
 
