@@ -13,9 +13,21 @@ add_library(pdem_kernel
 )
 add_library(pdem::kernel ALIAS pdem_kernel)
 set_target_properties(pdem_kernel PROPERTIES OUTPUT_NAME pdem_kernel EXPORT_NAME kernel)
+# pdem/version.hpp, generated from the project's version.
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/pdem/version.hpp @ONLY)
 target_include_directories(pdem_kernel PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The kernel's internal headers (src/internal/pdem: the particle arrays, the
+# neighbour list, the walls as the passes see them), not installed; the
+# tests and benchmarks of this tree that use them link pdem::kernel_internals.
+target_include_directories(pdem_kernel PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/internal)
+add_library(pdem_kernel_internals INTERFACE)
+add_library(pdem::kernel_internals ALIAS pdem_kernel_internals)
+target_include_directories(pdem_kernel_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src/internal
+  ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pdem_kernel_internals INTERFACE pdem_kernel)
 target_compile_features(pdem_kernel PUBLIC cxx_std_20)
 find_package(OpenMP REQUIRED)
 # Private: a consumer links the OpenMP runtime but is not compiled with -fopenmp.
@@ -53,3 +65,4 @@ install(TARGETS pdem_kernel pdem_c EXPORT pdemTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/pdem DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/pdem/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pdem)

@@ -4,7 +4,7 @@ include(GoogleTest)
 
 function(pdem_test name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE pdem::damper GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE pdem::damper pdem::kernel_internals GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${PDEM_WARNINGS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()

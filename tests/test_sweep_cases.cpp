@@ -279,7 +279,7 @@ TEST(PointOutput, AFailedPointHoldsItsErrorAndNoResult) {
   EXPECT_EQ(back.result.f, 15.0);
   EXPECT_EQ(back.result.z_amp, 0.0);
   const std::string csv = pdem::damper::points_csv({point});
-  const std::string row = csv.substr(csv.find('\n', csv.find('\n') + 1) + 1);
+  const std::string row = csv.substr(csv.find('\n') + 1);  // after the header line
   EXPECT_EQ(row.substr(0, 13), "3,1e3,15,,,,,");
   EXPECT_NE(row.find(",\"sweep point 3 (f = 15 Hz, contact.kn = 1e3): \"\"deep\"\"\"\n"), std::string::npos) << row;
 }

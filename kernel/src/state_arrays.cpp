@@ -9,15 +9,16 @@
 #include <sstream>
 
 #include "pdem/system.hpp"
+#include "system_storage.hpp"
 #include "step_kernels.hpp"
 #include "validation.hpp"
 
 namespace pdem {
 
 void System::check_length(const char* what, std::size_t length, std::size_t per_grain) const {
-  if (length == per_grain * particles_.size()) return;
+  if (length == per_grain * storage_->particles.size()) return;
   std::ostringstream s;
-  s << what << ": the array must hold " << per_grain * particles_.size() << " values (" << particles_.size()
+  s << what << ": the array must hold " << per_grain * storage_->particles.size() << " values (" << storage_->particles.size()
     << " grains";
   if (per_grain > 1) s << " x " << per_grain;
   s << ") (got " << length << ")";
@@ -26,19 +27,19 @@ void System::check_length(const char* what, std::size_t length, std::size_t per_
 
 std::int32_t System::add_particles(std::span<const ParticleState> states) {
   const std::size_t limit = static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
-  if (states.size() > limit - particles_.size())
+  if (states.size() > limit - storage_->particles.size())
     throw Error(ErrorKind::invalid_argument, "add_particles: at most 2^31 - 1 particles in all (have " +
-                                                 std::to_string(particles_.size()) + ", adding " +
+                                                 std::to_string(storage_->particles.size()) + ", adding " +
                                                  std::to_string(states.size()) + ")");
   for (std::size_t k = 0; k < states.size(); ++k) {
     try {
-      validate_particle(states[k], config_, walls_now_.data());
+      validate_particle(states[k], config_, storage_->walls_now.data());
     } catch (const Error& e) {
       throw Error(e.kind(), "add_particles: grain " + std::to_string(k) + " of those added: " + e.what());
     }
   }
-  reserve(particles_.size() + states.size());  // then adding allocates nothing, and cannot fail half-way
-  const auto first = static_cast<std::int32_t>(particles_.size());
+  reserve(storage_->particles.size() + states.size());  // then adding allocates nothing, and cannot fail half-way
+  const auto first = static_cast<std::int32_t>(storage_->particles.size());
   for (const ParticleState& state : states) append_particle(state);
   return first;
 }
@@ -58,44 +59,44 @@ void gather(std::span<double> out, const std::vector<std::int32_t>& slot_of_id, 
 
 void System::get_positions(std::span<double> xyz) const {
   check_length("get_positions", xyz.size(), 3);
-  gather(xyz, slot_of_id_, particles_.x.data(), particles_.y.data(), particles_.z.data());
+  gather(xyz, slot_of_id_, storage_->particles.x.data(), storage_->particles.y.data(), storage_->particles.z.data());
 }
 
 void System::get_velocities(std::span<double> xyz) const {
   check_length("get_velocities", xyz.size(), 3);
-  gather(xyz, slot_of_id_, particles_.vx.data(), particles_.vy.data(), particles_.vz.data());
+  gather(xyz, slot_of_id_, storage_->particles.vx.data(), storage_->particles.vy.data(), storage_->particles.vz.data());
 }
 
 void System::get_angular_velocities(std::span<double> xyz) const {
   check_length("get_angular_velocities", xyz.size(), 3);
-  gather(xyz, slot_of_id_, particles_.wx.data(), particles_.wy.data(), particles_.wz.data());
+  gather(xyz, slot_of_id_, storage_->particles.wx.data(), storage_->particles.wy.data(), storage_->particles.wz.data());
 }
 
 void System::get_radii(std::span<double> radii) const {
   check_length("get_radii", radii.size(), 1);
-  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) radii[k] = particles_.radius[slot_of_id_[k]];
+  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) radii[k] = storage_->particles.radius[slot_of_id_[k]];
 }
 
 void System::get_masses(std::span<double> masses) const {
   check_length("get_masses", masses.size(), 1);
-  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) masses[k] = particles_.mass[slot_of_id_[k]];
+  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) masses[k] = storage_->particles.mass[slot_of_id_[k]];
 }
 
 void System::get_inertias(std::span<double> inertias) const {
   check_length("get_inertias", inertias.size(), 1);
-  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) inertias[k] = 1.0 / particles_.inv_inertia[slot_of_id_[k]];
+  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) inertias[k] = 1.0 / storage_->particles.inv_inertia[slot_of_id_[k]];
 }
 
 void System::get_forces(std::span<double> xyz) {
   check_length("get_forces", xyz.size(), 3);
   refresh_forces();
-  gather(xyz, slot_of_id_, particles_.fx.data(), particles_.fy.data(), particles_.fz.data());
+  gather(xyz, slot_of_id_, storage_->particles.fx.data(), storage_->particles.fy.data(), storage_->particles.fz.data());
 }
 
 void System::get_torques(std::span<double> xyz) {
   check_length("get_torques", xyz.size(), 3);
   refresh_forces();
-  gather(xyz, slot_of_id_, particles_.tx.data(), particles_.ty.data(), particles_.tz.data());
+  gather(xyz, slot_of_id_, storage_->particles.tx.data(), storage_->particles.ty.data(), storage_->particles.tz.data());
 }
 
 namespace {
@@ -122,9 +123,9 @@ void validate_all(const char* what, const ParticleArrays& p, const std::vector<s
 
 void System::set_positions(std::span<const double> xyz) {
   check_length("set_positions", xyz.size(), 3);
-  validate_all("set_positions", particles_, slot_of_id_, config_, walls_now_.data(),
+  validate_all("set_positions", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
                [&](std::size_t k, ParticleState& s) { s.position = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; });
-  ParticleArrays& p = particles_;
+  ParticleArrays& p = storage_->particles;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
     const std::int32_t s = slot_of_id_[k];
     p.x[s] = xyz[3 * k], p.y[s] = xyz[3 * k + 1], p.z[s] = xyz[3 * k + 2];
@@ -149,9 +150,9 @@ bool all_finite(std::span<const double> values) {
 void System::set_velocities(std::span<const double> xyz) {
   check_length("set_velocities", xyz.size(), 3);
   // Any finite velocity is allowed: the check runs only to name a grain that is not.
-  if (!all_finite(xyz)) validate_all("set_velocities", particles_, slot_of_id_, config_, walls_now_.data(),
+  if (!all_finite(xyz)) validate_all("set_velocities", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
                [&](std::size_t k, ParticleState& s) { s.velocity = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; });
-  ParticleArrays& p = particles_;
+  ParticleArrays& p = storage_->particles;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
     const std::int32_t s = slot_of_id_[k];
     p.vx[s] = xyz[3 * k], p.vy[s] = xyz[3 * k + 1], p.vz[s] = xyz[3 * k + 2];
@@ -161,11 +162,11 @@ void System::set_velocities(std::span<const double> xyz) {
 
 void System::set_angular_velocities(std::span<const double> xyz) {
   check_length("set_angular_velocities", xyz.size(), 3);
-  if (!all_finite(xyz)) validate_all("set_angular_velocities", particles_, slot_of_id_, config_, walls_now_.data(),
+  if (!all_finite(xyz)) validate_all("set_angular_velocities", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
                [&](std::size_t k, ParticleState& s) {
                  s.angular_velocity = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]};
                });
-  ParticleArrays& p = particles_;
+  ParticleArrays& p = storage_->particles;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
     const std::int32_t s = slot_of_id_[k];
     p.wx[s] = xyz[3 * k], p.wy[s] = xyz[3 * k + 1], p.wz[s] = xyz[3 * k + 2];
@@ -175,9 +176,9 @@ void System::set_angular_velocities(std::span<const double> xyz) {
 
 void System::set_radii(std::span<const double> radii) {
   check_length("set_radii", radii.size(), 1);
-  validate_all("set_radii", particles_, slot_of_id_, config_, walls_now_.data(),
+  validate_all("set_radii", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
                [&](std::size_t k, ParticleState& s) { s.radius = radii[k]; });
-  ParticleArrays& p = particles_;
+  ParticleArrays& p = storage_->particles;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) p.radius[slot_of_id_[k]] = radii[k];
   update_extremes();
   update_limits();  // the skin and cells follow the largest radius: the list is rebuilt
@@ -186,11 +187,11 @@ void System::set_radii(std::span<const double> radii) {
 void System::set_masses(std::span<const double> masses, std::span<const double> inertias) {
   check_length("set_masses", masses.size(), 1);
   if (!inertias.empty()) check_length("set_masses (inertias)", inertias.size(), 1);
-  validate_all("set_masses", particles_, slot_of_id_, config_, walls_now_.data(), [&](std::size_t k, ParticleState& s) {
+  validate_all("set_masses", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(), [&](std::size_t k, ParticleState& s) {
     s.mass = masses[k];
     s.inertia = inertias.empty() ? 0.0 : inertias[k];
   });
-  ParticleArrays& p = particles_;
+  ParticleArrays& p = storage_->particles;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
     const std::int32_t s = slot_of_id_[k];
     p.mass[s] = masses[k];
@@ -206,7 +207,7 @@ void System::set_masses(std::span<const double> masses, std::span<const double> 
 }
 
 void System::describe_contact(std::size_t i, std::int32_t j, Contact& contact) const {
-  const ParticleArrays& p = particles_;
+  const ParticleArrays& p = storage_->particles;
   const ContactParameters& law = config_.contact;
   const double arm_fraction = law.arm_overlap_fraction();
   // The velocities the latest evaluation saw (ParticleArrays: after a step's
@@ -231,7 +232,7 @@ void System::describe_contact(std::size_t i, std::int32_t j, Contact& contact) c
                                                       (p.radius[j] - arm_fraction * a) * spin(static_cast<std::size_t>(j)),
                                                   normal);
   } else {
-    const WallNow& wall = walls_now_[static_cast<std::size_t>(-1 - j)];
+    const WallNow& wall = storage_->walls_now[static_cast<std::size_t>(-1 - j)];
     normal = {wall.normal[0], wall.normal[1], wall.normal[2]};
     contact_velocity = velocity(i) - Vec3<double>{wall.velocity[0], wall.velocity[1], wall.velocity[2]};
     if (law.has_tangential_force())

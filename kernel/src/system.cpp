@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "pdem/system.hpp"
+#include "system_storage.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -38,6 +39,17 @@ auto reporting_allocation_failures(const char* what, Call&& call) -> decltype(ca
 
 }  // namespace
 
+System::StoragePointer::StoragePointer() : storage_(std::make_unique<Storage>()) {}
+System::StoragePointer::StoragePointer(const StoragePointer& other)
+    : storage_(std::make_unique<Storage>(*other.storage_)) {}
+System::StoragePointer& System::StoragePointer::operator=(const StoragePointer& other) {
+  if (this != &other) storage_ = std::make_unique<Storage>(*other.storage_);
+  return *this;
+}
+System::StoragePointer::StoragePointer(StoragePointer&&) noexcept = default;
+System::StoragePointer& System::StoragePointer::operator=(StoragePointer&&) noexcept = default;
+System::StoragePointer::~StoragePointer() = default;
+
 System::System(const SystemConfig& config) : config_(config) {
   validate_config(config_);
   validate_boundaries(config_);
@@ -49,9 +61,9 @@ System::System(const SystemConfig& config) : config_(config) {
   }
   for (int k = 0; k < 3; ++k) {
     const PeriodicAxis& axis = config_.periodic[k];
-    periods_.length[k] = axis.periodic() ? axis.length : 0.0;
-    periods_.inverse_length[k] = axis.periodic() ? 1.0 / axis.length : 0.0;
-    periods_.any = periods_.any || axis.periodic();
+    storage_->periods.length[k] = axis.periodic() ? axis.length : 0.0;
+    storage_->periods.inverse_length[k] = axis.periodic() ? 1.0 / axis.length : 0.0;
+    storage_->periods.any = storage_->periods.any || axis.periodic();
   }
   place_walls();
   instruction_set_ = config_.instruction_set == InstructionSet::automatic ? detect_instruction_set()
@@ -60,26 +72,31 @@ System::System(const SystemConfig& config) : config_(config) {
   threads_ = config_.threads > 0 ? config_.threads : std::min(processors(), max_kernel_threads);
 }
 
+std::size_t System::size() const { return storage_->particles.size(); }
+std::size_t System::neighbor_list_builds() const { return storage_->neighbors.builds(); }
+std::size_t System::neighbor_list_entries() const { return storage_->neighbors.pair_count(); }
+std::size_t System::neighbor_list_stored_entries() const { return storage_->neighbors.stored_entries(); }
+
 std::int32_t System::add_particle(const ParticleState& state) {
-  validate_particle(state, config_, walls_now_.data());
-  if (particles_.size() >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+  validate_particle(state, config_, storage_->walls_now.data());
+  if (storage_->particles.size() >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw Error(ErrorKind::invalid_argument, "too many particles: at most 2^31 - 1");
   return append_particle(state);
 }
 
 std::int32_t System::append_particle(const ParticleState& state) {
-  const std::size_t slot = particles_.size();
+  const std::size_t slot = storage_->particles.size();
   const auto id = static_cast<std::int32_t>(slot);
   reporting_allocation_failures("add_particle", [&] {
     try {  // both grow, or neither (shrinking back never allocates)
       if (slot_of_id_.size() == slot_of_id_.capacity()) slot_of_id_.reserve(2 * slot + 8);
-      particles_.resize(slot + 1);
+      storage_->particles.resize(slot + 1);
     } catch (...) {
-      particles_.resize(slot);
+      storage_->particles.resize(slot);
       throw;
     }
   });
-  particles_.id[slot] = id;
+  storage_->particles.id[slot] = id;
   slot_of_id_.push_back(id);
   write_particle(slot, state);
   max_radius_ = std::max(max_radius_, state.radius);
@@ -92,7 +109,7 @@ void System::reserve(std::size_t count) {
   if (count > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw Error(ErrorKind::invalid_argument, "reserve: at most 2^31 - 1 particles (got " + std::to_string(count) + ")");
   reporting_allocation_failures("reserve", [&] {
-    particles_.reserve(count);
+    storage_->particles.reserve(count);
     slot_of_id_.reserve(count);
   });
 }
@@ -108,7 +125,7 @@ std::int32_t System::slot_of(std::int32_t id) const {
 
 ParticleState System::particle(std::int32_t id) const {
   const std::int32_t s = slot_of(id);
-  const ParticleArrays& p = particles_;
+  const ParticleArrays& p = storage_->particles;
   ParticleState state;
   state.position = {p.x[s], p.y[s], p.z[s]};
   state.velocity = {p.vx[s], p.vy[s], p.vz[s]};
@@ -121,8 +138,8 @@ ParticleState System::particle(std::int32_t id) const {
 
 void System::set_particle(std::int32_t id, const ParticleState& state) {
   const std::int32_t s = slot_of(id);
-  validate_particle(state, config_, walls_now_.data());
-  const double old_radius = particles_.radius[s], old_mass = particles_.mass[s];
+  validate_particle(state, config_, storage_->walls_now.data());
+  const double old_radius = storage_->particles.radius[s], old_mass = storage_->particles.mass[s];
   write_particle(static_cast<std::size_t>(s), state);
   // The extremes set the cell size, the skin and the time-step limit. Only
   // where this grain held one and gave it up are all grains scanned again:
@@ -135,7 +152,7 @@ void System::set_particle(std::int32_t id, const ParticleState& state) {
 }
 
 void System::update_extremes() {
-  const ParticleArrays& p = particles_;
+  const ParticleArrays& p = storage_->particles;
   max_radius_ = 0.0;
   min_mass_ = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -152,7 +169,7 @@ void System::update_limits() {
 }
 
 void System::write_particle(std::size_t s, const ParticleState& state) {
-  ParticleArrays& p = particles_;
+  ParticleArrays& p = storage_->particles;
   p.x[s] = state.position.x, p.y[s] = state.position.y, p.z[s] = state.position.z;
   p.vx[s] = state.velocity.x, p.vy[s] = state.velocity.y, p.vz[s] = state.velocity.z;
   p.wx[s] = state.angular_velocity.x, p.wy[s] = state.angular_velocity.y, p.wz[s] = state.angular_velocity.z;
@@ -185,12 +202,12 @@ void System::place_walls() {
     int axis = -1;
     for (int k = 0; k < 3; ++k)
       if (std::fabs(n[k]) == 1.0 && n[(k + 1) % 3] == 0.0 && n[(k + 2) % 3] == 0.0) axis = k;
-    walls_now_[w] = {{n[0], n[1], n[2]}, dot(wall.normal, point), {velocity.x, velocity.y, velocity.z}, axis};
+    storage_->walls_now[w] = {{n[0], n[1], n[2]}, dot(wall.normal, point), {velocity.x, velocity.y, velocity.z}, axis};
   }
 }
 
 double System::max_time_step() const {
-  if (particles_.size() == 0) return std::numeric_limits<double>::infinity();
+  if (storage_->particles.size() == 0) return std::numeric_limits<double>::infinity();
   // The lightest pair of grains: effective mass m_min / 2 (a wall contact has m_min).
   return hertz_contact_time(0.5 * min_mass_, config_.contact.kn, config_.max_impact_speed);
 }
@@ -221,11 +238,11 @@ void System::fail(const std::string& message, ErrorKind kind) {
 
 void System::rebuild_neighbors() {
   const auto start = std::chrono::steady_clock::now();
-  neighbors_.build(particles_, config_.periodic, skin_);
+  storage_->neighbors.build(storage_->particles, config_.periodic, skin_);
   list_build_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   drift_shift_ = {0.0, 0.0, 0.0};
   predicted_dt_ = std::numeric_limits<double>::quiet_NaN();  // the criterion is measured from the new build
-  for (std::size_t s = 0; s < particles_.size(); ++s) slot_of_id_[particles_.id[s]] = static_cast<std::int32_t>(s);
+  for (std::size_t s = 0; s < storage_->particles.size(); ++s) slot_of_id_[storage_->particles.id[s]] = static_cast<std::int32_t>(s);
   neighbors_current_ = true;
 }
 
@@ -251,7 +268,7 @@ void System::refresh_forces() {
   // The host's placement is at fault, not a step: invalid_argument.
   if (latest_.overlap_limit_slot >= 0)
     report_deep_overlap(latest_.overlap_limit_slot, placed, ErrorKind::invalid_argument);
-  const ParticleArrays& p = particles_;
+  const ParticleArrays& p = storage_->particles;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (!std::isfinite(p.fx[i] + p.fy[i] + p.fz[i]))
       report_deep_overlap(static_cast<std::int32_t>(i), placed, ErrorKind::invalid_argument);
@@ -264,14 +281,14 @@ void System::refresh_forces() {
 void System::run_pass(double dt, bool drift, bool kick, PassReport& report) {
   // The team is tried when the grains first need it, after the host's own
   // allocations, so that a team the runtime could not start never runs.
-  if (!team_checked_ && threads_ > 1 && particles_.size() >= 2 * static_cast<std::size_t>(grains_per_thread_minimum)) {
+  if (!team_checked_ && threads_ > 1 && storage_->particles.size() >= 2 * static_cast<std::size_t>(grains_per_thread_minimum)) {
     threads_ = startable_threads(threads_);
     team_checked_ = true;
   }
-  const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, walls_now_.data(),
-                          static_cast<int>(config_.walls.size()), periods_, config_.gravity, dt, drift, kick,
+  const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, storage_->walls_now.data(),
+                          static_cast<int>(config_.walls.size()), storage_->periods, config_.gravity, dt, drift, kick,
                           drift_shift_, threads_};
-  pass_(input, neighbors_, particles_, latest_, report);
+  pass_(input, storage_->neighbors, storage_->particles, latest_, report);
   law_counts_.evaluations += latest_.law.evaluations;
   law_counts_.contacts += latest_.law.contacts;
   next_displacement_squared_ = report.next_displacement_squared;
@@ -283,14 +300,14 @@ System::DriftBound System::drift_bound(double dt, bool from_build) const {
   // The list criterion (step_kernels.hpp) for a drift by dt from the current
   // state, measured from the list's build or from where the grains are now,
   // with the midpoint of the displacements' range as the common translation.
-  const ParticleArrays& p = particles_;
+  const ParticleArrays& p = storage_->particles;
   const std::size_t n = p.size();
   auto displacement = [&](std::size_t i) {
     const double ax = p.fx[i] * p.inv_mass[i], ay = p.fy[i] * p.inv_mass[i];
     const double az = p.fz[i] * p.inv_mass[i] - config_.gravity;
-    return Vec3<double>{drifted(p.x[i], p.vx[i], ax, dt) - (from_build ? neighbors_.reference_x()[i] : p.x[i]),
-                        drifted(p.y[i], p.vy[i], ay, dt) - (from_build ? neighbors_.reference_y()[i] : p.y[i]),
-                        drifted(p.z[i], p.vz[i], az, dt) - (from_build ? neighbors_.reference_z()[i] : p.z[i])};
+    return Vec3<double>{drifted(p.x[i], p.vx[i], ax, dt) - (from_build ? storage_->neighbors.reference_x()[i] : p.x[i]),
+                        drifted(p.y[i], p.vy[i], ay, dt) - (from_build ? storage_->neighbors.reference_y()[i] : p.y[i]),
+                        drifted(p.z[i], p.vz[i], az, dt) - (from_build ? storage_->neighbors.reference_z()[i] : p.z[i])};
   };
   double low[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, high[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   for (std::size_t i = 0; i < n; ++i) {
@@ -323,12 +340,12 @@ bool System::list_holds_after_drift(double dt) {
 }
 
 void System::check_inside_walls() {
-  const std::int64_t slot = first_outside(walls_now_.data(), static_cast<int>(config_.walls.size()), particles_);
+  const std::int64_t slot = first_outside(storage_->walls_now.data(), static_cast<int>(config_.walls.size()), storage_->particles);
   if (slot >= 0) report_outside(slot);
 }
 
 void System::report_outside(std::int64_t slot) {
-  const ParticleArrays& p = particles_;
+  const ParticleArrays& p = storage_->particles;
   std::ostringstream s;
   s.precision(10);
   s << "grain " << p.id[slot] << " is behind a wall (or not finite) at (" << p.x[slot] << ", " << p.y[slot] << ", "
@@ -407,7 +424,7 @@ void System::advance(double dt, const WallFrame& frame_end) {
     if (holds_for_skin(drift_bound(dt, false).largest_squared)) {
       rebuild_neighbors();
     } else {
-      drift_all(dt, config_.gravity, particles_);
+      drift_all(dt, config_.gravity, storage_->particles);
       drifted_here = true;
     }
   }
@@ -433,10 +450,10 @@ void System::advance(double dt, const WallFrame& frame_end) {
 void System::report_deep_overlap(std::int32_t slot, const char* cause, ErrorKind kind) {
   std::ostringstream s;
   s.precision(6);
-  s << "overlap of grain " << particles_.id[slot] << " with ";
+  s << "overlap of grain " << storage_->particles.id[slot] << " with ";
   const DeepestOverlap deepest = deepest_overlap(slot);
   if (deepest.partner >= 0)
-    s << "grain " << particles_.id[deepest.partner];
+    s << "grain " << storage_->particles.id[deepest.partner];
   else
     s << wall_text(config_, static_cast<std::size_t>(-1 - deepest.partner));
   s << " is " << deepest.fraction << " of the radius (limit max_overlap_fraction = " << config_.max_overlap_fraction
@@ -449,34 +466,34 @@ void System::report_deep_overlap(std::int32_t slot, const char* cause, ErrorKind
 }
 
 System::DeepestOverlap System::deepest_overlap(std::int32_t i) const {
-  const ParticleArrays& p = particles_;
+  const ParticleArrays& p = storage_->particles;
   double best = -std::numeric_limits<double>::infinity();
   std::int32_t partner = -1;
-  for (std::int32_t k = 0; k < neighbors_.neighbor_count(i); ++k) {
-    const std::int32_t j = neighbors_.neighbor(i, k);
+  for (std::int32_t k = 0; k < storage_->neighbors.neighbor_count(i); ++k) {
+    const std::int32_t j = storage_->neighbors.neighbor(i, k);
     const Vec3<double> d = separation(i, j);
     const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dot(d, d));
     const double fraction = overlap / std::fmin(p.radius[i], p.radius[j]);
     if (fraction > best) best = fraction, partner = j;
   }
   for (std::size_t w = 0; w < config_.walls.size(); ++w) {
-    const double fraction = (p.radius[i] - wall_distance(walls_now_[w], p, i)) / p.radius[i];
+    const double fraction = (p.radius[i] - wall_distance(storage_->walls_now[w], p, i)) / p.radius[i];
     if (fraction > best) best = fraction, partner = -1 - static_cast<std::int32_t>(w);
   }
   return {partner, best};
 }
 
 Vec3<double> System::separation(std::int32_t i, std::int32_t j) const {
-  const ParticleArrays& p = particles_;
-  if (!periods_.any) return {p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]};
-  return {minimum_image(p.x[i] - p.x[j], periods_.length[0], periods_.inverse_length[0]),
-          minimum_image(p.y[i] - p.y[j], periods_.length[1], periods_.inverse_length[1]),
-          minimum_image(p.z[i] - p.z[j], periods_.length[2], periods_.inverse_length[2])};
+  const ParticleArrays& p = storage_->particles;
+  if (!storage_->periods.any) return {p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]};
+  return {minimum_image(p.x[i] - p.x[j], storage_->periods.length[0], storage_->periods.inverse_length[0]),
+          minimum_image(p.y[i] - p.y[j], storage_->periods.length[1], storage_->periods.inverse_length[1]),
+          minimum_image(p.z[i] - p.z[j], storage_->periods.length[2], storage_->periods.inverse_length[2])};
 }
 
 EnergyLedger System::ledger() {
   refresh_forces();
-  const ParticleArrays& p = particles_;
+  const ParticleArrays& p = storage_->particles;
   EnergyLedger e;
   for (std::size_t i = 0; i < p.size(); ++i) {
     e.kinetic_translational += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]);
@@ -513,12 +530,12 @@ void System::contacts(std::vector<Contact>& found) {
 }
 
 void System::touching_pairs(std::vector<Contact>& found) const {
-  const ParticleArrays& p = particles_;
+  const ParticleArrays& p = storage_->particles;
   found.clear();
-  found.reserve(neighbors_.pair_count() / 2);  // each listed pair once: at most this many grain contacts
+  found.reserve(storage_->neighbors.pair_count() / 2);  // each listed pair once: at most this many grain contacts
   for (std::size_t i = 0; i < p.size(); ++i) {
-    for (std::int32_t k = 0; k < neighbors_.neighbor_count(i); ++k) {
-      const std::int32_t j = neighbors_.neighbor(i, k);
+    for (std::int32_t k = 0; k < storage_->neighbors.neighbor_count(i); ++k) {
+      const std::int32_t j = storage_->neighbors.neighbor(i, k);
       if (p.id[j] < p.id[i]) continue;  // each pair once
       const Vec3<double> d = separation(static_cast<std::int32_t>(i), j);
       const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dot(d, d));
@@ -529,7 +546,7 @@ void System::touching_pairs(std::vector<Contact>& found) const {
   }
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t w = 0; w < config_.walls.size(); ++w) {
-      const double overlap = p.radius[i] - wall_distance(walls_now_[w], p, i);
+      const double overlap = p.radius[i] - wall_distance(storage_->walls_now[w], p, i);
       if (overlap <= 0.0) continue;
       found.push_back({p.id[i], -1, static_cast<std::int32_t>(w), overlap});
       describe_contact(i, -1 - static_cast<std::int32_t>(w), found.back());
@@ -538,19 +555,19 @@ void System::touching_pairs(std::vector<Contact>& found) const {
 }
 
 std::size_t System::memory_bytes() const {
-  return particles_.memory_bytes() + neighbors_.memory_bytes() + slot_of_id_.capacity() * sizeof(std::int32_t);
+  return storage_->particles.memory_bytes() + storage_->neighbors.memory_bytes() + slot_of_id_.capacity() * sizeof(std::int32_t);
 }
 
 Vec3<double> System::contact_force(std::int32_t id) {
   refresh_forces();
   const std::int32_t s = slot_of(id);
-  return {particles_.fx[s], particles_.fy[s], particles_.fz[s]};
+  return {storage_->particles.fx[s], storage_->particles.fy[s], storage_->particles.fz[s]};
 }
 
 Vec3<double> System::contact_torque(std::int32_t id) {
   refresh_forces();
   const std::int32_t s = slot_of(id);
-  return {particles_.tx[s], particles_.ty[s], particles_.tz[s]};
+  return {storage_->particles.tx[s], storage_->particles.ty[s], storage_->particles.tz[s]};
 }
 
 }  // namespace pdem

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "pdem/system.hpp"
+#include "pdem/walls_now.hpp"
 
 namespace pdem {
 

@@ -61,6 +61,20 @@ fi
   $(pkg-config --libs pdem) -o "$work/fortran_collision")
 LD_LIBRARY_PATH=$libdir "$work/fortran_collision"
 
+# Every installed C++ header compiles alone under C++20; under C++17 the API says what it needs; the
+# kernel's internal headers (the particle arrays, the neighbour list) are not installed.
+for header in "$prefix"/include/pdem/*.hpp; do
+  [ "$(basename "$header")" = eigen.hpp ] && continue  # needs Eigen's include path (tests/consumer/main.cpp uses it)
+  echo "#include <pdem/$(basename "$header")>" | "$compiler" -std=c++20 -fsyntax-only -I"$prefix/include" -x c++ - ||
+    { echo "installed header $(basename "$header") does not compile alone"; exit 1; }
+done
+for internal in neighbor_list.hpp particles.hpp aligned_array.hpp walls_now.hpp; do
+  [ ! -e "$prefix/include/pdem/$internal" ] || { echo "internal header $internal is installed"; exit 1; }
+done
+cxx17=$(echo '#include <pdem/system.hpp>' | "$compiler" -std=c++17 -fsyntax-only -I"$prefix/include" -x c++ - 2>&1 || true)
+grep -q "needs C++20" <<<"$cxx17" || { echo "the C++ API under C++17 does not say it needs C++20"; exit 1; }
+grep -q '#define PDEM_VERSION_STRING "' "$prefix/include/pdem/version.hpp" || { echo "no pdem/version.hpp"; exit 1; }
+
 # Exported: the pdem_* functions and the symbol version node, nothing else.
 others=$(nm -D --defined-only "$libdir/libpdem.so" | awk '$3 !~ /^pdem_/ && $3 !~ /^PDEM_/')
 if [ -n "$others" ]; then

@@ -9,9 +9,14 @@
 // frame, then call step() repeatedly. Every refusal and every instability is
 // a pdem::Error.
 
+#if __cplusplus < 202002L
+#error "pdem's C++ API needs C++20 (-std=c++20 or later; docs/abi.md); the C API, pdem/pdem.h, is plain C99"
+#endif
+
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,11 +28,9 @@
 #include "pdem/force_evaluation.hpp"
 #include "pdem/instruction_set.hpp"
 #include "pdem/ledger.hpp"
-#include "pdem/neighbor_list.hpp"
-#include "pdem/particles.hpp"
 #include "pdem/threads.hpp"
 #include "pdem/vec3.hpp"
-#include "pdem/walls_now.hpp"
+#include "pdem/version.hpp"
 
 namespace pdem {
 
@@ -39,10 +42,13 @@ struct PendingWork {  // each channel's F . v and F . a at the latest evaluation
 };
 
 // The pass of a step, chosen for the instruction set and the scene's
-// features (defined in kernel/src/step_kernels.hpp).
+// features (defined in kernel/src/step_kernels.hpp), and the kernel's
+// internal storage (kernel/src/internal: not installed).
 struct KernelInput;
 struct PassReport;
 struct ChannelSums;
+struct ParticleArrays;
+class NeighborList;
 using StepPass = void (*)(const KernelInput&, const NeighborList&, ParticleArrays&, ForceEvaluation&, PassReport&);
 
 struct SystemConfig {
@@ -116,6 +122,7 @@ struct GrainDissipation {
 
 class System {
  public:
+  // A copy is a whole, independent system (its grains, lists and ledger).
   explicit System(const SystemConfig& config);
 
   // Adds a grain; returns its stable id (0, 1, 2, ... in order of addition).
@@ -126,7 +133,7 @@ class System {
   // Makes room for `count` grains in all, so that adding them allocates once
   // (the arrays otherwise grow geometrically and may keep up to twice the room).
   void reserve(std::size_t count);
-  std::size_t size() const { return particles_.size(); }
+  std::size_t size() const;
   ParticleState particle(std::int32_t id) const;
   // Replaces a grain's state. Energy put in or taken out this way is outside the
   // ledger: call reset_ledger() afterwards when the ledger must close.
@@ -216,12 +223,12 @@ class System {
 
   double time() const { return time_; }
   std::int64_t steps() const { return steps_; }
-  std::size_t neighbor_list_builds() const { return neighbors_.builds(); }
+  std::size_t neighbor_list_builds() const;
   // Wall-clock seconds spent in those builds (for pdem bench's breakdown).
   double neighbor_list_build_seconds() const { return list_build_seconds_; }
-  std::size_t neighbor_list_entries() const { return neighbors_.pair_count(); }
+  std::size_t neighbor_list_entries() const;
   // Entries as stored for the vector kernel, with each group's padding (>= neighbor_list_entries()).
-  std::size_t neighbor_list_stored_entries() const { return neighbors_.stored_entries(); }
+  std::size_t neighbor_list_stored_entries() const;
   // The contact law's evaluations and contacts over every force evaluation
   // since construction (force_evaluation.hpp); with instruction_set_lanes(),
   // the share of the vector kernel's lanes that held a contact.
@@ -284,8 +291,24 @@ class System {
   int threads_ = 1;
   bool team_checked_ = false;  // threads_ known to start (startable_threads), once the grains need them
   StepPass pass_;
-  ParticleArrays particles_;
-  NeighborList neighbors_;
+  // The grains' arrays, the neighbour list and the walls and periods as the
+  // passes see them (kernel/src/system_storage.hpp).
+  struct Storage;
+  // Owns the Storage, and copies it with the system.
+  class StoragePointer {
+   public:
+    StoragePointer();
+    StoragePointer(const StoragePointer& other);
+    StoragePointer& operator=(const StoragePointer& other);
+    StoragePointer(StoragePointer&&) noexcept;
+    StoragePointer& operator=(StoragePointer&&) noexcept;
+    ~StoragePointer();
+    Storage* operator->() const { return storage_.get(); }
+
+   private:
+    std::unique_ptr<Storage> storage_;
+  };
+  StoragePointer storage_;
   std::vector<std::int32_t> slot_of_id_;
   double max_radius_ = 0.0;
   double min_mass_ = 0.0;
@@ -297,8 +320,6 @@ class System {
   double predicted_dt_ = std::numeric_limits<double>::quiet_NaN();
 
   WallFrame frame_;
-  std::array<WallNow, max_walls> walls_now_{};  // place_walls()
-  PeriodsNow periods_{};
   double time_ = 0.0;
   double list_build_seconds_ = 0.0;
   std::int64_t steps_ = 0;

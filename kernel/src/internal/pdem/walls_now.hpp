@@ -4,7 +4,7 @@
 // wall's plane and surface velocity at the pass's instant (boundaries.hpp
 // gives them in the frame), and each axis's period. Plain numbers, for the
 // scalar and the vector passes alike (the vector code sees no pdem type with
-// member functions). Internal to the System; public only because it holds them.
+// member functions). Internal to the kernel (not installed).
 
 namespace pdem {
 
