@@ -186,6 +186,47 @@ TEST_P(StateArrays, ARefusedSetChangesNothing) {
 
 // What the accepted setters change besides the values: radii rebuild the
 // list (the skin follows the largest), masses move the time-step limit.
+// set_positions checks the positions in one vectorised pass and validates a
+// grain fully only to name it: each placement set_particle refuses, it must
+// refuse too, and each one set_particle takes, take (at the overlap limit's
+// edge both ways, against a tilted wall, and without walls along a period).
+TEST(StateArraysEffects, SetPositionsRefusesWhatSetParticleRefuses) {
+  for (const bool periodic : {false, true}) {
+    pdem::SystemConfig config;
+    config.walls = {pdem::WallPlane{{0.0, 0.0, 1.0}, {0.0, 0.0, 0.0}}, pdem::WallPlane{{0.3, 0.0, -1.0}, {0.0, 0.0, 0.05}}};
+    if (periodic) config.walls.resize(1), config.periodic[0] = {0.0, 0.1}, config.periodic[1] = {0.0, 0.1};
+    pdem::System system(config);
+    for (int k = 0; k < 3; ++k) {
+      pdem::ParticleState g;
+      g.position = {0.02 + 0.02 * k, 0.05, 0.01};
+      g.radius = 0.002;
+      system.add_particle(g);
+    }
+    const double r = 0.002, f = config.max_overlap_fraction;
+    const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
+    for (const double z : {r * (1 - f) * (1 - 1e-12), r * (1 - f) * (1 + 1e-12), -1e-9, 0.0, nan, inf, -inf, 0.01}) {
+      std::vector<double> x = positions_of(system);
+      x[3 * 1 + 2] = z;
+      pdem::ParticleState moved = system.particle(1);
+      moved.position.z = z;
+      bool one_refused = false, all_refused = false;
+      pdem::System probe = system;
+      try {
+        probe.set_particle(1, moved);
+      } catch (const pdem::Error&) {
+        one_refused = true;
+      }
+      try {
+        system.set_positions(x);
+      } catch (const pdem::Error& e) {
+        all_refused = true;
+        EXPECT_NE(std::string(e.what()).find("set_positions: grain 1:"), std::string::npos) << e.what();
+      }
+      EXPECT_EQ(all_refused, one_refused) << "z = " << z << (periodic ? ", periodic" : "");
+    }
+  }
+}
+
 TEST(StateArraysEffects, RadiiRebuildTheListAndMassesMoveTheTimeStepLimit) {
   pdem::System system(dense_box(InstructionSet::automatic));
   fill_and_shake(system);

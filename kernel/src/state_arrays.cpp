@@ -119,18 +119,54 @@ void validate_all(const char* what, const ParticleArrays& p, const std::vector<s
   }
 }
 
+// Whether every position of xyz (id order) is finite and in front of every
+// wall by at least (1 - max_overlap_fraction) of its grain's radius, as
+// validate_particle requires: a host that sets the positions every step
+// pays this instead of a full validation (the radii, masses and spins stay
+// as they were checked). Loops without branches over the grains, one wall at
+// a time, which the compiler vectorises; `least` is scratch room, kept.
+bool positions_acceptable(std::span<const double> xyz, const ParticleArrays& p, const std::vector<std::int32_t>& slot_of_id,
+                          const SystemConfig& config, const WallNow* walls, std::vector<double>& least) {
+  const std::size_t n = slot_of_id.size();
+  const double reach = 1.0 - config.max_overlap_fraction;
+  least.resize(n);
+  for (std::size_t k = 0; k < n; ++k) least[k] = reach * p.radius[slot_of_id[k]];
+  const double* r = xyz.data();
+  // The grains refused, counted in a double (exact to 2^53, a sum of 0s and
+  // 1s in any order, which omp simd lets the compiler reorder): GCC
+  // vectorises this form, not an integer flag's. Every comparison with NaN is
+  // false, so a NaN coordinate is refused.
+  double refused = 0.0;
+#pragma omp simd reduction(+ : refused)
+  for (std::size_t k = 0; k < n; ++k) {
+    const double sum = r[3 * k] + r[3 * k + 1] + r[3 * k + 2];
+    refused += sum - sum == 0.0 ? 0.0 : 1.0;  // NaN for a coordinate that is NaN or infinite
+  }
+  for (std::size_t w = 0; w < config.walls.size(); ++w) {
+    const double nx = walls[w].normal[0], ny = walls[w].normal[1], nz = walls[w].normal[2], offset = walls[w].offset;
+#pragma omp simd reduction(+ : refused)
+    for (std::size_t k = 0; k < n; ++k)
+      refused += nx * r[3 * k] + ny * r[3 * k + 1] + nz * r[3 * k + 2] - offset >= least[k] ? 0.0 : 1.0;
+  }
+  return refused == 0.0;
+}
+
 }  // namespace
 
 void System::set_positions(std::span<const double> xyz) {
   check_length("set_positions", xyz.size(), 3);
-  validate_all("set_positions", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
-               [&](std::size_t k, ParticleState& s) { s.position = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; });
+  // The full validation only to name the grain at fault.
+  if (!positions_acceptable(xyz, storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
+                            storage_->scratch))
+    validate_all("set_positions", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
+                 [&](std::size_t k, ParticleState& s) { s.position = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; });
   ParticleArrays& p = storage_->particles;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
     const std::int32_t s = slot_of_id_[k];
     p.x[s] = xyz[3 * k], p.y[s] = xyz[3 * k + 1], p.z[s] = xyz[3 * k + 2];
   }
   forces_current_ = false;  // and the evaluation then measures the next drift's criterion from here
+  walls_checked_ = true;    // every grain was found in front of the walls just now
   // The list holds while it would for a drift to here (System::drift_bound
   // with dt = 0: each grain's displacement from the build, less the
   // midpoint of their range).

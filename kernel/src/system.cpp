@@ -194,6 +194,7 @@ void System::set_floor(double height, double velocity) {
 }
 
 void System::place_walls() {
+  walls_checked_ = false;  // the grains are checked against the walls where they are now, when next needed
   for (std::size_t w = 0; w < config_.walls.size(); ++w) {
     const WallPlane& wall = config_.walls[w];
     const Vec3<double> point = wall.point + time_ * wall.velocity + frame_.displacement;
@@ -249,7 +250,7 @@ void System::rebuild_neighbors() {
 void System::refresh_forces() {
   if (forces_current_) return;
   if (failed_) throw Error(failure_kind_, failure_);
-  check_inside_walls();
+  if (!walls_checked_) check_inside_walls();
   if (!neighbors_current_) {
     try {
       reporting_allocation_failures("the neighbour list's build", [&] { rebuild_neighbors(); });
@@ -302,6 +303,7 @@ System::DriftBound System::drift_bound(double dt, bool from_build) const {
   // with the midpoint of the displacements' range as the common translation.
   const ParticleArrays& p = storage_->particles;
   const std::size_t n = p.size();
+  if (dt == 0.0 && from_build) return displacement_bound_since_build();
   auto displacement = [&](std::size_t i) {
     const double ax = p.fx[i] * p.inv_mass[i], ay = p.fy[i] * p.inv_mass[i];
     const double az = p.fz[i] * p.inv_mass[i] - config_.gravity;
@@ -321,6 +323,36 @@ System::DriftBound System::drift_bound(double dt, bool from_build) const {
     const double e2 = dot(e, e);
     if (!(e2 <= bound.largest_squared)) bound.largest_squared = e2;  // a NaN stays: the list does not hold
   }
+  return bound;
+}
+
+System::DriftBound System::displacement_bound_since_build() const {
+  // drift_bound for dt = 0 from the build, where a drift is no drift: the
+  // displacements x - x_build alone, without the forces' reads, in loops the
+  // compiler vectorises (omp simd lets it reorder the min, max and sum). A
+  // non-finite coordinate makes the sum NaN, and the bound with it.
+  const ParticleArrays& p = storage_->particles;
+  const double *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
+  const double *bx = storage_->neighbors.reference_x(), *by = storage_->neighbors.reference_y(),
+               *bz = storage_->neighbors.reference_z();
+  const std::size_t n = p.size();
+  double lx = HUGE_VAL, ly = HUGE_VAL, lz = HUGE_VAL, hx = -HUGE_VAL, hy = -HUGE_VAL, hz = -HUGE_VAL, sum = 0.0;
+#pragma omp simd reduction(min : lx, ly, lz) reduction(max : hx, hy, hz) reduction(+ : sum)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x[i] - bx[i], dy = y[i] - by[i], dz = z[i] - bz[i];
+    lx = std::min(lx, dx), ly = std::min(ly, dy), lz = std::min(lz, dz);
+    hx = std::max(hx, dx), hy = std::max(hy, dy), hz = std::max(hz, dz);
+    sum += dx + dy + dz;
+  }
+  const double low[3] = {lx, ly, lz}, high[3] = {hx, hy, hz};
+  DriftBound bound{0.0, midrange(low, high)};
+  double largest = 0.0;
+#pragma omp simd reduction(max : largest)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ex = x[i] - bx[i] - bound.shift.x, ey = y[i] - by[i] - bound.shift.y, ez = z[i] - bz[i] - bound.shift.z;
+    largest = std::max(largest, ex * ex + ey * ey + ez * ez);
+  }
+  bound.largest_squared = std::isfinite(sum) ? largest : std::nan("");
   return bound;
 }
 

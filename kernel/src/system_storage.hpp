@@ -6,6 +6,7 @@
 // compiles against the API alone and the layout can change under it.
 
 #include <array>
+#include <vector>
 
 #include "pdem/neighbor_list.hpp"
 #include "pdem/particles.hpp"
@@ -19,6 +20,7 @@ struct System::Storage {
   NeighborList neighbors;
   std::array<WallNow, max_walls> walls_now{};  // place_walls()
   PeriodsNow periods{};
+  std::vector<double> scratch;  // per-grain room for the setters' checks, kept between calls
 };
 
 }  // namespace pdem

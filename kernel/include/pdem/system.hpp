@@ -266,6 +266,7 @@ class System {
     Vec3<double> shift;
   };
   DriftBound drift_bound(double dt, bool from_build) const;
+  DriftBound displacement_bound_since_build() const;  // drift_bound(0, true), vectorised
   bool holds_for_skin(double displacement_squared) const;
   bool list_holds_after_drift(double dt);
   void book_transfers(double dt, const ChannelSums& sums, const ForceEvaluation& start,
@@ -329,6 +330,10 @@ class System {
   // velocities (since kept in ParticleArrays' kicked arrays), not the current ones.
   bool forces_saw_predicted_velocities_ = false;
   bool neighbors_current_ = false;
+  // Every grain was found in front of the walls as they are now (a setter
+  // checked it), so the next evaluation need not look again; cleared
+  // whenever the walls are placed.
+  bool walls_checked_ = false;
   bool failed_ = false;
   std::string failure_;
   ErrorKind failure_kind_ = ErrorKind::unstable;  // what the failure was, for the calls that refuse after it
