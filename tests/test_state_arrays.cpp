@@ -193,7 +193,8 @@ TEST_P(StateArrays, ARefusedSetChangesNothing) {
 TEST(StateArraysEffects, SetPositionsRefusesWhatSetParticleRefuses) {
   for (const bool periodic : {false, true}) {
     pdem::SystemConfig config;
-    config.walls = {pdem::WallPlane{{0.0, 0.0, 1.0}, {0.0, 0.0, 0.0}}, pdem::WallPlane{{0.3, 0.0, -1.0}, {0.0, 0.0, 0.05}}};
+    config.walls = {pdem::WallPlane{{0.0, 0.0, 1.0}, {0.0, 0.0, 0.0}, {}, "floor"},
+                    pdem::WallPlane{{0.3, 0.0, -1.0}, {0.0, 0.0, 0.05}, {}, "tilted ceiling"}};
     if (periodic) config.walls.resize(1), config.periodic[0] = {0.0, 0.1}, config.periodic[1] = {0.0, 0.1};
     pdem::System system(config);
     for (int k = 0; k < 3; ++k) {
