@@ -321,6 +321,10 @@ expect 0 "" model zero-restitution --f 10,12
 expect 0 "" resonance "$empty" --model zero-restitution --grid-points 5 --df 0.5
 expect 0 "" check merged_12/sweep.json
 unset OMP_NUM_THREADS
+# A state file of a grain far lighter than the scene's: the time step it needs was cast to an integer count
+# of settling steps past its range (UBSan); it is refused naming the file and the mass.
+printf '1\nLattice="0.03675 0 0 0 0.03675 0 0 0 0.12255" Origin="0 0 0" Properties=species:S:1:pos:R:3:velo:R:3:momenta:R:3:omega:R:3:radius:R:1:masses:R:1 Time=0 pdem_floor=0 pbc="F F F"\nX 0.018 0.018 0.01 0 0 0 0 0 0 0 0 0 0.003 1e-300\n' >light_grain.xyz
+expect 2 "light_grain.xyz.*mass of 1e-300 kg" run "$optimum" $q --set grains.count=1 --state light_grain.xyz
 # A scene by name: an installed one is found from any folder; an unknown name is refused with the scenes there.
 expect 0 "" model sdof paper-empty --f 10
 expect 2 "nor an installed scene of that name.*paper-optimum" run paper-nonesuch --f 10

@@ -99,8 +99,9 @@ GrainsState read_extended_xyz(const std::string& path) {
   if (!comment_value(line, "Properties", value) || (value != properties && value != world_frame_properties))
     refuse(2, std::string("must name Properties=") + properties + " (pdem's state files)");
   const bool world_frame = value == world_frame_properties;
-  const std::size_t columns = world_frame ? 11 : 14;
   GrainsState s;
+  s.source = path;
+  const std::size_t columns = world_frame ? 11 : 14;
   // A number of the comment line: required, or optional (then `found` says whether it was there).
   auto key_number = [&](const char* key, double& v, bool* found) {
     if (!comment_value(line, key, value)) {

@@ -25,6 +25,7 @@ struct GrainsState {
   // prescribed mode), at a whole number of its cycles.
   double frequency = std::numeric_limits<double>::quiet_NaN();
   double drive_phase = 0.0;
+  std::string source;  // the file it was read from, for messages (empty: made in memory)
 };
 
 // The extended XYZ text of one frame, in the conventions OVITO documents and
