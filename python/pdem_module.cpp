@@ -44,9 +44,35 @@
 namespace py = pybind11;
 using pdem::damper::Scene;
 
-namespace {
+// An input array of reals: float64, C-contiguous, converted once where it is
+// not. A complex array (or list of complex numbers) is refused with a
+// TypeError: NumPy's cast to float would drop the imaginary parts with only
+// a ComplexWarning.
+struct Input : py::array_t<double, py::array::c_style | py::array::forcecast> {
+  using array_t::array_t;
+  Input() = default;
+  explicit Input(array_t&& a) : array_t(std::move(a)) {}
+};
 
-using Input = py::array_t<double, py::array::c_style | py::array::forcecast>;
+namespace pybind11::detail {
+template <>
+struct type_caster<Input> {
+  PYBIND11_TYPE_CASTER(Input, const_name("numpy.ndarray[numpy.float64]"));
+  bool load(handle source, bool convert) {
+    if (!convert && !Input::array_t::check_(source)) return false;
+    if (const py::array given = py::array::ensure(source); given && given.dtype().kind() == 'c')
+      throw py::type_error("pdem takes real arrays (float64), not complex ones (dtype " +
+                           py::str(given.dtype()).cast<std::string>() + "): pass .real if that is what is meant");
+    auto converted = Input::array_t::ensure(source);
+    if (!converted) return false;
+    value = Input(std::move(converted));
+    return true;
+  }
+  static handle cast(const Input& source, return_value_policy, handle) { return source.inc_ref(); }
+};
+}  // namespace pybind11::detail
+
+namespace {
 
 // An input array of `rows` x `columns` (columns 1: a vector of rows), read in place.
 std::span<const double> rows_of(const Input& a, std::size_t rows, std::size_t columns, const char* name) {

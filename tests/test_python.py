@@ -135,6 +135,19 @@ class SystemRefusals(unittest.TestCase):
             s.run(dt, 1)
 
 
+class ComplexInput(unittest.TestCase):
+    def test_complex_arrays_are_refused_not_cast(self):
+        # NumPy's cast dropped the imaginary part with only a ComplexWarning.
+        s = head_on(0.0)
+        before = s.positions
+        with self.assertRaisesRegex(TypeError, "not complex ones"):
+            s.positions = before + 1e-9j
+        np.testing.assert_array_equal(s.positions, before)
+        with self.assertRaisesRegex(TypeError, "not complex ones"):
+            s.add_particles([[0.01, 0.01, 0.01 + 0j]], [0.003], [9.08e-4])
+        self.assertEqual(len(s.positions), 2)
+
+
 class DriverFunctions(unittest.TestCase):
     empty = SCENES + "/paper-empty.toml"
 
