@@ -178,6 +178,28 @@ TEST(InputValidation, ReportsAReserveBeyondMemoryAsAPdemError) {
   EXPECT_EQ(s.size(), 1u);
 }
 
+// Many grains at one point filled the memory with their pairs (20000 grains:
+// 2.6 GB and 24 s) before the overlap guard named them: the list's build
+// refuses a cell fuller than non-overlapping grains can be, at once, and the
+// host can still move them apart.
+TEST(InputValidation, RefusesGrainsPiledAtOnePointBeforeListingTheirPairs) {
+  System s{SystemConfig{}};
+  std::vector<pdem::ParticleState> pile(20000, grain_at(0.018, 0.018, 0.02));
+  for (auto& g : pile) g.radius = 0.001;
+  s.add_particles(pile);
+  expect_refused([&] { s.step(1e-7); }, ErrorKind::invalid_argument, "20000 grains in one cell");
+  EXPECT_EQ(s.steps(), 0);
+  EXPECT_LT(s.memory_bytes(), std::size_t{64} << 20);
+  // Three at one point: refused by the same test, then moved apart, they step.
+  System three{SystemConfig{}};
+  for (int k = 0; k < 3; ++k) three.add_particle(grain_at(0.018, 0.018, 0.02));
+  expect_refused([&] { three.step(1e-6); }, ErrorKind::invalid_argument, "3 grains in one cell");
+  three.set_particle(1, grain_at(0.018, 0.018, 0.03));
+  three.set_particle(2, grain_at(0.018, 0.018, 0.04));
+  three.step(1e-6);
+  EXPECT_EQ(three.steps(), 1);
+}
+
 TEST(InputValidation, ReportsCoincidentGrainsAsAnOverlapNotAsOutsideTheBox) {
   System s{SystemConfig{}};
   s.add_particle(grain_at(0.018, 0.018, 0.02));

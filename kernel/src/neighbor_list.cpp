@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <sstream>
 
+#include "pdem/error.hpp"
 #include "pdem/walls_now.hpp"
 
 namespace pdem {
@@ -63,12 +66,12 @@ struct CellGrid {
 
 }  // namespace
 
-void NeighborList::build(ParticleArrays& p, const Periodicity& periods, double skin) {
+void NeighborList::build(ParticleArrays& p, const Periodicity& periods, double skin, double max_overlap_fraction) {
   skin_ = skin;
   ++builds_;
   const std::size_t n = p.size();
-  double max_radius = 0.0;
-  for (std::size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, p.radius[i]);
+  double max_radius = 0.0, min_radius = HUGE_VAL;
+  for (std::size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, p.radius[i]), min_radius = std::min(min_radius, p.radius[i]);
   // Along a periodic axis, every grain into its period first: the cells and
   // the reference positions are then those of the wrapped grains.
   double* coordinates[3] = {p.x.data(), p.y.data(), p.z.data()};
@@ -109,6 +112,28 @@ void NeighborList::build(ParticleArrays& p, const Periodicity& periods, double s
     const int c = grid.index(grid.cell(0, p.x[i]), grid.cell(1, p.y[i]), grid.cell(2, p.z[i]));
     cell_of_[i] = c;
     ++cell_start_[c + 1];
+  }
+  // Grains that overlap no deeper than max_overlap_fraction of the smaller
+  // radius have centres at least (2 - f) R_min apart, so balls of radius
+  // (1 - f/2) R_min about them are disjoint, and a cell (edges e_k) holds at
+  // most prod(e_k + 2 r) / (4/3 pi r^3) of them. More is grains placed into
+  // each other (or at one point), whose pairs would fill the memory before
+  // the overlap guard could name them: refused here, before the pairs.
+  if (n > 0) {
+    const double r = (1.0 - 0.5 * max_overlap_fraction) * min_radius;
+    double room = 1.0;
+    for (int k = 0; k < 3; ++k) room *= (grid.inv[k] > 0.0 ? 1.0 / grid.inv[k] : 0.0) + 2.0 * r;  // 0: one coordinate
+    const double fit = room / (4.0 / 3.0 * std::numbers::pi * r * r * r);
+    std::int32_t fullest = 0;
+    for (int c = 0; c < grid.count(); ++c) fullest = std::max(fullest, cell_start_[c + 1]);
+    if (static_cast<double>(fullest) > fit + 1.0) {
+      std::ostringstream text;
+      text << "the grains were placed overlapping, or at the same position: " << fullest
+           << " grains in one cell of the neighbour list, where at most " << std::floor(fit + 1.0)
+           << " fit without overlapping deeper than max_overlap_fraction = " << max_overlap_fraction
+           << " of the smallest radius (" << min_radius << " m)";
+      throw Error(ErrorKind::invalid_argument, text.str());
+    }
   }
   for (int c = 0; c < grid.count(); ++c) cell_start_[c + 1] += cell_start_[c];
   order_.resize(n);

@@ -239,7 +239,7 @@ void System::fail(const std::string& message, ErrorKind kind) {
 
 void System::rebuild_neighbors() {
   const auto start = std::chrono::steady_clock::now();
-  storage_->neighbors.build(storage_->particles, config_.periodic, skin_);
+  storage_->neighbors.build(storage_->particles, config_.periodic, skin_, config_.max_overlap_fraction);
   list_build_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   drift_shift_ = {0.0, 0.0, 0.0};
   predicted_dt_ = std::numeric_limits<double>::quiet_NaN();  // the criterion is measured from the new build
@@ -254,10 +254,15 @@ void System::refresh_forces() {
   if (!neighbors_current_) {
     try {
       reporting_allocation_failures("the neighbour list's build", [&] { rebuild_neighbors(); });
-    } catch (const Error& e) {  // the build stopped half-way: the grains' order is not a list's
-      failed_ = true;
-      failure_ = e.what();
-      failure_kind_ = e.kind();
+    } catch (const Error& e) {
+      // Grains placed into each other are refused before the build reorders
+      // anything (invalid_argument): the host may move them apart. Any other
+      // failure stopped the build half-way: the grains' order is not a list's.
+      if (e.kind() != ErrorKind::invalid_argument) {
+        failed_ = true;
+        failure_ = e.what();
+        failure_kind_ = e.kind();
+      }
       throw;
     }
   }

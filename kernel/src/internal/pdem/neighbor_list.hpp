@@ -32,7 +32,11 @@ class NeighborList {
   // R_i + R_j + skin (at the minimum image across a period). Valid while no
   // grain moves more than skin/2 from where it was at the build, after
   // subtracting any translation common to all grains.
-  void build(ParticleArrays& particles, const Periodicity& periods, double skin);
+  // Throws Error (invalid_argument) where a cell holds more grains than fit
+  // without overlapping deeper than max_overlap_fraction of the smallest
+  // radius (grains placed into each other, or at one point), before their
+  // pairs are listed.
+  void build(ParticleArrays& particles, const Periodicity& periods, double skin, double max_overlap_fraction = 1.0);
 
   // Neighbours of the grain in slot i: neighbor(i, s) for s < neighbor_count(i).
   std::int32_t neighbor_count(std::size_t i) const { return counts_[i]; }
