@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
 #include <span>
@@ -24,11 +25,9 @@
 #include <type_traits>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "check.hpp"
-#include "commands.hpp"
 #include "collision.hpp"
+#include "commands.hpp"
 #include "measurement.hpp"
 #include "model_device.hpp"
 #include "model_output.hpp"
@@ -324,7 +323,7 @@ PYBIND11_MODULE(_pdem, m) {
   m.doc() = "pdem: a discrete element kernel for granular dampers, and the paper's damper (docs/library.md)";
   m.attr("__version__") = PDEM_VERSION;
 
-    m.def(
+  m.def(
       "_set_scene_folders",
       [](const std::vector<std::string>& folders) {
         scene_folders.assign(folders.begin(), folders.end());
@@ -696,7 +695,8 @@ PYBIND11_MODULE(_pdem, m) {
         const Scene scene = scene_of(scene_path, overrides);
         if (!(frequency > 0.0 && frequency <= 10000.0))
           throw py::value_error("frequency must be in (0, 10000] Hz (got " + std::to_string(frequency) + ")");
-        if (cycles < 1 || cycles > 1000) throw py::value_error("cycles must be in [1, 1000] (got " + std::to_string(cycles) + ")");
+        if (cycles < 1 || cycles > 1000)
+          throw py::value_error("cycles must be in [1, 1000] (got " + std::to_string(cycles) + ")");
         pdem::damper::check_point_budget(scene, frequency);
         nlohmann::json document;
         {

@@ -3,12 +3,12 @@
 // same numbers (the heights, written above the floor, to a rounding), and
 // malformed files refused with the line named.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "scene.hpp"
 #include "state_file.hpp"
@@ -72,9 +72,10 @@ TEST(StateFile, KeepsTheDriveAndWritesPositionsInTheBoxFrame) {
   EXPECT_NE(text.find("Origin=\"0 0 0\""), std::string::npos) << text;
   const std::string line = text.substr(text.rfind('\n', text.size() - 2) + 1);
   double x, y, z, vx, vy, vz, px, py, pz;
-  ASSERT_EQ(std::sscanf(line.c_str(), "X %lf %lf %lf %lf %lf %lf %lf %lf %lf", &x, &y, &z, &vx, &vy, &vz, &px, &py, &pz), 9);
+  ASSERT_EQ(
+      std::sscanf(line.c_str(), "X %lf %lf %lf %lf %lf %lf %lf %lf %lf", &x, &y, &z, &vx, &vy, &vz, &px, &py, &pz), 9);
   EXPECT_DOUBLE_EQ(z, 0.05 - 0.0123);  // above the floor
-  EXPECT_DOUBLE_EQ(pz, 1e-3 * 1.0);     // ASE's momenta, m v
+  EXPECT_DOUBLE_EQ(pz, 1e-3 * 1.0);    // ASE's momenta, m v
   const std::string path = temporary_file(text);
   const GrainsState back = pdem::damper::read_extended_xyz(path);
   std::remove(path.c_str());

@@ -125,8 +125,7 @@ TEST(Threads, ATeamTheSystemCannotStartShrinksInsteadOfEndingTheHost) {
 #if PDEM_TEST_ADDRESS_SANITIZER
   GTEST_SKIP() << "AddressSanitizer's shadow memory leaves no room under an address-space limit";
 #endif
-  if (pdem::detect_instruction_set() == pdem::InstructionSet::scalar)
-    GTEST_SKIP() << "the scalar kernel is serial";
+  if (pdem::detect_instruction_set() == pdem::InstructionSet::scalar) GTEST_SKIP() << "the scalar kernel is serial";
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_EXIT(step_256_threads_under_a_memory_limit(), ::testing::ExitedWithCode(0), "");
 }

@@ -219,8 +219,12 @@ CheckReport check_reference(const CheckOptions& options) {
 nlohmann::json check_json(const CheckReport& report) {
   nlohmann::json rows = nlohmann::json::array();
   for (const FieldCheck& c : report.checks)
-    rows.push_back({{"point", c.point}, {"field", c.field}, {"reference", c.reference}, {"rerun", c.rerun},
-                    {"tolerance", c.tolerance}, {"passed", c.passed}});
+    rows.push_back({{"point", c.point},
+                    {"field", c.field},
+                    {"reference", c.reference},
+                    {"rerun", c.rerun},
+                    {"tolerance", c.tolerance},
+                    {"passed", c.passed}});
   return {{"reference", report.reference}, {"checks", rows}, {"failed", report.failed}};
 }
 

@@ -48,10 +48,10 @@ struct CheckOptions {
 };
 
 struct CheckReport {
-  std::string reference;    // the result's path
-  std::size_t points = 0;   // the points rerun
+  std::string reference;   // the result's path
+  std::size_t points = 0;  // the points rerun
   std::vector<FieldCheck> checks;
-  std::size_t failed = 0;   // the checks that did not pass
+  std::size_t failed = 0;  // the checks that did not pass
 };
 
 // Reruns the chosen points of the reference and compares them (progress on

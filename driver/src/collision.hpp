@@ -6,7 +6,6 @@
 // spins about y.
 
 #include <cstdint>
-
 #include <nlohmann/json.hpp>
 
 #include "scene.hpp"

@@ -1,21 +1,22 @@
 // SPDX-License-Identifier: MIT
 #include "commands.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <exception>
 #include <ctime>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sys/wait.h>
-#include <thread>
-#include <unistd.h>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <thread>
 
 #include "collision.hpp"
 #include "csv_header.hpp"
@@ -27,10 +28,10 @@
 #include "output.hpp"
 #include "output_folder.hpp"
 #include "parallel_for.hpp"
-#include "resonance_run.hpp"
-#include "resonance_sweep.hpp"
 #include "pdem/instruction_set.hpp"
 #include "pdem/threads.hpp"
+#include "resonance_run.hpp"
+#include "resonance_sweep.hpp"
 #include "scene.hpp"
 #include "scene_bench.hpp"
 #include "sdof.hpp"
@@ -64,8 +65,12 @@ nlohmann::json result_meta(const std::string& scene_path, const std::vector<std:
           {"grains", s.grains.count},
           {"grain_mass", s.grain_mass()},
           {"grains_resolved", grains_json(s)},
-          {"enclosure", {{"mass", s.enclosure.mass}, {"spring", s.enclosure.spring}, {"dashpot", s.enclosure.dashpot},
-                         {"height", s.enclosure.height}, {"side", s.enclosure.side}}},
+          {"enclosure",
+           {{"mass", s.enclosure.mass},
+            {"spring", s.enclosure.spring},
+            {"dashpot", s.enclosure.dashpot},
+            {"height", s.enclosure.height},
+            {"side", s.enclosure.side}}},
           {"amplitude", s.drive.amplitude}};
 }
 
@@ -149,7 +154,8 @@ void print_time_step_advice(const Scene& scene) {
 // One point's kernel threads from run.threads (0: all cores), at most the
 // kernel's 256 (a System still takes fewer where the system cannot start them).
 int kernel_threads(std::int64_t threads) {
-  return static_cast<int>(std::clamp<std::int64_t>(threads > 0 ? threads : pdem::processors(), 1, pdem::max_kernel_threads));
+  return static_cast<int>(
+      std::clamp<std::int64_t>(threads > 0 ? threads : pdem::processors(), 1, pdem::max_kernel_threads));
 }
 
 void print_points(const std::vector<SweepPoint>& points) {
@@ -329,9 +335,7 @@ int run_command(const CommonOptions& o, double frequency, const StateFiles& stat
   const std::string cycles = cycles_csv(r);
   document["units"].update(csv_units(cycles));  // run.csv's columns and cycles.csv's
   try {
-    out.write({{"run.csv", points_csv(points)},
-               {"run.json", document.dump(2) + "\n"},
-               {"cycles.csv", cycles}});
+    out.write({{"run.csv", points_csv(points)}, {"run.json", document.dump(2) + "\n"}, {"cycles.csv", cycles}});
   } catch (const std::runtime_error& e) {
     if (state.end.empty()) throw;
     throw std::runtime_error(std::string(e.what()) + " in " + o.out + " (the state " + state.end + " was written)");
@@ -380,7 +384,8 @@ int resonance_sweep_command(const CommonOptions& o, const SweepOptions& options,
   document["units"] = csv_units(csv);
   out.write({{"resonance.csv", csv}, {"resonance.json", document.dump(2) + "\n"}});
   if (o.json) std::cout << document.dump(2) << "\n";
-  else std::cout << csv;
+  else
+    std::cout << csv;
   for (const nlohmann::json& c : document["cases"])
     if (!c.at("error").is_null()) std::fprintf(stderr, "pdem: error: %s\n", c.at("error").get<std::string>().c_str());
   if (failed > 0)
@@ -529,9 +534,9 @@ int trace_command(const CommonOptions& o, double frequency, int cycles, const St
   const std::filesystem::path dump_path(files.dump);
   OutputFolder dump_folder(folder_of(files.dump), {dump_path.filename().string()}, "--dump");
   std::string frames;
-  const Trace trace = record_trace(scene, frequency, cycles, 200,
-                                   files.dump.empty() ? std::function<void(Damper&)>() : trajectory_recorder(frames),
-                                   files.every);
+  const Trace trace =
+      record_trace(scene, frequency, cycles, 200,
+                   files.dump.empty() ? std::function<void(Damper&)>() : trajectory_recorder(frames), files.every);
   dump_folder.write({{dump_path.filename().string(), frames}});
   const std::string csv = trace_csv(trace);
   nlohmann::json document = trace_json(trace);

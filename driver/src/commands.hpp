@@ -4,11 +4,10 @@
 // exit code; bad input surfaces as SceneError or pdem::Error (exit 2).
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "scene.hpp"
 

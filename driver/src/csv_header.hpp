@@ -7,10 +7,9 @@
 // docs/output.md. (pdem before 0.1.0's commit of this change wrote a second
 // line of units; perf/ and paper/ read both.)
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace pdem::damper {
 

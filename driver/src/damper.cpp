@@ -158,22 +158,24 @@ void Damper::place_from(const GrainsState& start) {
   // smaller ones (a mass of 1e-300 kg) would need a far shorter one, and
   // settling at it would not end.
   if (!start.grains.empty() && !(dt_target_ <= system_.max_time_step())) {
-    const auto lightest = std::min_element(start.grains.begin(), start.grains.end(),
-                                           [](const ParticleState& a, const ParticleState& b) { return a.mass < b.mass; });
+    const auto lightest =
+        std::min_element(start.grains.begin(), start.grains.end(),
+                         [](const ParticleState& a, const ParticleState& b) { return a.mass < b.mass; });
     std::ostringstream s;
     s << "--state " << (start.source.empty() ? std::string("(in memory)") : start.source.substr(0, 200))
       << ": its grains' contact time allows a time step of at most " << system_.max_time_step()
-      << " s, shorter than the scene's " << dt_target_ << " s (its lightest grain, " << (lightest - start.grains.begin())
-      << ", has a mass of " << lightest->mass << " kg against the scene's " << scene_.grain_mass()
-      << " kg): give the scene the state was written with";
+      << " s, shorter than the scene's " << dt_target_ << " s (its lightest grain, "
+      << (lightest - start.grains.begin()) << ", has a mass of " << lightest->mass << " kg against the scene's "
+      << scene_.grain_mass() << " kg): give the scene the state was written with";
     throw SceneError(s.str());
   }
 }
 
 void Damper::resume_from(const GrainsState& state) {
   if (!std::isfinite(state.frequency))
-    throw SceneError("--continue: the state was not taken while driven (it has no pdem_frequency); give --state "
-                     "alone to settle its grains first");
+    throw SceneError(
+        "--continue: the state was not taken while driven (it has no pdem_frequency); give --state "
+        "alone to settle its grains first");
   // The grains at the state's heights above its floor, the floor where it was.
   std::vector<double> xyz(3 * system_.size());
   system_.get_positions(xyz);

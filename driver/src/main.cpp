@@ -5,23 +5,23 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <csignal>
-#include <sstream>
-#include <numbers>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "check.hpp"
 #include "collision.hpp"
-#include "scene_files.hpp"
 #include "commands.hpp"
 #include "output_folder.hpp"
 #include "pdem/error.hpp"
-#include "pdem_commit.hpp"  // PDEM_COMMIT, generated at build time
 #include "pdem/instruction_set.hpp"
+#include "pdem_commit.hpp"  // PDEM_COMMIT, generated at build time
 #include "scene.hpp"
+#include "scene_files.hpp"
 
 namespace {
 
@@ -146,8 +146,13 @@ int main(int argc, char** argv) {
   // pdem run / sweep / trace / model
   using pdem::damper::CommonOptions;
   auto add_common = [](CLI::App* command, CommonOptions& o, bool scene_positional) {
-    if (scene_positional) command->add_option("SCENE", o.scene_path, "scene file (TOML), or an installed scene's name")->required()->transform(scene_file);
-    else command->add_option("--scene", o.scene_path, "scene file (TOML) or name; default: the paper's optimum")->transform(scene_file);
+    if (scene_positional)
+      command->add_option("SCENE", o.scene_path, "scene file (TOML), or an installed scene's name")
+          ->required()
+          ->transform(scene_file);
+    else
+      command->add_option("--scene", o.scene_path, "scene file (TOML) or name; default: the paper's optimum")
+          ->transform(scene_file);
     command->add_option("--set", o.overrides, "override a scene key, section.key=value");
     command->add_option("--out", o.out, "output folder (created); nothing is written on error")->check(not_empty);
     command->add_flag("--json", o.json, "print the result as one JSON document on stdout");
@@ -175,8 +180,9 @@ int main(int argc, char** argv) {
                 "with --state: go on from the state's drive (a file --write-state wrote after a run) without settling "
                 "again");
   auto add_dump = [](CLI::App* command, pdem::damper::StateFiles& files) {
-    command->add_option("--dump", files.dump,
-                        "write the grains every --every drive steps to this multi-frame extended XYZ file (OVITO, ASE)")
+    command
+        ->add_option("--dump", files.dump,
+                     "write the grains every --every drive steps to this multi-frame extended XYZ file (OVITO, ASE)")
         ->check(not_empty);
     command->add_option("--every", files.every, "drive steps between --dump's frames (default 0: 20 frames a cycle)")
         ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000000}));
@@ -290,7 +296,9 @@ int main(int argc, char** argv) {
   double bench_frequency = std::nan("");
   std::int64_t bench_steps = 0;
   int bench_repetitions = 5;
-  bench->add_option("SCENE", bench_options.scene_path, "scene file (TOML), or an installed scene's name")->required()->transform(scene_file);
+  bench->add_option("SCENE", bench_options.scene_path, "scene file (TOML), or an installed scene's name")
+      ->required()
+      ->transform(scene_file);
   bench->add_option("--set", bench_options.overrides, "override a scene key, section.key=value");
   bench->add_option("--out", bench_options.out, "output folder (created) for bench.json; nothing is written on error")
       ->check(not_empty);

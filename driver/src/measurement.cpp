@@ -240,11 +240,13 @@ PointResult run_point(const Scene& scene, double frequency, const BlockReport& r
   Damper damper(scene, extras.start);
   SettleResult settled{};
   settled.bed_height = settled.bed_surface = std::nan("");  // no settling: the bed is as the state left it
-  if (extras.resume && extras.start != nullptr) damper.resume_from(*extras.start);
-  else settled = damper.settle();
+  if (extras.resume && extras.start != nullptr)
+    damper.resume_from(*extras.start);
+  else
+    settled = damper.settle();
   damper.observe_steps(extras.observer, extras.observe_every);
-  PointResult r = measure_stationary(damper, frequency, report,
-                                     extras.resume ? DriveStart::continued : DriveStart::settled);
+  PointResult r =
+      measure_stationary(damper, frequency, report, extras.resume ? DriveStart::continued : DriveStart::settled);
   r.bed_height = settled.bed_height;
   r.bed_surface = settled.bed_surface;
   r.settled = settled.settled;

@@ -89,9 +89,9 @@ PointResult measure_from_settled(const Damper& settled, const SettleResult& sett
 // What a single run (pdem run) may add to a point: where it starts, where its
 // state goes at the end, and an observer of its drive steps.
 struct PointRunExtras {
-  const GrainsState* start = nullptr;  // --state: these grains instead of the scene's lattice
-  bool resume = false;                 // --continue: go on from start's drive without settling (Damper::resume_from)
-  GrainsState* end = nullptr;          // --write-state: the grains at the end
+  const GrainsState* start = nullptr;     // --state: these grains instead of the scene's lattice
+  bool resume = false;                    // --continue: go on from start's drive without settling (Damper::resume_from)
+  GrainsState* end = nullptr;             // --write-state: the grains at the end
   std::function<void(Damper&)> observer;  // --dump: called after every observe_every-th drive step
   std::int64_t observe_every = 0;
 };

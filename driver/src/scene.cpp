@@ -326,7 +326,7 @@ Scene load_scene(const std::string& path) {
   const auto status = std::filesystem::status(path, error);
   if (error || !std::filesystem::is_regular_file(status))
     throw SceneError("scene file " + excerpt(path) + ": " +
-                     (error                                    ? error.message()
+                     (error                                   ? error.message()
                       : std::filesystem::is_directory(status) ? std::string("a directory, not a regular file")
                                                               : std::string("not a regular file")));
   if (std::filesystem::file_size(path, error) > max_scene_bytes || error)

@@ -41,8 +41,8 @@ std::string find_scene(const std::string& name, const std::vector<std::filesyste
   std::string names;
   for (const std::string& k : scene_names(folders)) names += (names.empty() ? "" : ", ") + k;
   throw SceneError("scene file " + name + ": no such file, nor an installed scene of that name (looked in " +
-                   (looked.empty() ? std::string("no folder") : looked) + "; the scenes there: " +
-                   (names.empty() ? std::string("none") : names) + ")");
+                   (looked.empty() ? std::string("no folder") : looked) +
+                   "; the scenes there: " + (names.empty() ? std::string("none") : names) + ")");
 }
 
 std::vector<std::string> scene_names(const std::vector<std::filesystem::path>& folders) {

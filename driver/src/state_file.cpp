@@ -17,8 +17,7 @@ namespace {
 // The columns, named as OVITO's XYZ reader maps them (pos: Position, velo:
 // Velocity, radius: Radius) and as ASE's reads them (momenta: its
 // velocities are momenta / masses; masses: its masses).
-constexpr const char* properties =
-    "species:S:1:pos:R:3:velo:R:3:momenta:R:3:omega:R:3:radius:R:1:masses:R:1";
+constexpr const char* properties = "species:S:1:pos:R:3:velo:R:3:momenta:R:3:omega:R:3:radius:R:1:masses:R:1";
 // pdem before the layout above: positions in the world frame, Origin at the floor, no momenta.
 constexpr const char* world_frame_properties = "species:S:1:pos:R:3:velo:R:3:omega:R:3:radius:R:1:mass:R:1";
 constexpr std::size_t max_grains = 10000000;  // grains.count's range

@@ -76,7 +76,9 @@ nlohmann::json trace_json(const Trace& trace) {
     columns["grain_bottom"].push_back(s.grain_bottom);
     columns["grain_centre_of_mass"].push_back(s.grain_centre_of_mass);
   }
-  return {{"f", trace.f}, {"converged", trace.converged}, {"transient_cycles", trace.transient_cycles},
+  return {{"f", trace.f},
+          {"converged", trace.converged},
+          {"transient_cycles", trace.transient_cycles},
           {"samples", columns}};
 }
 

@@ -5,10 +5,9 @@
 // grains' centre of mass.
 
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "damper.hpp"
 #include "scene.hpp"

@@ -119,7 +119,10 @@ void access(pdem::SystemConfig& c, const std::string& key, double* value, bool s
   if (key == "ledger") return flag(c.ledger);
   if (key == "specialize") return flag(c.specialize);
   if (key == "threads") {
-    if (set) c.threads = as_integer(*value, key, 0, pdem::max_kernel_threads); else *value = c.threads;
+    if (set)
+      c.threads = as_integer(*value, key, 0, pdem::max_kernel_threads);
+    else
+      *value = c.threads;
     return;
   }
   if (key == "instruction_set") {

@@ -71,7 +71,8 @@ void NeighborList::build(ParticleArrays& p, const Periodicity& periods, double s
   ++builds_;
   const std::size_t n = p.size();
   double max_radius = 0.0, min_radius = HUGE_VAL;
-  for (std::size_t i = 0; i < n; ++i) max_radius = std::max(max_radius, p.radius[i]), min_radius = std::min(min_radius, p.radius[i]);
+  for (std::size_t i = 0; i < n; ++i)
+    max_radius = std::max(max_radius, p.radius[i]), min_radius = std::min(min_radius, p.radius[i]);
   // Along a periodic axis, every grain into its period first: the cells and
   // the reference positions are then those of the wrapped grains.
   double* coordinates[3] = {p.x.data(), p.y.data(), p.z.data()};

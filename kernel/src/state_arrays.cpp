@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "pdem/system.hpp"
-#include "system_storage.hpp"
 #include "step_kernels.hpp"
+#include "system_storage.hpp"
 #include "validation.hpp"
 
 namespace pdem {
@@ -18,8 +18,8 @@ namespace pdem {
 void System::check_length(const char* what, std::size_t length, std::size_t per_grain) const {
   if (length == per_grain * storage_->particles.size()) return;
   std::ostringstream s;
-  s << what << ": the array must hold " << per_grain * storage_->particles.size() << " values (" << storage_->particles.size()
-    << " grains";
+  s << what << ": the array must hold " << per_grain * storage_->particles.size() << " values ("
+    << storage_->particles.size() << " grains";
   if (per_grain > 1) s << " x " << per_grain;
   s << ") (got " << length << ")";
   throw Error(ErrorKind::invalid_argument, s.str());
@@ -84,7 +84,8 @@ void System::get_masses(std::span<double> masses) const {
 
 void System::get_inertias(std::span<double> inertias) const {
   check_length("get_inertias", inertias.size(), 1);
-  for (std::size_t k = 0; k < slot_of_id_.size(); ++k) inertias[k] = 1.0 / storage_->particles.inv_inertia[slot_of_id_[k]];
+  for (std::size_t k = 0; k < slot_of_id_.size(); ++k)
+    inertias[k] = 1.0 / storage_->particles.inv_inertia[slot_of_id_[k]];
 }
 
 void System::get_forces(std::span<double> xyz) {
@@ -125,8 +126,9 @@ void validate_all(const char* what, const ParticleArrays& p, const std::vector<s
 // pays this instead of a full validation (the radii, masses and spins stay
 // as they were checked). Loops without branches over the grains, one wall at
 // a time, which the compiler vectorises; `least` is scratch room, kept.
-bool positions_acceptable(std::span<const double> xyz, const ParticleArrays& p, const std::vector<std::int32_t>& slot_of_id,
-                          const SystemConfig& config, const WallNow* walls, std::vector<double>& least) {
+bool positions_acceptable(std::span<const double> xyz, const ParticleArrays& p,
+                          const std::vector<std::int32_t>& slot_of_id, const SystemConfig& config, const WallNow* walls,
+                          std::vector<double>& least) {
   const std::size_t n = slot_of_id.size();
   const double reach = 1.0 - config.max_overlap_fraction;
   least.resize(n);
@@ -159,7 +161,9 @@ void System::set_positions(std::span<const double> xyz) {
   if (!positions_acceptable(xyz, storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
                             storage_->scratch))
     validate_all("set_positions", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
-                 [&](std::size_t k, ParticleState& s) { s.position = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; });
+                 [&](std::size_t k, ParticleState& s) {
+                   s.position = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]};
+                 });
   ParticleArrays& p = storage_->particles;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
     const std::int32_t s = slot_of_id_[k];
@@ -186,8 +190,11 @@ bool all_finite(std::span<const double> values) {
 void System::set_velocities(std::span<const double> xyz) {
   check_length("set_velocities", xyz.size(), 3);
   // Any finite velocity is allowed: the check runs only to name a grain that is not.
-  if (!all_finite(xyz)) validate_all("set_velocities", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
-               [&](std::size_t k, ParticleState& s) { s.velocity = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]}; });
+  if (!all_finite(xyz))
+    validate_all("set_velocities", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
+                 [&](std::size_t k, ParticleState& s) {
+                   s.velocity = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]};
+                 });
   ParticleArrays& p = storage_->particles;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
     const std::int32_t s = slot_of_id_[k];
@@ -198,10 +205,11 @@ void System::set_velocities(std::span<const double> xyz) {
 
 void System::set_angular_velocities(std::span<const double> xyz) {
   check_length("set_angular_velocities", xyz.size(), 3);
-  if (!all_finite(xyz)) validate_all("set_angular_velocities", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
-               [&](std::size_t k, ParticleState& s) {
-                 s.angular_velocity = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]};
-               });
+  if (!all_finite(xyz))
+    validate_all("set_angular_velocities", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
+                 [&](std::size_t k, ParticleState& s) {
+                   s.angular_velocity = {xyz[3 * k], xyz[3 * k + 1], xyz[3 * k + 2]};
+                 });
   ParticleArrays& p = storage_->particles;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
     const std::int32_t s = slot_of_id_[k];
@@ -223,10 +231,11 @@ void System::set_radii(std::span<const double> radii) {
 void System::set_masses(std::span<const double> masses, std::span<const double> inertias) {
   check_length("set_masses", masses.size(), 1);
   if (!inertias.empty()) check_length("set_masses (inertias)", inertias.size(), 1);
-  validate_all("set_masses", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(), [&](std::size_t k, ParticleState& s) {
-    s.mass = masses[k];
-    s.inertia = inertias.empty() ? 0.0 : inertias[k];
-  });
+  validate_all("set_masses", storage_->particles, slot_of_id_, config_, storage_->walls_now.data(),
+               [&](std::size_t k, ParticleState& s) {
+                 s.mass = masses[k];
+                 s.inertia = inertias.empty() ? 0.0 : inertias[k];
+               });
   ParticleArrays& p = storage_->particles;
   for (std::size_t k = 0; k < slot_of_id_.size(); ++k) {
     const std::int32_t s = slot_of_id_[k];

@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 #include "pdem/system.hpp"
-#include "system_storage.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -12,6 +11,7 @@
 #include "pdem/hertz.hpp"
 #include "pdem/threads.hpp"
 #include "step_kernels.hpp"
+#include "system_storage.hpp"
 #include "threading.hpp"
 #include "validation.hpp"
 
@@ -243,7 +243,8 @@ void System::rebuild_neighbors() {
   list_build_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   drift_shift_ = {0.0, 0.0, 0.0};
   predicted_dt_ = std::numeric_limits<double>::quiet_NaN();  // the criterion is measured from the new build
-  for (std::size_t s = 0; s < storage_->particles.size(); ++s) slot_of_id_[storage_->particles.id[s]] = static_cast<std::int32_t>(s);
+  for (std::size_t s = 0; s < storage_->particles.size(); ++s)
+    slot_of_id_[storage_->particles.id[s]] = static_cast<std::int32_t>(s);
   neighbors_current_ = true;
 }
 
@@ -287,13 +288,23 @@ void System::refresh_forces() {
 void System::run_pass(double dt, bool drift, bool kick, PassReport& report) {
   // The team is tried when the grains first need it, after the host's own
   // allocations, so that a team the runtime could not start never runs.
-  if (!team_checked_ && threads_ > 1 && storage_->particles.size() >= 2 * static_cast<std::size_t>(grains_per_thread_minimum)) {
+  if (!team_checked_ && threads_ > 1 &&
+      storage_->particles.size() >= 2 * static_cast<std::size_t>(grains_per_thread_minimum)) {
     threads_ = startable_threads(threads_);
     team_checked_ = true;
   }
-  const KernelInput input{config_.contact, max_radius_, config_.max_overlap_fraction, storage_->walls_now.data(),
-                          static_cast<int>(config_.walls.size()), storage_->periods, config_.gravity, dt, drift, kick,
-                          drift_shift_, threads_};
+  const KernelInput input{config_.contact,
+                          max_radius_,
+                          config_.max_overlap_fraction,
+                          storage_->walls_now.data(),
+                          static_cast<int>(config_.walls.size()),
+                          storage_->periods,
+                          config_.gravity,
+                          dt,
+                          drift,
+                          kick,
+                          drift_shift_,
+                          threads_};
   pass_(input, storage_->neighbors, storage_->particles, latest_, report);
   law_counts_.evaluations += latest_.law.evaluations;
   law_counts_.contacts += latest_.law.contacts;
@@ -312,9 +323,10 @@ System::DriftBound System::drift_bound(double dt, bool from_build) const {
   auto displacement = [&](std::size_t i) {
     const double ax = p.fx[i] * p.inv_mass[i], ay = p.fy[i] * p.inv_mass[i];
     const double az = p.fz[i] * p.inv_mass[i] - config_.gravity;
-    return Vec3<double>{drifted(p.x[i], p.vx[i], ax, dt) - (from_build ? storage_->neighbors.reference_x()[i] : p.x[i]),
-                        drifted(p.y[i], p.vy[i], ay, dt) - (from_build ? storage_->neighbors.reference_y()[i] : p.y[i]),
-                        drifted(p.z[i], p.vz[i], az, dt) - (from_build ? storage_->neighbors.reference_z()[i] : p.z[i])};
+    return Vec3<double>{
+        drifted(p.x[i], p.vx[i], ax, dt) - (from_build ? storage_->neighbors.reference_x()[i] : p.x[i]),
+        drifted(p.y[i], p.vy[i], ay, dt) - (from_build ? storage_->neighbors.reference_y()[i] : p.y[i]),
+        drifted(p.z[i], p.vz[i], az, dt) - (from_build ? storage_->neighbors.reference_z()[i] : p.z[i])};
   };
   double low[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, high[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   for (std::size_t i = 0; i < n; ++i) {
@@ -354,7 +366,8 @@ System::DriftBound System::displacement_bound_since_build() const {
   double largest = 0.0;
 #pragma omp simd reduction(max : largest)
   for (std::size_t i = 0; i < n; ++i) {
-    const double ex = x[i] - bx[i] - bound.shift.x, ey = y[i] - by[i] - bound.shift.y, ez = z[i] - bz[i] - bound.shift.z;
+    const double ex = x[i] - bx[i] - bound.shift.x, ey = y[i] - by[i] - bound.shift.y,
+                 ez = z[i] - bz[i] - bound.shift.z;
     largest = std::max(largest, ex * ex + ey * ey + ez * ez);
   }
   bound.largest_squared = std::isfinite(sum) ? largest : std::nan("");
@@ -377,7 +390,8 @@ bool System::list_holds_after_drift(double dt) {
 }
 
 void System::check_inside_walls() {
-  const std::int64_t slot = first_outside(storage_->walls_now.data(), static_cast<int>(config_.walls.size()), storage_->particles);
+  const std::int64_t slot =
+      first_outside(storage_->walls_now.data(), static_cast<int>(config_.walls.size()), storage_->particles);
   if (slot >= 0) report_outside(slot);
 }
 
@@ -592,7 +606,8 @@ void System::touching_pairs(std::vector<Contact>& found) const {
 }
 
 std::size_t System::memory_bytes() const {
-  return storage_->particles.memory_bytes() + storage_->neighbors.memory_bytes() + slot_of_id_.capacity() * sizeof(std::int32_t);
+  return storage_->particles.memory_bytes() + storage_->neighbors.memory_bytes() +
+         slot_of_id_.capacity() * sizeof(std::int32_t);
 }
 
 Vec3<double> System::contact_force(std::int32_t id) {

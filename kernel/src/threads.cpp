@@ -26,10 +26,17 @@ std::size_t runtime_stack_bytes() {
     while (*end && std::isspace(static_cast<unsigned char>(*end))) ++end;
     unsigned long long unit = 1024;
     switch (std::toupper(static_cast<unsigned char>(*end))) {
-      case 'B': unit = 1; break;
-      case 'M': unit = 1024ull * 1024; break;
-      case 'G': unit = 1024ull * 1024 * 1024; break;
-      default: break;
+      case 'B':
+        unit = 1;
+        break;
+      case 'M':
+        unit = 1024ull * 1024;
+        break;
+      case 'G':
+        unit = 1024ull * 1024 * 1024;
+        break;
+      default:
+        break;
     }
     return static_cast<std::size_t>(size * unit);
   }

@@ -18,9 +18,7 @@ namespace pdem {
 inline constexpr std::size_t simd_alignment_bytes = 64;
 inline constexpr std::size_t simd_block = 8;  // doubles per AVX-512 register
 
-inline constexpr std::size_t padded_length(std::size_t n) {
-  return (n + simd_block - 1) / simd_block * simd_block;
-}
+inline constexpr std::size_t padded_length(std::size_t n) { return (n + simd_block - 1) / simd_block * simd_block; }
 
 template <class T>
 class AlignedArray {

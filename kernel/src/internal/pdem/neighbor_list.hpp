@@ -61,7 +61,7 @@ class NeighborList {
   // neighbours lie farther behind it either.
   std::int64_t lookahead_groups() const { return lookahead_groups_; }
 
-  std::size_t pair_count() const { return pair_count_; }  // entries (twice the pairs)
+  std::size_t pair_count() const { return pair_count_; }          // entries (twice the pairs)
   std::size_t stored_entries() const { return entries_.size(); }  // with the padding of each group's rows
   double skin() const { return skin_; }
   // Positions at the last build, by slot.

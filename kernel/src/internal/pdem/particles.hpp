@@ -15,11 +15,11 @@
 namespace pdem {
 
 struct ParticleArrays {
-  AlignedArray<double> x, y, z;        // position, m
-  AlignedArray<double> vx, vy, vz;     // velocity, m/s
-  AlignedArray<double> wx, wy, wz;     // angular velocity, rad/s
-  AlignedArray<double> fx, fy, fz;     // contact force at the latest evaluation, N
-  AlignedArray<double> tx, ty, tz;     // contact torque at the latest evaluation, N m
+  AlignedArray<double> x, y, z;     // position, m
+  AlignedArray<double> vx, vy, vz;  // velocity, m/s
+  AlignedArray<double> wx, wy, wz;  // angular velocity, rad/s
+  AlignedArray<double> fx, fy, fz;  // contact force at the latest evaluation, N
+  AlignedArray<double> tx, ty, tz;  // contact torque at the latest evaluation, N m
   AlignedArray<double> radius, mass, inv_mass, inv_inertia;
   AlignedArray<std::int32_t> id;
   // The force pass writes v(t + dt) and w(t + dt) here, since the forces on
@@ -41,17 +41,18 @@ struct ParticleArrays {
   // the force pass books it as it goes.
   std::size_t memory_bytes() const {
     std::size_t doubles = scratch_.padded_size() + position_records.padded_size();
-    for (const AlignedArray<double>* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz,
-                                          &radius, &mass, &inv_mass, &inv_inertia, &vx_kicked, &vy_kicked,
-                                          &vz_kicked, &wx_kicked, &wy_kicked, &wz_kicked})
+    for (const AlignedArray<double>* a :
+         {&x,           &y,         &z,         &vx,        &vy,        &vz,        &wx,       &wy,   &wz,
+          &fx,          &fy,        &fz,        &tx,        &ty,        &tz,        &radius,   &mass, &inv_mass,
+          &inv_inertia, &vx_kicked, &vy_kicked, &vz_kicked, &wx_kicked, &wy_kicked, &wz_kicked})
       doubles += a->padded_size();
     return doubles * sizeof(double) + (id.padded_size() + id_scratch_.padded_size()) * sizeof(std::int32_t);
   }
 
   template <class Visitor>
   void for_each_real_array(Visitor&& visit) {
-    for (AlignedArray<double>* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz,
-                                    &radius, &mass, &inv_mass, &inv_inertia})
+    for (AlignedArray<double>* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
+                                    &mass, &inv_mass, &inv_inertia})
       visit(*a);
   }
 
