@@ -60,6 +60,18 @@ target_compile_definitions(pdem PRIVATE PDEM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(pdem PRIVATE pdem::damper CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(pdem PRIVATE ${PDEM_WARNINGS})
 install(TARGETS pdem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# pdem(1), from the executable's own --help texts (help2man; scripts/setup.sh installs it), installed
+# under share/man/man1.
+find_program(PDEM_HELP2MAN help2man)
+if(PDEM_HELP2MAN)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/pdem.1
+    COMMAND ${PROJECT_SOURCE_DIR}/cmake/man_page.sh $<TARGET_FILE:pdem> ${PROJECT_VERSION} ${CMAKE_CURRENT_BINARY_DIR}/pdem.1
+    DEPENDS pdem ${PROJECT_SOURCE_DIR}/cmake/man_page.sh VERBATIM)
+  add_custom_target(pdem_man_page ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/pdem.1)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pdem.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "pdem: no man page (help2man not found: scripts/setup.sh installs it)")
+endif()
 # The damper library for other programs (find_package(pdem COMPONENTS damper)),
 # its own export set so that a kernel-only consumer needs none of its dependencies.
 install(TARGETS pdem_damper EXPORT pdemDamperTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

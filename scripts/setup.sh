@@ -7,6 +7,8 @@ set -euo pipefail
 
 packages=(
   cmake g++ make
+  # pdem(1), generated from the --help texts at build
+  help2man
   # the Fortran and pkg-config consumers of the C interface (tests/consumer)
   gfortran pkg-config
   libomp-dev

@@ -75,6 +75,10 @@ cxx17=$(echo '#include <pdem/system.hpp>' | "$compiler" -std=c++17 -fsyntax-only
 grep -q "needs C++20" <<<"$cxx17" || { echo "the C++ API under C++17 does not say it needs C++20"; exit 1; }
 grep -q '#define PDEM_VERSION_STRING "' "$prefix/include/pdem/version.hpp" || { echo "no pdem/version.hpp"; exit 1; }
 
+# The man page, generated at build from the commands' --help texts (where help2man was found).
+[ ! -e "$build/driver/pdem.1" ] || grep -q '^\.SH "COMMAND RUN"' "$prefix/share/man/man1/pdem.1" && grep -q -- '--write-state' "$prefix/share/man/man1/pdem.1" ||
+  { echo "no installed pdem(1) with every command's options"; exit 1; }
+
 # Exported: the pdem_* functions and the symbol version node, nothing else.
 others=$(nm -D --defined-only "$libdir/libpdem.so" | awk '$3 !~ /^pdem_/ && $3 !~ /^PDEM_/')
 if [ -n "$others" ]; then
