@@ -134,19 +134,16 @@ bool positions_acceptable(std::span<const double> xyz, const ParticleArrays& p,
   least.resize(n);
   for (std::size_t k = 0; k < n; ++k) least[k] = reach * p.radius[slot_of_id[k]];
   const double* r = xyz.data();
-  // The grains refused, counted in a double (exact to 2^53, a sum of 0s and
-  // 1s in any order, which omp simd lets the compiler reorder): GCC
-  // vectorises this form, not an integer flag's. Every comparison with NaN is
-  // false, so a NaN coordinate is refused.
+  // The grains refused, counted in a double (a sum of 0s and 1s, exact to
+  // 2^53): GCC vectorises the comparisons of this form, not an integer
+  // flag's. Every comparison with NaN is false, so a NaN coordinate is refused.
   double refused = 0.0;
-#pragma omp simd reduction(+ : refused)
   for (std::size_t k = 0; k < n; ++k) {
     const double sum = r[3 * k] + r[3 * k + 1] + r[3 * k + 2];
     refused += sum - sum == 0.0 ? 0.0 : 1.0;  // NaN for a coordinate that is NaN or infinite
   }
   for (std::size_t w = 0; w < config.walls.size(); ++w) {
     const double nx = walls[w].normal[0], ny = walls[w].normal[1], nz = walls[w].normal[2], offset = walls[w].offset;
-#pragma omp simd reduction(+ : refused)
     for (std::size_t k = 0; k < n; ++k)
       refused += nx * r[3 * k] + ny * r[3 * k + 1] + nz * r[3 * k + 2] - offset >= least[k] ? 0.0 : 1.0;
   }

@@ -345,16 +345,15 @@ System::DriftBound System::drift_bound(double dt, bool from_build) const {
 
 System::DriftBound System::displacement_bound_since_build() const {
   // drift_bound for dt = 0 from the build, where a drift is no drift: the
-  // displacements x - x_build alone, without the forces' reads, in loops the
-  // compiler vectorises (omp simd lets it reorder the min, max and sum). A
-  // non-finite coordinate makes the sum NaN, and the bound with it.
+  // displacements x - x_build alone, without the forces' and velocities'
+  // reads. A non-finite coordinate makes the sum NaN, and the bound with it
+  // (std::min and std::max would pass over a NaN).
   const ParticleArrays& p = storage_->particles;
   const double *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
   const double *bx = storage_->neighbors.reference_x(), *by = storage_->neighbors.reference_y(),
                *bz = storage_->neighbors.reference_z();
   const std::size_t n = p.size();
   double lx = HUGE_VAL, ly = HUGE_VAL, lz = HUGE_VAL, hx = -HUGE_VAL, hy = -HUGE_VAL, hz = -HUGE_VAL, sum = 0.0;
-#pragma omp simd reduction(min : lx, ly, lz) reduction(max : hx, hy, hz) reduction(+ : sum)
   for (std::size_t i = 0; i < n; ++i) {
     const double dx = x[i] - bx[i], dy = y[i] - by[i], dz = z[i] - bz[i];
     lx = std::min(lx, dx), ly = std::min(ly, dy), lz = std::min(lz, dz);
@@ -364,7 +363,6 @@ System::DriftBound System::displacement_bound_since_build() const {
   const double low[3] = {lx, ly, lz}, high[3] = {hx, hy, hz};
   DriftBound bound{0.0, midrange(low, high)};
   double largest = 0.0;
-#pragma omp simd reduction(max : largest)
   for (std::size_t i = 0; i < n; ++i) {
     const double ex = x[i] - bx[i] - bound.shift.x, ey = y[i] - by[i] - bound.shift.y,
                  ez = z[i] - bz[i] - bound.shift.z;
