@@ -12,6 +12,7 @@ import re
 import shutil
 import subprocess
 import sys
+import sysconfig
 
 from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
@@ -34,9 +35,12 @@ class CMakeBuild(build_ext):
                             f"-DPython3_EXECUTABLE={sys.executable}"], check=True)
         subprocess.run(["cmake", "--build", build_dir, "--target", "pdem_python", "-j", str(os.cpu_count() or 1)],
                        check=True)
-        built = glob.glob(os.path.join(build_dir, "python", "pdem", "_pdem*.so"))
+        # The extension of this Python's ABI (a build tree of another Python has another suffix).
+        suffix = sysconfig.get_config_var("EXT_SUFFIX")
+        built = glob.glob(os.path.join(build_dir, "python", "pdem", "_pdem" + suffix))
         if len(built) != 1:
-            raise RuntimeError(f"pdem: expected one extension in {build_dir}/python/pdem, found {built}")
+            raise RuntimeError(f"pdem: no extension _pdem{suffix} for this Python ({sys.executable}) in "
+                               f"{build_dir}/python/pdem")
         target = self.get_ext_fullpath(ext.name)
         os.makedirs(os.path.dirname(target), exist_ok=True)
         shutil.copyfile(built[0], target)

@@ -274,12 +274,14 @@ std::string folder_of(const std::string& file) {
   return parent.empty() ? std::string(".") : parent.string();
 }
 
-// --dump's observer: each frame appended to `frames`, refused past 4 GiB.
+// --dump's observer: each frame appended to `frames`, refused past 2 GiB
+// (before the append, so that the string's growth stays within 4 GiB).
 std::function<void(Damper&)> trajectory_recorder(std::string& frames) {
   return [&frames](Damper& damper) {
-    frames += extended_xyz(damper.grains_state());
-    if (frames.size() > (std::size_t{1} << 32))
-      throw std::runtime_error("--dump: the trajectory passed 4 GiB; take fewer frames (a larger --every)");
+    const std::string frame = extended_xyz(damper.grains_state());
+    if (frames.size() + frame.size() > (std::size_t{1} << 31))
+      throw std::runtime_error("--dump: the trajectory would pass 2 GiB; take fewer frames (a larger --every)");
+    frames += frame;
   };
 }
 

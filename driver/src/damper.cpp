@@ -180,11 +180,15 @@ void Damper::resume_from(const GrainsState& state) {
   std::vector<double> xyz(3 * system_.size());
   system_.get_positions(xyz);
   for (std::size_t k = 2; k < xyz.size(); k += 3) xyz[k] += state.floor - z_;
+  // Prescribed mode goes on with the enclosure at +A and at rest
+  // (continue_drive), where every cycle ends: a state from mid-cycle would jump.
+  if (prescribed() && std::abs(std::remainder(state.drive_phase, 2.0 * std::numbers::pi)) > 1e-6)
+    throw SceneError("--continue: in prescribed mode the state must be taken at a whole drive cycle (pdem_drive_phase "
+                     "0, as --write-state writes it; got " + std::to_string(state.drive_phase) + ")");
   z_ = state.floor, v_ = state.floor_velocity;
   system_.set_floor(z_, v_);
   system_.set_positions(xyz);
-  set_drive_frequency(state.frequency);
-  drive_phase_ = state.drive_phase;
+  drive_phase_ = state.drive_phase;  // continue_drive sets the frequency and keeps this phase
   update_wall_force();
 }
 
@@ -370,13 +374,14 @@ void Damper::step() {
   drive_step();
   if (observer_) {
     const std::int64_t every = observe_every_ > 0 ? observe_every_ : std::max<std::int64_t>(1, steps_per_cycle_ / 20);
-    if (drive_steps_ % every == 0) observer_(*this);
+    if ((drive_steps_ - observe_start_) % every == 0) observer_(*this);
   }
 }
 
 void Damper::observe_steps(std::function<void(Damper&)> observer, std::int64_t every) {
   observer_ = std::move(observer);
   observe_every_ = every;
+  observe_start_ = drive_steps_;
 }
 
 void Damper::drive_step() {

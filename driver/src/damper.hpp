@@ -105,8 +105,9 @@ class Damper {
   // that was not taken while driven.
   void resume_from(const GrainsState& state);
   void step();
-  // Calls observer(*this) after every `every`-th drive step (0: 20 times a
-  // drive cycle), for trajectory frames; an empty observer stops the calls.
+  // Calls observer(*this) after every `every`-th drive step from now (0:
+  // every steps_per_cycle / 20 steps, about 20 times a drive cycle), for
+  // trajectory frames; an empty observer stops the calls.
   void observe_steps(std::function<void(Damper&)> observer, std::int64_t every);
 
   double time() const { return static_cast<double>(drive_steps_) * dt_; }
@@ -154,6 +155,7 @@ class Damper {
   double drive_phase_ = 0.0;  // phi in z_b = A cos(w t + phi) (spring mode) or z = A cos(w t + phi) (prescribed: 0)
   std::function<void(Damper&)> observer_;  // observe_steps
   std::int64_t observe_every_ = 0;
+  std::int64_t observe_start_ = 0;  // the drive step observe_steps was called at; frames count from there
   std::int64_t steps_per_cycle_ = 0;
   std::int64_t drive_steps_ = 0;
   double z_ = 0.0, v_ = 0.0, a_ = 0.0;  // enclosure floor height, velocity, acceleration

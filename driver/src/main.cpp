@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
         ->add_option("--dump", files.dump,
                      "write the grains every --every drive steps to this multi-frame extended XYZ file (OVITO, ASE)")
         ->check(not_empty);
-    command->add_option("--every", files.every, "drive steps between --dump's frames (default 0: 20 frames a cycle)")
+    command->add_option("--every", files.every, "drive steps between --dump's frames (default 0: steps per cycle / 20, about 20 frames a cycle)")
         ->check(CLI::Range(std::int64_t{0}, std::int64_t{1000000000}));
   };
   add_dump(run, run_state);

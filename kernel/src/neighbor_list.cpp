@@ -129,8 +129,7 @@ void NeighborList::build(ParticleArrays& p, const Periodicity& periods, double s
     for (int c = 0; c < grid.count(); ++c) fullest = std::max(fullest, cell_start_[c + 1]);
     if (static_cast<double>(fullest) > fit + 1.0) {
       std::ostringstream text;
-      text << "the grains were placed overlapping, or at the same position: " << fullest
-           << " grains in one cell of the neighbour list, where at most " << std::floor(fit + 1.0)
+      text << fullest << " grains in one cell of the neighbour list, where at most " << std::floor(fit + 1.0)
            << " fit without overlapping deeper than max_overlap_fraction = " << max_overlap_fraction
            << " of the smallest radius (" << min_radius << " m)";
       throw Error(ErrorKind::invalid_argument, text.str());

@@ -259,11 +259,11 @@ void System::refresh_forces() {
       // Grains placed into each other are refused before the build reorders
       // anything (invalid_argument): the host may move them apart. Any other
       // failure stopped the build half-way: the grains' order is not a list's.
-      if (e.kind() != ErrorKind::invalid_argument) {
-        failed_ = true;
-        failure_ = e.what();
-        failure_kind_ = e.kind();
-      }
+      if (e.kind() == ErrorKind::invalid_argument)
+        throw Error(e.kind(), std::string("the grains were placed overlapping, or at the same position: ") + e.what());
+      failed_ = true;
+      failure_ = e.what();
+      failure_kind_ = e.kind();
       throw;
     }
   }
@@ -483,7 +483,16 @@ void System::advance(double dt, const WallFrame& frame_end) {
   place_walls();
   if (drifted_here) {
     check_inside_walls();  // a non-finite state ends behind the walls
-    rebuild_neighbors();
+    try {
+      rebuild_neighbors();
+    } catch (const Error& e) {
+      // The drift, the frame and the clock are done: a refusal of the build
+      // here (grains driven into each other) ends the system, as the overlap
+      // guard would.
+      if (e.kind() != ErrorKind::invalid_argument) throw;
+      fail(std::string("a step drove grains into each other (") + e.what() +
+           "): the time step is too large or the impact too fast");
+    }
   }
   PassReport report;
   run_pass(dt, !drifted_here, true, report);

@@ -43,11 +43,15 @@ std::size_t runtime_stack_bytes() {
   return 0;
 }
 
-std::mutex probe_mutex;
-int largest_started = 1;  // the largest team known to start, guarded by probe_mutex
+// libgomp keeps a pool of threads per thread that opens a parallel region,
+// so what is known is known per host thread: the largest team that started
+// from it, and the smallest the system refused.
+thread_local int largest_started = 1;
+thread_local int smallest_refused = 0;  // 0: none yet
 
-// Starts team - 1 threads that all live at once (they wait on `hold`), as the
-// runtime's team would, and returns how many of the team could run (>= 1).
+// Starts team threads that all live at once (they wait on `hold`): the
+// runtime's team - 1 and one to spare, for the runtime's own per-thread
+// data; returns how many of the team could run (>= 1).
 int probe(int team) {
   pthread_attr_t attributes;
   if (pthread_attr_init(&attributes) != 0) return 1;
@@ -60,9 +64,9 @@ int probe(int team) {
   std::vector<pthread_t> started;
   int team_started = 1;
   try {
-    started.reserve(static_cast<std::size_t>(team - 1));
+    started.reserve(static_cast<std::size_t>(team));
     std::lock_guard<std::mutex> waiting(hold);
-    for (int k = 1; k < team; ++k) {
+    for (int k = 0; k < team; ++k) {
       pthread_t thread;
       auto wait = [](void*) -> void* {
         std::lock_guard<std::mutex> released(hold);
@@ -71,9 +75,9 @@ int probe(int team) {
       if (pthread_create(&thread, &attributes, +wait, nullptr) != 0) break;
       started.push_back(thread);
     }
-    team_started = static_cast<int>(started.size()) + 1;
+    team_started = std::max(1, static_cast<int>(started.size()));
   } catch (...) {  // no room for the list of threads: the threads started so far
-    team_started = static_cast<int>(started.size()) + 1;
+    team_started = std::max(1, static_cast<int>(started.size()));
   }
   for (pthread_t thread : started) pthread_join(thread, nullptr);
   pthread_attr_destroy(&attributes);
@@ -86,9 +90,10 @@ int processors() { return std::max(1, omp_get_num_procs()); }
 
 int startable_threads(int requested, int limit) {
   const int team = std::clamp(requested > 0 ? requested : processors(), 1, std::max(1, limit));
-  std::lock_guard<std::mutex> lock(probe_mutex);
   if (team <= largest_started) return team;
+  if (smallest_refused > 0 && team >= smallest_refused) return largest_started;
   const int started = probe(team);
+  if (started < team) smallest_refused = smallest_refused > 0 ? std::min(smallest_refused, team) : team;
   largest_started = std::max(largest_started, started);
   return started;
 }

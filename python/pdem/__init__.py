@@ -16,9 +16,16 @@ from . import _pdem
 _here = _os.path.dirname(_os.path.abspath(__file__))
 # The scenes by name: in the package (pip install), else under the prefix a
 # CMake install put the package in (PREFIX/lib/pythonX.Y/dist-packages/pdem).
+# The prefix is the nearest folder above the package's that holds
+# share/pdem/scenes (lib/python3.X/dist-packages, or lib/x86_64-linux-gnu/...).
 _folders = [_os.path.join(_here, "scenes")]
 if _os.path.basename(_os.path.dirname(_here)).endswith("-packages"):
-    _folders.append(_os.path.normpath(_os.path.join(_here, "..", "..", "..", "..", "share", "pdem", "scenes")))
+    _above = _os.path.dirname(_here)
+    while _os.path.dirname(_above) != _above:
+        _above = _os.path.dirname(_above)
+        if _os.path.isdir(_os.path.join(_above, "share", "pdem", "scenes")):
+            _folders.append(_os.path.join(_above, "share", "pdem", "scenes"))
+            break
 _pdem._set_scene_folders(_folders)
 
 

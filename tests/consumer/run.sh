@@ -76,8 +76,10 @@ grep -q "needs C++20" <<<"$cxx17" || { echo "the C++ API under C++17 does not sa
 grep -q '#define PDEM_VERSION_STRING "' "$prefix/include/pdem/version.hpp" || { echo "no pdem/version.hpp"; exit 1; }
 
 # The man page, generated at build from the commands' --help texts (where help2man was found).
-[ ! -e "$build/driver/pdem.1" ] || grep -q '^\.SH "COMMAND RUN"' "$prefix/share/man/man1/pdem.1" && grep -q -- '--write-state' "$prefix/share/man/man1/pdem.1" ||
-  { echo "no installed pdem(1) with every command's options"; exit 1; }
+if [ -e "$build/driver/pdem.1" ]; then
+  grep -q '^\.SH "COMMAND RUN"' "$prefix/share/man/man1/pdem.1" && grep -q -- '--write-state' "$prefix/share/man/man1/pdem.1" ||
+    { echo "no installed pdem(1) with every command's options"; exit 1; }
+fi
 
 # Exported: the pdem_* functions and the symbol version node, nothing else.
 others=$(nm -D --defined-only "$libdir/libpdem.so" | awk '$3 !~ /^pdem_/ && $3 !~ /^PDEM_/')
