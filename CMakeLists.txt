@@ -78,3 +78,4 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pdem.pc DESTINATION ${CMAKE_INSTALL_LI
 # that writes it, so the consumer compiles this with its own.
 install(FILES fortran/pdem.f90 DESTINATION ${CMAKE_INSTALL_DATADIR}/pdem/fortran)
 install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)

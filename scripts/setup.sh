@@ -9,7 +9,7 @@ packages=(
   cmake g++ make
   # pdem(1), generated from the --help texts at build
   help2man
-  # the Fortran and pkg-config consumers of the C interface (tests/consumer)
+  # the Fortran and pkg-config consumers of the C interface (examples/, tests/consumer)
   gfortran pkg-config
   libomp-dev
   libeigen3-dev

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // pdem.h against the C++ System it wraps: the same collision through both,
 // the refusals (status, text, nothing changed), and the contacts and
-// whole-array calls. tests/consumer builds C and Fortran programs against
+// whole-array calls. tests/consumer builds examples/ (C and Fortran programs among them) against
 // the installed library.
 #include <gtest/gtest.h>
 

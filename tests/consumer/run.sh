@@ -2,24 +2,26 @@
 # SPDX-License-Identifier: MIT
 # Installs pdem from the build tree into a temporary prefix, then builds and
 # runs outside programs against it, as other simulators would:
-#   - C++: the CMake project here (find_package(pdem), pdem::kernel with
+#   - C++: examples/cpp, a CMake project (find_package(pdem), pdem::kernel with
 #     Eigen maps of the whole-array state, pdem::damper on an installed
 #     scene), with the same compiler (OpenMP runtimes differ between compilers);
 #   - the installed pdem, plotting a short run with its installed scripts;
-#   - the C example of docs/library.md and the README's Python example;
-#   - C: tests/consumer/collision.c with the system's cc and pkg-config;
-#   - Fortran: the installed module source and collision.f90 with gfortran;
+#   - the C example of docs/library.md, the README's Python example and
+#     examples/python/collision.py (the same), run outside the source tree;
+#   - C: examples/c/collision.c with the system's cc and pkg-config;
+#   - Fortran: the installed module source and examples/fortran/collision.f90 with gfortran;
 # and checks that libpdem.so exports pdem.h's functions only.
 #   run.sh BUILD_DIR CXX_COMPILER
 set -euo pipefail
 build=$1
 compiler=$2
 source_dir=$(cd "$(dirname "$0")" && pwd)
+examples=$(cd "$source_dir/../../examples" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 prefix=$work/prefix
 cmake --install "$build" --prefix "$prefix" >/dev/null
-cmake -S "$source_dir" -B "$work/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$compiler" \
+cmake -S "$examples/cpp" -B "$work/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$compiler" \
   -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/build" >/dev/null
 "$work/build/consumer"
@@ -41,7 +43,7 @@ printf '%s\n' 'import pathlib, runpy, sys' \
 
 export PKG_CONFIG_PATH=$(find "$prefix" -name pdem.pc -printf '%h')
 libdir=$(pkg-config --variable=libdir pdem)
-cc -std=c99 -Wall -Wextra -pedantic -Werror "$source_dir/collision.c" $(pkg-config --cflags --libs pdem) -lm \
+cc -std=c99 -Wall -Wextra -pedantic -Werror "$examples/c/collision.c" $(pkg-config --cflags --libs pdem) -lm \
   -o "$work/c_collision"
 LD_LIBRARY_PATH=$libdir "$work/c_collision"
 
@@ -53,18 +55,20 @@ LD_LIBRARY_PATH=$libdir "$work/guide" | grep '^rebound 0\.85' >/dev/null || { ec
 python_dir=$(find "$prefix" -name '_pdem.cpython-*.so' -printf '%h' -quit)
 if [ -n "$python_dir" ]; then
   awk '/^```python$/{on=1; next} /^```$/{on=0} on' "$source_dir/../../README.md" >"$work/example.py"
+  (cd "$work" && PYTHONPATH=$(dirname "$python_dir") /usr/bin/python3 "$examples/python/collision.py") |
+    grep '^restitution 0\.85' >/dev/null || { echo "examples/python/collision.py failed against the installed module"; exit 1; }
   (cd "$work" && PYTHONPATH=$(dirname "$python_dir") /usr/bin/python3 "$work/example.py") | grep '^restitution 0\.85' >/dev/null ||
     { echo "the README's Python example failed against the installed module"; exit 1; }
 fi
 
-(cd "$work" && gfortran -std=f2018 -Wall -Werror "$prefix/share/pdem/fortran/pdem.f90" "$source_dir/collision.f90" \
+(cd "$work" && gfortran -std=f2018 -Wall -Werror "$prefix/share/pdem/fortran/pdem.f90" "$examples/fortran/collision.f90" \
   $(pkg-config --libs pdem) -o "$work/fortran_collision")
 LD_LIBRARY_PATH=$libdir "$work/fortran_collision"
 
 # Every installed C++ header compiles alone under C++20; under C++17 the API says what it needs; the
 # kernel's internal headers (the particle arrays, the neighbour list) are not installed.
 for header in "$prefix"/include/pdem/*.hpp; do
-  [ "$(basename "$header")" = eigen.hpp ] && continue  # needs Eigen's include path (tests/consumer/main.cpp uses it)
+  [ "$(basename "$header")" = eigen.hpp ] && continue  # needs Eigen's include path (examples/cpp/main.cpp uses it)
   echo "#include <pdem/$(basename "$header")>" | "$compiler" -std=c++20 -fsyntax-only -I"$prefix/include" -x c++ - ||
     { echo "installed header $(basename "$header") does not compile alone"; exit 1; }
 done

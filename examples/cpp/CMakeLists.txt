@@ -3,7 +3,7 @@
 # find_package(pdem) for pdem::kernel (a two-grain collision, its state in
 # Eigen arrays) and pdem::damper (the paper's damper from an installed scene).
 cmake_minimum_required(VERSION 3.20)
-project(pdem_consumer LANGUAGES CXX)
+project(pdem_examples LANGUAGES CXX)
 find_package(pdem 0.1 REQUIRED COMPONENTS kernel damper)
 find_package(Eigen3 REQUIRED NO_MODULE)
 add_executable(consumer main.cpp)
