@@ -51,14 +51,15 @@ LD_LIBRARY_PATH=$libdir "$work/c_collision"
 awk '/^```c$/{on=1; next} /^```$/{on=0} on' "$source_dir/../../docs/library.md" >"$work/guide.c"
 cc -std=c99 -Wall -Werror "$work/guide.c" $(pkg-config --cflags --libs pdem) -o "$work/guide"
 LD_LIBRARY_PATH=$libdir "$work/guide" | grep '^rebound 0\.85' >/dev/null || { echo "docs/library.md's C example failed"; exit 1; }
-# Run outside the source tree: the example's scene, given by name, is the prefix's.
+# Run outside the source tree: the example's scene, given by name, is the prefix's. The README's
+# Python example is examples/python/collision.py, less the file's 3 header lines (compared, then run once).
 python_dir=$(find "$prefix" -name '_pdem.cpython-*.so' -printf '%h' -quit)
 if [ -n "$python_dir" ]; then
   awk '/^```python$/{on=1; next} /^```$/{on=0} on' "$source_dir/../../README.md" >"$work/example.py"
+  tail -n +4 "$examples/python/collision.py" | cmp -s - "$work/example.py" ||
+    { echo "the README's Python example and examples/python/collision.py (after its 3 header lines) differ"; exit 1; }
   (cd "$work" && PYTHONPATH=$(dirname "$python_dir") /usr/bin/python3 "$examples/python/collision.py") |
     grep '^restitution 0\.85' >/dev/null || { echo "examples/python/collision.py failed against the installed module"; exit 1; }
-  (cd "$work" && PYTHONPATH=$(dirname "$python_dir") /usr/bin/python3 "$work/example.py") | grep '^restitution 0\.85' >/dev/null ||
-    { echo "the README's Python example failed against the installed module"; exit 1; }
 fi
 
 (cd "$work" && gfortran -std=f2018 -Wall -Werror "$prefix/share/pdem/fortran/pdem.f90" "$examples/fortran/collision.f90" \
